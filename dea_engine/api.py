@@ -1,0 +1,43 @@
+"""``run`` and ``validate``: the contract's Python door, dispatching on ``analysis``."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+from . import rbsm
+from .errors import InputError
+
+ANALYSES: dict[str, tuple[Callable[[dict], dict], Callable[[dict], Any]]] = {
+    "rbsm": (rbsm.run, rbsm.build_model),
+}
+
+
+def _analysis(request: object) -> str:
+    if not isinstance(request, dict):
+        raise InputError.at("", f"a request is a JSON object, got {type(request).__name__}")
+    name = request.get("analysis")
+    if name not in ANALYSES:
+        raise InputError.at("analysis", f"unknown analysis {name!r}; this engine runs {sorted(ANALYSES)}")
+    return name
+
+
+def run(request: dict) -> dict:
+    """Solve a contract request; returns the contract result. Raises ``InputError``."""
+    return ANALYSES[_analysis(request)][0](request)
+
+
+def validate(request: dict) -> dict:
+    """Check a request without solving it; returns a short description of what it holds."""
+    name = _analysis(request)
+    model = ANALYSES[name][1](request)
+    if name == "rbsm":
+        return {
+            "analysis": name,
+            "dimension": model.dimension,
+            "bodies": len(model.body_names),
+            "free_dofs": model.system.dof_count,
+            "springs": sum(g.size for g in model.system.groups),
+            "cases": len(model.load_labels),
+        }
+    return {"analysis": name}

@@ -1,0 +1,278 @@
+"""The ``"rbsm"`` analysis: a request's bodies and interfaces as a spring system.
+
+Pipeline: request (dict) -> ``schemas.RbsmRequest`` -> ``build_model`` (arrays, checked,
+each problem named by its JSON path) -> ``solver.solve`` per load case ->
+``results.case_result``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from . import constants
+from .errors import FieldProblem, InputError
+from .kinematics import dofs_per_body
+from .laws import CartilageLaw
+from .schemas import LinearCartilage, NormalSprings, RbsmRequest, ShearSprings, parse
+from .solver import SolverOptions, SpringSystem, solve
+from .springs import make_group
+
+FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.intp]
+
+#: Below this length a normal is taken to be zero (it has no direction).
+ZERO_NORMAL_LENGTH = 1e-12
+
+
+@dataclass(frozen=True, eq=False)
+class InterfaceGeometry:
+    """What the results need of an interface: (n, d) points and unit normals, (n,) areas."""
+
+    name: str
+    first: int
+    second: int
+    points_mm: FloatArray
+    normals: FloatArray
+    areas_mm2: FloatArray
+    zones: tuple[tuple[str, IntArray], ...]
+    strain_is_physical: bool  # False where a stiffness was given directly (h is nominal)
+
+
+@dataclass(frozen=True, eq=False)
+class RbsmModel:
+    """A checked rbsm request as arrays.
+
+    body_names : (b,) ; fixed : (b,) bool ; centroids_mm : (b, d)
+    body_columns : per body, its free-DOF indices, or None when fixed
+    loads : (cases, dof_count) generalised loads, N and N·mm ; load_labels : (cases,)
+    """
+
+    dimension: int
+    body_names: tuple[str, ...]
+    fixed: NDArray[np.bool_]
+    centroids_mm: FloatArray
+    body_columns: tuple[IntArray | None, ...]
+    interfaces: tuple[InterfaceGeometry, ...]
+    system: SpringSystem
+    loads: FloatArray
+    load_labels: tuple[str, ...]
+    load_points_mm: FloatArray
+    load_bodies: IntArray
+    load_forces_n: FloatArray
+    load_moments_nmm: FloatArray
+    options: SolverOptions
+
+
+def elastic_layer_moduli(youngs_mpa: float, poisson: float) -> tuple[float, float]:
+    """``(E', G)`` of a layer, seed eq. 10: E' = (1−ν)E/((1+ν)(1−2ν)), G = E/(2(1+ν)); MPa."""
+    e_prime = (1.0 - poisson) * youngs_mpa / ((1.0 + poisson) * (1.0 - 2.0 * poisson))
+    return e_prime, youngs_mpa / (2.0 * (1.0 + poisson))
+
+
+def normal_law(spec: NormalSprings) -> tuple[CartilageLaw, float]:
+    """The normal springs' law and thickness h (mm). A stiffness given directly is a
+    linear law of modulus k on h = 1 mm, so that σ = k δ."""
+    if spec.stiffness_mpa_per_mm is not None:
+        return CartilageLaw("linear", spec.stiffness_mpa_per_mm), 1.0
+    if spec.cartilage is None:
+        e_prime, _ = elastic_layer_moduli(spec.youngs_modulus_mpa, spec.poisson_ratio)  # type: ignore[arg-type]
+        return CartilageLaw("linear", e_prime), float(spec.thickness_mm)  # type: ignore[arg-type]
+    return cartilage_law(spec.cartilage)
+
+
+def cartilage_law(spec: object) -> tuple[CartilageLaw, float]:
+    """Law and thickness (mm) of a contract ``cartilage`` object."""
+    if isinstance(spec, LinearCartilage):
+        e_prime, _ = elastic_layer_moduli(spec.youngs_modulus_mpa, spec.poisson_ratio)
+        return CartilageLaw("linear", e_prime), spec.thickness_mm
+    return CartilageLaw(spec.law, spec.aggregate_modulus_mpa, spec.beta), spec.thickness_mm  # type: ignore[attr-defined]
+
+
+def shear_stiffness(spec: ShearSprings | None) -> float:
+    """k_s per unit area, N/mm³ (seed eq. 13: G/h)."""
+    if spec is None:
+        return 0.0
+    if spec.stiffness_mpa_per_mm is not None:
+        return spec.stiffness_mpa_per_mm
+    _, shear_modulus = elastic_layer_moduli(spec.youngs_modulus_mpa, spec.poisson_ratio)  # type: ignore[arg-type]
+    return shear_modulus / spec.thickness_mm  # type: ignore[operator]
+
+
+def _vectors(values: list[list[float]], dim: int, path: str, problems: list[FieldProblem]) -> FloatArray:
+    bad = next((k for k, v in enumerate(values) if len(v) != dim), None)
+    if bad is not None:
+        problems.append(FieldProblem(f"{path}[{bad}]", f"expected {dim} components, got {len(values[bad])}"))
+        return np.zeros((0, dim))
+    return np.asarray(values, dtype=np.float64).reshape(len(values), dim)
+
+
+def count_springs(request: object) -> int:
+    """Springs a raw request asks for, counted before validation (to refuse huge ones cheaply)."""
+    if not isinstance(request, dict) or not isinstance(request.get("interfaces"), list):
+        return 0
+    return sum(len(i.get("points_mm", ())) for i in request["interfaces"] if isinstance(i, dict)
+               and isinstance(i.get("points_mm", ()), list))
+
+
+def build_model(request: dict) -> RbsmModel:
+    """Check an rbsm request and turn it into arrays; raises ``InputError``."""
+    springs = count_springs(request)
+    if springs > constants.MAX_SPRINGS:
+        raise InputError.at("interfaces", f"{springs} springs requested; at most {constants.MAX_SPRINGS} are allowed")
+    req = parse(RbsmRequest, request)
+    assert isinstance(req, RbsmRequest)
+    dim = req.dimension
+    per_body = dofs_per_body(dim)
+    problems: list[FieldProblem] = []
+
+    names = [b.name for b in req.bodies]
+    index: dict[str, int] = {}
+    for k, name in enumerate(names):
+        if name in index:
+            problems.append(FieldProblem(f"bodies[{k}].name", f"duplicate body name {name!r}"))
+        index.setdefault(name, k)
+    centroids = np.zeros((len(names), dim))
+    columns: list[IntArray | None] = []
+    next_dof = 0
+    for k, body in enumerate(req.bodies):
+        if body.centroid_mm is not None:
+            if len(body.centroid_mm) != dim:
+                problems.append(FieldProblem(f"bodies[{k}].centroid_mm", f"expected {dim} components"))
+            else:
+                centroids[k] = body.centroid_mm
+        elif not body.fixed:
+            problems.append(FieldProblem(f"bodies[{k}].centroid_mm", "required for a free body (its DOFs sit there)"))
+        if body.fixed:
+            columns.append(None)
+        else:
+            columns.append(np.arange(next_dof, next_dof + per_body))
+            next_dof += per_body
+    free_count = next_dof // per_body
+    if free_count == 0:
+        problems.append(FieldProblem("bodies", "every body is fixed: nothing can move"))
+    if free_count > constants.MAX_FREE_BODIES:
+        problems.append(FieldProblem("bodies", f"{free_count} free bodies; at most {constants.MAX_FREE_BODIES}"))
+
+    interfaces: list[InterfaceGeometry] = []
+    groups = []
+    zone_names: dict[str, str] = {}
+    for i, face in enumerate(req.interfaces):
+        path = f"interfaces[{i}]"
+        count_before = len(problems)
+        ends = []
+        for j, body_name in enumerate(face.bodies):
+            if body_name not in index:
+                problems.append(FieldProblem(f"{path}.bodies[{j}]", f"unknown body {body_name!r}; bodies are {names}"))
+            ends.append(index.get(body_name, -1))
+        if len(problems) == count_before:
+            if ends[0] == ends[1]:
+                problems.append(FieldProblem(f"{path}.bodies", "an interface joins two different bodies"))
+            elif columns[ends[0]] is None and columns[ends[1]] is None:
+                problems.append(FieldProblem(f"{path}.bodies", "both bodies are fixed: these springs can do nothing"))
+        n = len(face.points_mm)
+        points = _vectors(face.points_mm, dim, f"{path}.points_mm", problems)
+        for field_name, values in (("normals", face.normals), ("areas_mm2", face.areas_mm2),
+                                   ("gaps_mm", face.gaps_mm)):
+            if values is not None and len(values) != n:
+                problems.append(FieldProblem(f"{path}.{field_name}", f"has {len(values)} entries but points_mm has {n}"))
+        normals = _vectors(face.normals, dim, f"{path}.normals", problems) if len(face.normals) == n else None
+        areas = np.asarray(face.areas_mm2, dtype=np.float64)
+        gaps = np.zeros(n) if face.gaps_mm is None else np.asarray(face.gaps_mm, dtype=np.float64)
+        if len(areas) == n and np.any(areas <= 0):
+            k = int(np.argmax(areas <= 0))
+            problems.append(FieldProblem(f"{path}.areas_mm2[{k}]", f"must be > 0, got {areas[k]:g}"))
+        if normals is not None and len(normals) == n:
+            lengths = np.linalg.norm(normals, axis=1)
+            if np.any(lengths < ZERO_NORMAL_LENGTH):
+                k = int(np.argmax(lengths < ZERO_NORMAL_LENGTH))
+                problems.append(FieldProblem(f"{path}.normals[{k}]", "zero length: a normal needs a direction"))
+            else:
+                normals = normals / lengths[:, None]  # normals are directions; their length is ignored
+        if face.normal.behaviour == "bilateral" and len(gaps) == n and np.any(gaps != 0):
+            problems.append(FieldProblem(f"{path}.gaps_mm", "a bilateral spring is bonded: its gap must be 0"))
+        zones = []
+        for z, zone in enumerate(face.zones):
+            bad = [s for s in zone.springs if s >= n]
+            if bad:
+                problems.append(FieldProblem(f"{path}.zones[{z}].springs", f"spring {bad[0]} does not exist (the interface has {n})"))
+            if zone.name in zone_names:
+                problems.append(FieldProblem(f"{path}.zones[{z}].name", f"zone {zone.name!r} is already defined at {zone_names[zone.name]}"))
+            zone_names.setdefault(zone.name, f"{path}.zones[{z}]")
+            zones.append((zone.name, np.asarray(zone.springs, dtype=np.intp)))
+        if len(problems) > count_before:
+            continue
+        law, thickness = normal_law(face.normal)
+        k_s = shear_stiffness(face.shear)
+        groups.append(make_group(
+            points=points, normals=normals, areas_mm2=areas, gaps_mm=gaps,
+            first_centroid=centroids[ends[0]], second_centroid=centroids[ends[1]],
+            first_columns=columns[ends[0]], second_columns=columns[ends[1]],
+            law=law, thickness_mm=thickness, behaviour=face.normal.behaviour,
+            shear_stiffness=k_s, shear_mode=face.shear.mode if face.shear else "in_contact",
+        ))
+        interfaces.append(InterfaceGeometry(face.name or f"interface {i}", ends[0], ends[1],
+                                            points, normals, areas, tuple(zones),
+                                            face.normal.stiffness_mpa_per_mm is None))
+
+    loads = np.zeros((len(req.loads.cases), next_dof))
+    points_at = np.zeros((len(req.loads.cases), dim))
+    forces = np.zeros((len(req.loads.cases), dim))
+    moments = np.zeros((len(req.loads.cases), 1 if dim == 2 else 3))
+    load_bodies = np.zeros(len(req.loads.cases), dtype=np.intp)
+    labels = []
+    for c, case in enumerate(req.loads.cases):
+        path = f"loads.cases[{c}]"
+        labels.append(case.label)
+        b = index.get(case.body)
+        if b is None:
+            problems.append(FieldProblem(f"{path}.body", f"unknown body {case.body!r}; bodies are {names}"))
+            continue
+        if columns[b] is None:
+            problems.append(FieldProblem(f"{path}.body", f"body {case.body!r} is fixed: a load on it goes straight to its support"))
+            continue
+        if len(case.force_n) != dim:
+            problems.append(FieldProblem(f"{path}.force_n", f"expected {dim} components"))
+            continue
+        point = centroids[b] if case.point_mm is None else np.asarray(case.point_mm, dtype=np.float64)
+        if point.shape != (dim,):
+            problems.append(FieldProblem(f"{path}.point_mm", f"expected {dim} components"))
+            continue
+        moment = np.atleast_1d(np.asarray(case.moment_nmm, dtype=np.float64))
+        if dim == 3 and isinstance(case.moment_nmm, float) and case.moment_nmm == 0.0:
+            moment = np.zeros(3)
+        if moment.shape != ((1,) if dim == 2 else (3,)):
+            problems.append(FieldProblem(f"{path}.moment_nmm", "a number in 2D, a 3-vector in 3D"))
+            continue
+        force = np.asarray(case.force_n, dtype=np.float64)
+        arm = point - centroids[b]
+        turning = (arm[0] * force[1] - arm[1] * force[0]) if dim == 2 else np.cross(arm, force)
+        loads[c, columns[b]] = np.concatenate([force, np.atleast_1d(turning) + moment])
+        points_at[c], forces[c], moments[c], load_bodies[c] = point, force, moment, b
+    if len(set(labels)) != len(labels):
+        problems.append(FieldProblem("loads.cases", "labels must be unique"))
+    if problems:
+        raise InputError(problems)
+
+    rotation = np.tile(np.arange(per_body) >= dim, free_count)
+    axis_names = ("u_x", "u_y", "theta") if dim == 2 else ("u_x", "u_y", "u_z", "theta_x", "theta_y", "theta_z")
+    labels_dof = tuple(f"{names[k]} {a}" for k in range(len(names)) if columns[k] is not None for a in axis_names)
+    all_points = np.concatenate([g.points_mm for g in interfaces] + [centroids])
+    extent = float(np.linalg.norm(all_points.max(axis=0) - all_points.min(axis=0)))
+    system = SpringSystem(tuple(groups), next_dof, rotation, extent if extent > 0 else 1.0, labels_dof)
+    return RbsmModel(
+        dim, tuple(names), np.array([b.fixed for b in req.bodies]), centroids, tuple(columns),
+        tuple(interfaces), system, loads, tuple(labels), points_at, load_bodies, forces, moments,
+        SolverOptions(req.solver.tolerance, req.solver.max_iterations),
+    )
+
+
+def run(request: dict) -> dict:
+    """Solve every load case of an rbsm request; the result per the contract."""
+    from .results import rbsm_result
+
+    model = build_model(request)
+    solutions = [solve(model.system, load, model.options) for load in model.loads]
+    return rbsm_result(model, solutions)

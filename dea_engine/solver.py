@@ -1,0 +1,283 @@
+"""Equilibrium of rigid bodies on springs: Newton–Raphson with contact-area iteration.
+
+Solves ``g(u) = ∂V/∂u − R = 0`` (seed eq. 23) for the free DOFs ``u`` by Newton–Raphson
+with the closed-form tangent (eq. 26–30), where the contact area is iterated as the seed
+describes: at each iterate the springs in contact are those closed at that
+displacement, so springs that open are dropped and springs that close are taken back.
+Because every law is monotone and unilateral springs carry no force when open, the total
+energy ``Π(u) = V(u) − Rᵀu`` is convex and continuously differentiable, and its minimum
+is the equilibrium. That gives the solver three safeguards the seed does not spell out:
+
+* a back-tracking (Armijo) line search on ``Π`` so that no step makes things worse (it
+  also keeps the ``exact`` and ``log`` laws inside their domain ε > −1);
+* directions that no engaged spring resists (a sphere spinning in a congruent socket,
+  or a body not yet in contact across an initial gap) are found from the eigenvalues of
+  the scaled tangent. Where the load has no component along them they are left
+  untouched (the minimum-norm solution); where it has, the bodies travel along them
+  until springs engage, found by a one-dimensional root search on ``dΠ/dt``;
+* if no spring ever engages along such a direction the energy is unbounded below: the
+  springs cannot carry the load (a mechanism, or a load pulling the bodies apart), and
+  the result is ``unstable``.
+
+Convergence: the contact set is unchanged by the last step, the seed's rule (eq. 31)
+holds for the Newton step at the current iterate, ``‖Δu‖ / ‖u‖ < tolerance``, and the
+force residual ``‖g‖`` is below ``tolerance × ‖R‖``. Rotations enter the norms
+multiplied by the model's length scale, so every norm is in mm (or N).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Literal
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.optimize import brentq
+
+from . import constants
+from .springs import GroupState, SpringGroup, group_force, group_state, group_tangent
+
+FloatArray = NDArray[np.float64]
+Status = Literal["converged", "not_converged", "unstable"]
+
+
+@dataclass(frozen=True, eq=False)
+class SpringSystem:
+    """All springs of a model over its free DOFs.
+
+    groups : the interfaces' spring groups
+    dof_count : number of free DOFs (3 or 6 per free body)
+    rotation_dofs : (dof_count,) bool, True where the DOF is a rotation (rad)
+    length_scale_mm : the model's size, mm; rotations are scaled by it in every norm
+    dof_labels : a name per DOF for messages, e.g. ``"block u_x"``
+    """
+
+    groups: tuple[SpringGroup, ...]
+    dof_count: int
+    rotation_dofs: NDArray[np.bool_]
+    length_scale_mm: float
+    dof_labels: tuple[str, ...] = ()
+
+    @property
+    def dof_scale(self) -> FloatArray:
+        """``u = S v``: v is in mm for every DOF (rotations times the length scale)."""
+        return np.where(self.rotation_dofs, 1.0 / self.length_scale_mm, 1.0)
+
+
+@dataclass(frozen=True)
+class SolverOptions:
+    """tolerance : eq. 31 and relative force residual; max_iterations : Newton steps."""
+
+    tolerance: float = constants.DEFAULT_TOLERANCE
+    max_iterations: int = constants.DEFAULT_MAX_ITERATIONS
+
+
+@dataclass(frozen=True, eq=False)
+class Solution:
+    """What the solver did.
+
+    status : converged | not_converged | unstable
+    message : why, when not converged (None otherwise)
+    displacement : (dof_count,) mm and rad, or None unless converged
+    states : each group's state at the solution (None unless converged)
+    iterations : Newton steps taken (travel steps across gaps included)
+    residuals : relative force residual ‖g‖/‖R‖ at each iterate
+    step_ratios : the eq. 31 ratio ‖Δu‖/‖u‖ of each Newton step
+    contact_changes : how many iterates changed the contact set
+    """
+
+    status: Status
+    message: str | None
+    displacement: FloatArray | None
+    states: tuple[GroupState, ...] | None
+    iterations: int
+    residuals: tuple[float, ...] = field(default=())
+    step_ratios: tuple[float, ...] = field(default=())
+    contact_changes: int = 0
+
+
+@dataclass(frozen=True, eq=False)
+class _Iterate:
+    u: FloatArray
+    states: tuple[GroupState, ...]
+    force: FloatArray  # internal ∂V/∂u
+
+    def energy(self, load: FloatArray) -> float:
+        return sum(s.energy for s in self.states) - float(load @ self.u)
+
+
+def evaluate(
+    system: SpringSystem, u: FloatArray, shear_masks: tuple[NDArray[np.bool_], ...] | None = None
+) -> _Iterate:
+    """Every group's state and the internal force at ``u`` (dof_count,)."""
+    states = tuple(
+        group_state(g, u, None if shear_masks is None else shear_masks[k])
+        for k, g in enumerate(system.groups)
+    )
+    force = np.zeros(system.dof_count)
+    for g, s in zip(system.groups, states, strict=True):
+        force[g.columns] += group_force(g, s)
+    return _Iterate(u, states, force)
+
+
+def tangent_stiffness(system: SpringSystem, it: _Iterate) -> FloatArray:
+    """The assembled tangent ``K(u)``, eq. 27: (dof_count, dof_count)."""
+    stiffness = np.zeros((system.dof_count, system.dof_count))
+    for g, s in zip(system.groups, it.states, strict=True):
+        stiffness[np.ix_(g.columns, g.columns)] += group_tangent(g, s)
+    return stiffness
+
+
+def _contact_key(it: _Iterate) -> tuple[bytes, ...]:
+    return tuple(np.packbits(s.engaged).tobytes() + np.packbits(s.shear_active).tobytes() for s in it.states)
+
+
+def solve(
+    system: SpringSystem,
+    load: FloatArray,
+    options: SolverOptions | None = None,
+    start: FloatArray | None = None,
+) -> Solution:
+    """Find the equilibrium displacement under ``load``.
+
+    Parameters
+    ----------
+    system : the springs
+    load : (dof_count,) generalised load R (eq. 9): N on translations, N·mm on rotations
+    options : tolerance and iteration cap
+    start : (dof_count,) initial guess, e.g. the previous frame of a cycle; zero by
+        default, where touching springs (zero gap) count as engaged, which is the seed's
+        "much larger area assumed to initiate the calculation".
+    """
+    options = options or SolverOptions()
+    tol = options.tolerance
+    scale = system.dof_scale
+    load = np.asarray(load, dtype=np.float64)
+    u = np.zeros(system.dof_count) if start is None else np.array(start, dtype=np.float64)
+    it = evaluate(system, u)
+    preload = evaluate(system, np.zeros(system.dof_count)).force if start is not None else it.force
+    force_scale = max(float(np.linalg.norm(scale * load)), float(np.linalg.norm(scale * preload)))
+    if force_scale == 0.0:
+        force_scale = 1.0  # no load and no preload: any residual is absolute, in N
+
+    residuals: list[float] = []
+    ratios: list[float] = []
+    changes = 0
+    previous_key = None
+    iterations = 0
+    while True:
+        residual_vector = scale * (it.force - load)
+        residual = float(np.linalg.norm(residual_vector)) / force_scale
+        residuals.append(residual)
+        key = _contact_key(it)
+        if previous_key is not None and key != previous_key:
+            changes += 1
+        stiffness = scale[:, None] * tangent_stiffness(system, it) * scale[None, :]
+        eigenvalues, eigenvectors = np.linalg.eigh(stiffness)
+        top = max(float(eigenvalues[-1]), 0.0)
+        resisted = eigenvalues > constants.NULL_STIFFNESS_RATIO * top if top > 0 else eigenvalues > np.inf
+        coefficients = eigenvectors.T @ residual_vector
+        unresisted_load = float(np.linalg.norm(coefficients[~resisted])) / force_scale
+        newton_step = -(eigenvectors[:, resisted] @ (coefficients[resisted] / eigenvalues[resisted]))
+        size = float(np.linalg.norm(it.u / scale))
+        step_ratio = float(np.linalg.norm(newton_step)) / size if size > 0 else np.inf
+        settled = previous_key is None or key == previous_key
+        if unresisted_load <= tol and residual <= tol and settled and (step_ratio < tol or residual == 0.0):
+            return Solution(
+                "converged", None, it.u, it.states, iterations, tuple(residuals), tuple(ratios), changes
+            )
+        if iterations >= options.max_iterations:
+            return Solution(
+                "not_converged",
+                f"no equilibrium within {options.max_iterations} iterations "
+                f"(relative force residual {residual:.3g}, last step ratio "
+                f"{ratios[-1] if ratios else float('nan'):.3g}, tolerance {tol:g})",
+                None, None, iterations, tuple(residuals), tuple(ratios), changes,
+            )
+        iterations += 1
+        previous_key = key
+        if unresisted_load > tol:
+            direction = scale * -(eigenvectors[:, ~resisted] @ coefficients[~resisted])
+            travelled = _travel_until_resisted(system, it, load, direction)
+            if travelled is None:
+                return Solution(
+                    "unstable",
+                    "the springs cannot carry the load: along "
+                    f"{_describe_direction(system, direction)} no spring resists it "
+                    "(a mechanism, or a load that pulls the bodies apart)",
+                    None, None, iterations, tuple(residuals), tuple(ratios), changes,
+                )
+            it = travelled
+            continue
+        it, ratio = _line_search(system, it, load, scale * newton_step)
+        ratios.append(ratio)
+
+
+def _line_search(
+    system: SpringSystem, it: _Iterate, load: FloatArray, step: FloatArray
+) -> tuple[_Iterate, float]:
+    """Armijo back-tracking on Π along the Newton ``step``; returns the new iterate and
+    the eq. 31 ratio of the step taken. The shear masks are held fixed meanwhile."""
+    masks = tuple(s.shear_active for s in it.states)
+    energy = it.energy(load)
+    slope = float((it.force - load) @ step)
+    alpha = 1.0
+    scale = system.dof_scale
+    for _ in range(constants.MAX_LINE_SEARCH_HALVINGS):
+        trial = evaluate(system, it.u + alpha * step, masks)
+        trial_energy = trial.energy(load)
+        if np.isfinite(trial_energy) and trial_energy <= energy + constants.ARMIJO_C * alpha * min(slope, 0.0):
+            break
+        alpha *= 0.5
+    else:
+        trial = it  # no decrease found: stay, and let the iteration cap report it
+        alpha = 0.0
+    new = evaluate(system, trial.u)  # contact and shear masks from the new position
+    size = float(np.linalg.norm(new.u / scale))
+    ratio = float(np.linalg.norm(alpha * step / scale)) / size if size > 0 else 0.0
+    return new, ratio
+
+
+def _travel_until_resisted(
+    system: SpringSystem, it: _Iterate, load: FloatArray, direction: FloatArray
+) -> _Iterate | None:
+    """Move from ``it`` along ``direction`` (which no engaged spring resists) to where the
+    energy stops falling; None when it never does (no spring engages within
+    ``UNRESTRAINED_TRAVEL_FACTOR`` model sizes)."""
+
+    def slope(t: float) -> float:
+        return float((evaluate(system, it.u + t * direction).force - load) @ direction)
+
+    # The first spring to engage along the direction: before it, the slope is constant.
+    first = np.inf
+    for g, s in zip(system.groups, it.states, strict=True):
+        rate = (g.normal_rows @ direction[g.columns]) / g.thickness_mm
+        with np.errstate(divide="ignore", invalid="ignore"):
+            if g.behaviour == "compression_only":
+                t = np.where((~s.engaged) & (rate < 0), s.strain / -rate, np.inf)
+            elif g.behaviour == "tension_only":
+                t = np.where((~s.engaged) & (rate > 0), -s.strain / rate, np.inf)
+            else:
+                continue
+        if t.size:
+            first = min(first, float(np.min(t)))
+    length = float(np.linalg.norm(direction / system.dof_scale))
+    limit = constants.UNRESTRAINED_TRAVEL_FACTOR * system.length_scale_mm / length
+    if not first < limit:
+        return None
+    low, high = first, max(2.0 * first, first + limit * 1e-9)
+    while slope(high) < 0.0:
+        low, high = high, 2.0 * high
+        if high > limit:
+            return None
+    t = brentq(slope, low, high, xtol=1e-12 * high, rtol=1e-10)
+    return evaluate(system, it.u + t * direction)
+
+
+def _describe_direction(system: SpringSystem, direction: FloatArray) -> str:
+    """Name the dominant DOF of a direction, e.g. ``"block u_x"``."""
+    v = direction / system.dof_scale
+    k = int(np.argmax(np.abs(v)))
+    if system.dof_labels:
+        return system.dof_labels[k]
+    return f"free DOF {k} ({'a rotation' if system.rotation_dofs[k] else 'a translation'})"
