@@ -107,14 +107,20 @@ class _Iterate:
 
 
 def evaluate(
-    system: SpringSystem, u: FloatArray, shear_masks: tuple[NDArray[np.bool_], ...] | None = None
+    system: SpringSystem,
+    u: FloatArray,
+    shear_masks: tuple[NDArray[np.bool_], ...] | None = None,
+    with_force: bool = True,
 ) -> _Iterate:
-    """Every group's state and the internal force at ``u`` (dof_count,)."""
+    """Every group's state and (unless ``with_force`` is False: a line-search trial only
+    needs the energy) the internal force at ``u`` (dof_count,)."""
     states = tuple(
         group_state(g, u, None if shear_masks is None else shear_masks[k])
         for k, g in enumerate(system.groups)
     )
     force = np.zeros(system.dof_count)
+    if not with_force:
+        return _Iterate(u, states, force)
     for g, s in zip(system.groups, states, strict=True):
         force[g.columns] += group_force(g, s)
     return _Iterate(u, states, force)
@@ -224,7 +230,7 @@ def _line_search(
     alpha = 1.0
     scale = system.dof_scale
     for _ in range(constants.MAX_LINE_SEARCH_HALVINGS):
-        trial = evaluate(system, it.u + alpha * step, masks)
+        trial = evaluate(system, it.u + alpha * step, masks, with_force=False)
         trial_energy = trial.energy(load)
         if np.isfinite(trial_energy) and trial_energy <= energy + constants.ARMIJO_C * alpha * min(slope, 0.0):
             break
