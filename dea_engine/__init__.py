@@ -11,7 +11,7 @@ stages behind it are, in pipeline order: ``schemas`` (the request contract) ->
 
 __version__ = "0.1.0"
 
-from .api import run, validate  # noqa: E402
-from .errors import FieldProblem, InputError  # noqa: E402
+from .api import run, validate
+from .errors import FieldProblem, InputError
 
 __all__ = ["FieldProblem", "InputError", "__version__", "run", "validate"]

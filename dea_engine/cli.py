@@ -39,7 +39,9 @@ def read_request(source: str) -> dict:
     try:
         return json.loads(text, parse_constant=_reject_constant)
     except json.JSONDecodeError as exc:
-        raise InputError.at("", f"{where} is not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}") from None
+        raise InputError.at(
+            "", f"{where} is not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}"
+        ) from None
 
 
 def _write(result: dict, target: str | None, out: TextIO) -> None:
@@ -58,8 +60,10 @@ def summary_lines(result: dict) -> list[str]:
         if case["status"] != "converged":
             lines.append(f"  {case['message']}")
             continue
-        lines.append(f"  force balance error {case['force_balance_error_n']:.3g} N, "
-                     f"moment balance error {case['moment_balance_error_nmm']:.3g} N·mm")
+        lines.append(
+            f"  force balance error {case['force_balance_error_n']:.3g} N, "
+            f"moment balance error {case['moment_balance_error_nmm']:.3g} N·mm"
+        )
         for name, body in (case.get("bodies") or {}).items():
             disp = ", ".join(f"{v:.4g}" for v in body["displacement_mm"])
             lines.append(f"  body {name}: displacement [{disp}] mm, rotation {body['rotation_rad']} rad")
@@ -67,8 +71,10 @@ def summary_lines(result: dict) -> list[str]:
         if zones:
             lines.append("  zone   mean σn (MPa)   sum σn (MPa)   max slip (mm)")
             for name, zone in zones.items():
-                lines.append(f"  {name:>5}  {zone['mean_normal_stress_mpa']:13.3f}  {zone['sum_normal_stress_mpa']:13.2f}"
-                             f"  {zone['max_slip_mm']:14.3e}")
+                lines.append(
+                    f"  {name:>5}  {zone['mean_normal_stress_mpa']:13.3f}  {zone['sum_normal_stress_mpa']:13.2f}"
+                    f"  {zone['max_slip_mm']:14.3e}"
+                )
         for warning in case.get("warnings", []):
             lines.append(f"  warning: {warning}")
     return lines
@@ -81,8 +87,11 @@ def _parser() -> argparse.ArgumentParser:
     solve = commands.add_parser("solve", help="solve a request, write its result JSON")
     solve.add_argument("request", nargs="?", default="-", help="request JSON file (default: stdin)")
     solve.add_argument("-o", "--output", help="result JSON file (default: stdout)")
-    solve.add_argument("--summary", action="store_true", help="print a short summary (to stdout, or "
-                       "to stderr when the result goes to stdout)")
+    solve.add_argument(
+        "--summary",
+        action="store_true",
+        help="print a short summary (to stdout, or to stderr when the result goes to stdout)",
+    )
     check = commands.add_parser("validate", help="check a request without solving it")
     check.add_argument("request", nargs="?", default="-")
     return parser

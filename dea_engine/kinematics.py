@@ -69,9 +69,7 @@ def tangent_basis(normals: FloatArray) -> FloatArray:
     return np.stack([t1, t2], axis=1)
 
 
-def point_displacements(
-    body_dofs: FloatArray, points: FloatArray, centroid: FloatArray
-) -> FloatArray:
+def point_displacements(body_dofs: FloatArray, points: FloatArray, centroid: FloatArray) -> FloatArray:
     """Displacement of ``points`` of one body, eq. 1: ``u + θ × (p − c)``.
 
     Parameters

@@ -89,10 +89,7 @@ class CartilageLaw:
             out = e_mod * np.log(lam_safe)
         else:  # exact, eq. 15
             b = self.beta
-            out = (
-                0.5 * e_mod * (lam_safe**2 - 1.0) * lam_safe ** (-2.0 * b - 1.0)
-                * np.exp(b * (lam_safe**2 - 1.0))
-            )
+            out = 0.5 * e_mod * (lam_safe**2 - 1.0) * lam_safe ** (-2.0 * b - 1.0) * np.exp(b * (lam_safe**2 - 1.0))
         return np.where(inside, out, -np.inf)
 
     def tangent(self, strain: ArrayLike) -> FloatArray:
@@ -113,7 +110,10 @@ class CartilageLaw:
             b = self.beta
             l2m1 = lam_safe**2 - 1.0
             out = (
-                0.5 * e_mod * np.exp(b * l2m1) * lam_safe ** (-2.0 * b - 1.0)
+                0.5
+                * e_mod
+                * np.exp(b * l2m1)
+                * lam_safe ** (-2.0 * b - 1.0)
                 * (2.0 * lam_safe + l2m1 * (2.0 * b * lam_safe - (2.0 * b + 1.0) / lam_safe))
             )
         return np.where(inside, out, np.inf)

@@ -113,8 +113,11 @@ def count_springs(request: object) -> int:
     """Springs a raw request asks for, counted before validation (to refuse huge ones cheaply)."""
     if not isinstance(request, dict) or not isinstance(request.get("interfaces"), list):
         return 0
-    return sum(len(i.get("points_mm", ())) for i in request["interfaces"] if isinstance(i, dict)
-               and isinstance(i.get("points_mm", ()), list))
+    return sum(
+        len(i.get("points_mm", ()))
+        for i in request["interfaces"]
+        if isinstance(i, dict) and isinstance(i.get("points_mm", ()), list)
+    )
 
 
 def build_model(request: dict) -> RbsmModel:
@@ -174,10 +177,11 @@ def build_model(request: dict) -> RbsmModel:
                 problems.append(FieldProblem(f"{path}.bodies", "both bodies are fixed: these springs can do nothing"))
         n = len(face.points_mm)
         points = _vectors(face.points_mm, dim, f"{path}.points_mm", problems)
-        for field_name, values in (("normals", face.normals), ("areas_mm2", face.areas_mm2),
-                                   ("gaps_mm", face.gaps_mm)):
+        for field_name, values in (("normals", face.normals), ("areas_mm2", face.areas_mm2), ("gaps_mm", face.gaps_mm)):
             if values is not None and len(values) != n:
-                problems.append(FieldProblem(f"{path}.{field_name}", f"has {len(values)} entries but points_mm has {n}"))
+                problems.append(
+                    FieldProblem(f"{path}.{field_name}", f"has {len(values)} entries but points_mm has {n}")
+                )
         normals = _vectors(face.normals, dim, f"{path}.normals", problems) if len(face.normals) == n else None
         areas = np.asarray(face.areas_mm2, dtype=np.float64)
         gaps = np.zeros(n) if face.gaps_mm is None else np.asarray(face.gaps_mm, dtype=np.float64)
@@ -197,25 +201,52 @@ def build_model(request: dict) -> RbsmModel:
         for z, zone in enumerate(face.zones):
             bad = [s for s in zone.springs if s >= n]
             if bad:
-                problems.append(FieldProblem(f"{path}.zones[{z}].springs", f"spring {bad[0]} does not exist (the interface has {n})"))
+                problems.append(
+                    FieldProblem(
+                        f"{path}.zones[{z}].springs", f"spring {bad[0]} does not exist (the interface has {n})"
+                    )
+                )
             if zone.name in zone_names:
-                problems.append(FieldProblem(f"{path}.zones[{z}].name", f"zone {zone.name!r} is already defined at {zone_names[zone.name]}"))
+                problems.append(
+                    FieldProblem(
+                        f"{path}.zones[{z}].name", f"zone {zone.name!r} is already defined at {zone_names[zone.name]}"
+                    )
+                )
             zone_names.setdefault(zone.name, f"{path}.zones[{z}]")
             zones.append((zone.name, np.asarray(zone.springs, dtype=np.intp)))
         if len(problems) > count_before:
             continue
         law, thickness = normal_law(face.normal)
         k_s = shear_stiffness(face.shear)
-        groups.append(make_group(
-            points=points, normals=normals, areas_mm2=areas, gaps_mm=gaps,
-            first_centroid=centroids[ends[0]], second_centroid=centroids[ends[1]],
-            first_columns=columns[ends[0]], second_columns=columns[ends[1]],
-            law=law, thickness_mm=thickness, behaviour=face.normal.behaviour,
-            shear_stiffness=k_s, shear_mode=face.shear.mode if face.shear else "in_contact",
-        ))
-        interfaces.append(InterfaceGeometry(face.name or f"interface {i}", ends[0], ends[1],
-                                            points, normals, areas, tuple(zones),
-                                            face.normal.stiffness_mpa_per_mm is None))
+        groups.append(
+            make_group(
+                points=points,
+                normals=normals,
+                areas_mm2=areas,
+                gaps_mm=gaps,
+                first_centroid=centroids[ends[0]],
+                second_centroid=centroids[ends[1]],
+                first_columns=columns[ends[0]],
+                second_columns=columns[ends[1]],
+                law=law,
+                thickness_mm=thickness,
+                behaviour=face.normal.behaviour,
+                shear_stiffness=k_s,
+                shear_mode=face.shear.mode if face.shear else "in_contact",
+            )
+        )
+        interfaces.append(
+            InterfaceGeometry(
+                face.name or f"interface {i}",
+                ends[0],
+                ends[1],
+                points,
+                normals,
+                areas,
+                tuple(zones),
+                face.normal.stiffness_mpa_per_mm is None,
+            )
+        )
 
     loads = np.zeros((len(req.loads.cases), next_dof))
     points_at = np.zeros((len(req.loads.cases), dim))
@@ -231,7 +262,9 @@ def build_model(request: dict) -> RbsmModel:
             problems.append(FieldProblem(f"{path}.body", f"unknown body {case.body!r}; bodies are {names}"))
             continue
         if columns[b] is None:
-            problems.append(FieldProblem(f"{path}.body", f"body {case.body!r} is fixed: a load on it goes straight to its support"))
+            problems.append(
+                FieldProblem(f"{path}.body", f"body {case.body!r} is fixed: a load on it goes straight to its support")
+            )
             continue
         if len(case.force_n) != dim:
             problems.append(FieldProblem(f"{path}.force_n", f"expected {dim} components"))
@@ -263,8 +296,19 @@ def build_model(request: dict) -> RbsmModel:
     extent = float(np.linalg.norm(all_points.max(axis=0) - all_points.min(axis=0)))
     system = SpringSystem(tuple(groups), next_dof, rotation, extent if extent > 0 else 1.0, labels_dof)
     return RbsmModel(
-        dim, tuple(names), np.array([b.fixed for b in req.bodies]), centroids, tuple(columns),
-        tuple(interfaces), system, loads, tuple(labels), points_at, load_bodies, forces, moments,
+        dim,
+        tuple(names),
+        np.array([b.fixed for b in req.bodies]),
+        centroids,
+        tuple(columns),
+        tuple(interfaces),
+        system,
+        loads,
+        tuple(labels),
+        points_at,
+        load_bodies,
+        forces,
+        moments,
         SolverOptions(req.solver.tolerance, req.solver.max_iterations),
     )
 

@@ -72,16 +72,24 @@ def _case_result(model: RbsmModel, case: int, solution: Solution) -> dict:
         "residuals": list(solution.residuals),
     }
     if solution.status != "converged" or solution.displacement is None or solution.states is None:
-        return base | {"bodies": None, "springs": None, "zones": None,
-                       "force_balance_error_n": None, "moment_balance_error_nmm": None, "warnings": []}
+        return base | {
+            "bodies": None,
+            "springs": None,
+            "zones": None,
+            "force_balance_error_n": None,
+            "moment_balance_error_nmm": None,
+            "warnings": [],
+        }
     u, states = solution.displacement, solution.states
     dim = model.dimension
     forces = spring_traction_vectors(model, states)
     bodies = {}
     for b, name in enumerate(model.body_names):
         dofs = _body_dofs(model, u, b)
-        entry: dict = {"displacement_mm": dofs[:dim].tolist(),
-                       "rotation_rad": float(dofs[2]) if dim == 2 else dofs[3:].tolist()}
+        entry: dict = {
+            "displacement_mm": dofs[:dim].tolist(),
+            "rotation_rad": float(dofs[2]) if dim == 2 else dofs[3:].tolist(),
+        }
         if model.body_columns[b] is None:
             reaction = np.zeros(dim)
             for face, f in zip(model.interfaces, forces, strict=True):
@@ -90,8 +98,9 @@ def _case_result(model: RbsmModel, case: int, solution: Solution) -> dict:
         bodies[name] = entry
     springs, zones, warnings = [], {}, []
     for face, state, group in zip(model.interfaces, states, model.system.groups, strict=True):
-        relative = (point_displacements(_body_dofs(model, u, face.second), face.points_mm, model.centroids_mm[face.second])
-                    - point_displacements(_body_dofs(model, u, face.first), face.points_mm, model.centroids_mm[face.first]))
+        relative = point_displacements(
+            _body_dofs(model, u, face.second), face.points_mm, model.centroids_mm[face.second]
+        ) - point_displacements(_body_dofs(model, u, face.first), face.points_mm, model.centroids_mm[face.first])
         tangential = relative - np.sum(relative * face.normals, axis=1, keepdims=True) * face.normals
         compression = 0.0 - state.normal_stress  # compression positive; no -0.0 in the JSON
         if state.shear_stress is None:
@@ -105,13 +114,15 @@ def _case_result(model: RbsmModel, case: int, solution: Solution) -> dict:
         else:
             slip_out, shear_out = tangential.tolist(), shear.tolist()
         carrying = state.engaged & (state.normal_stress != 0.0)
-        springs.append({
-            "interface": face.name,
-            "normal_stress_mpa": compression.tolist(),
-            "shear_stress_mpa": shear_out,
-            "state": np.where(carrying, "closed", "open").tolist(),
-            "slip_mm": slip_out,
-        })
+        springs.append(
+            {
+                "interface": face.name,
+                "normal_stress_mpa": compression.tolist(),
+                "shear_stress_mpa": shear_out,
+                "state": np.where(carrying, "closed", "open").tolist(),
+                "slip_mm": slip_out,
+            }
+        )
         slip_size = np.linalg.norm(tangential, axis=1)
         for name, members in face.zones:
             area = face.areas_mm2[members]
@@ -123,15 +134,25 @@ def _case_result(model: RbsmModel, case: int, solution: Solution) -> dict:
                 "max_slip_mm": float(slip_size[members].max()),
                 "closed_fraction": float(np.mean(carrying[members])),
             }
-        if face.strain_is_physical and group.behaviour != "tension_only" \
-                and np.any(state.strain[state.engaged] < -constants.LARGE_STRAIN_WARNING):
+        if (
+            face.strain_is_physical
+            and group.behaviour != "tension_only"
+            and np.any(state.strain[state.engaged] < -constants.LARGE_STRAIN_WARNING)
+        ):
             worst = float(-state.strain[state.engaged].min())
-            warnings.append(f"{face.name}: compressive strain up to {worst:.0%}, beyond the "
-                            f"{constants.LARGE_STRAIN_WARNING:.0%} where cartilage laws are trusted")
+            warnings.append(
+                f"{face.name}: compressive strain up to {worst:.0%}, beyond the "
+                f"{constants.LARGE_STRAIN_WARNING:.0%} where cartilage laws are trusted"
+            )
     force_error, moment_error = balance_errors(model, case, forces)
-    return base | {"bodies": bodies, "springs": springs, "zones": zones,
-                   "force_balance_error_n": force_error, "moment_balance_error_nmm": moment_error,
-                   "warnings": warnings}
+    return base | {
+        "bodies": bodies,
+        "springs": springs,
+        "zones": zones,
+        "force_balance_error_n": force_error,
+        "moment_balance_error_nmm": moment_error,
+        "warnings": warnings,
+    }
 
 
 def rbsm_result(model: RbsmModel, solutions: list[Solution]) -> dict:

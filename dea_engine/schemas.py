@@ -71,8 +71,7 @@ class NormalSprings(ContractModel):
     @model_validator(mode="after")
     def _one_stiffness(self) -> NormalSprings:
         elastic = (self.youngs_modulus_mpa, self.poisson_ratio, self.thickness_mm)
-        ways = [self.stiffness_mpa_per_mm is not None, any(v is not None for v in elastic),
-                self.cartilage is not None]
+        ways = [self.stiffness_mpa_per_mm is not None, any(v is not None for v in elastic), self.cartilage is not None]
         if sum(ways) != 1:
             raise ValueError(
                 "give exactly one of: stiffness_mpa_per_mm; youngs_modulus_mpa with "
@@ -100,8 +99,7 @@ class ShearSprings(ContractModel):
         given_elastic = any(v is not None for v in elastic)
         if (self.stiffness_mpa_per_mm is not None) == given_elastic:
             raise ValueError(
-                "give exactly one of: stiffness_mpa_per_mm; youngs_modulus_mpa with "
-                "poisson_ratio and thickness_mm"
+                "give exactly one of: stiffness_mpa_per_mm; youngs_modulus_mpa with poisson_ratio and thickness_mm"
             )
         if given_elastic and any(v is None for v in elastic):
             raise ValueError("youngs_modulus_mpa, poisson_ratio and thickness_mm go together")

@@ -115,8 +115,7 @@ def evaluate(
     """Every group's state and (unless ``with_force`` is False: a line-search trial only
     needs the energy) the internal force at ``u`` (dof_count,)."""
     states = tuple(
-        group_state(g, u, None if shear_masks is None else shear_masks[k])
-        for k, g in enumerate(system.groups)
+        group_state(g, u, None if shear_masks is None else shear_masks[k]) for k, g in enumerate(system.groups)
     )
     force = np.zeros(system.dof_count)
     if not with_force:
@@ -189,16 +188,19 @@ def solve(
         step_ratio = float(np.linalg.norm(newton_step)) / size if size > 0 else np.inf
         settled = previous_key is None or key == previous_key
         if unresisted_load <= tol and residual <= tol and settled and (step_ratio < tol or residual == 0.0):
-            return Solution(
-                "converged", None, it.u, it.states, iterations, tuple(residuals), tuple(ratios), changes
-            )
+            return Solution("converged", None, it.u, it.states, iterations, tuple(residuals), tuple(ratios), changes)
         if iterations >= options.max_iterations:
             return Solution(
                 "not_converged",
                 f"no equilibrium within {options.max_iterations} iterations "
                 f"(relative force residual {residual:.3g}, last step ratio "
                 f"{ratios[-1] if ratios else float('nan'):.3g}, tolerance {tol:g})",
-                None, None, iterations, tuple(residuals), tuple(ratios), changes,
+                None,
+                None,
+                iterations,
+                tuple(residuals),
+                tuple(ratios),
+                changes,
             )
         iterations += 1
         previous_key = key
@@ -211,7 +213,12 @@ def solve(
                     "the springs cannot carry the load: along "
                     f"{_describe_direction(system, direction)} no spring resists it "
                     "(a mechanism, or a load that pulls the bodies apart)",
-                    None, None, iterations, tuple(residuals), tuple(ratios), changes,
+                    None,
+                    None,
+                    iterations,
+                    tuple(residuals),
+                    tuple(ratios),
+                    changes,
                 )
             it = travelled
             continue
@@ -219,9 +226,7 @@ def solve(
         ratios.append(ratio)
 
 
-def _line_search(
-    system: SpringSystem, it: _Iterate, load: FloatArray, step: FloatArray
-) -> tuple[_Iterate, float]:
+def _line_search(system: SpringSystem, it: _Iterate, load: FloatArray, step: FloatArray) -> tuple[_Iterate, float]:
     """Armijo back-tracking on Π along the Newton ``step``; returns the new iterate and
     the eq. 31 ratio of the step taken. The shear masks are held fixed meanwhile."""
     masks = tuple(s.shear_active for s in it.states)

@@ -107,8 +107,7 @@ def make_group(
         blocks.append(sign * displacement_rows(points, normals, centroid))
         if tangents is not None:
             per_tangent = [
-                sign * displacement_rows(points, tangents[:, k, :], centroid)
-                for k in range(tangents.shape[1])
+                sign * displacement_rows(points, tangents[:, k, :], centroid) for k in range(tangents.shape[1])
             ]
             tangent_blocks.append(np.stack(per_tangent, axis=1))
         columns.append(np.asarray(cols, dtype=np.intp))
@@ -158,9 +157,7 @@ def group_strain(group: SpringGroup, u_local: FloatArray) -> tuple[FloatArray, B
     return strain, np.ones(len(strain), dtype=bool)
 
 
-def group_state(
-    group: SpringGroup, u: FloatArray, shear_active: BoolArray | None = None
-) -> GroupState:
+def group_state(group: SpringGroup, u: FloatArray, shear_active: BoolArray | None = None) -> GroupState:
     """Evaluate a group at the free-DOF displacement ``u`` (mm, rad).
 
     ``shear_active`` holds the shear springs' mask fixed (the solver keeps it fixed during
@@ -194,9 +191,7 @@ def group_force(group: SpringGroup, state: GroupState) -> FloatArray:
 def group_tangent(group: SpringGroup, state: GroupState) -> FloatArray:
     """Tangent stiffness on the local columns, eq. 26–29: (m, m), N/mm (and N·mm/rad)."""
     with np.errstate(invalid="ignore", over="ignore"):
-        c = np.where(
-            state.engaged, group.areas_mm2 * group.law.tangent(state.strain) / group.thickness_mm, 0.0
-        )
+        c = np.where(state.engaged, group.areas_mm2 * group.law.tangent(state.strain) / group.thickness_mm, 0.0)
     rows = group.normal_rows
     stiffness = (rows * c[:, None]).T @ rows
     if group.tangent_rows is not None:

@@ -65,7 +65,10 @@ def _side(x_of_y, slope_of_y, medial: bool) -> tuple[np.ndarray, np.ndarray, np.
 
 def stem_request(shear_stiffness: float = 0.0) -> dict:
     """The rbsm request of the stem study for one shear stiffness (N/mm³)."""
-    lat = _side(lambda y: 12.0 + 6.0 * y / STEM_LENGTH_MM, lambda y: np.full_like(y, 6.0 / STEM_LENGTH_MM), medial=False)
+    lat = _side(
+        lambda y: 12.0 + 6.0 * y / STEM_LENGTH_MM, lambda y: np.full_like(y, 6.0 / STEM_LENGTH_MM), medial=False
+    )
+
     def flare(y: np.ndarray) -> np.ndarray:
         return np.clip(1.0 + y / MEDIAL_FLARE_MM, 0.0, None)
 
@@ -76,8 +79,10 @@ def stem_request(shear_stiffness: float = 0.0) -> dict:
     normals = np.concatenate([lat[1], med[1]])
     areas = np.concatenate([lat[2], med[2]])
     per_zone = int(STEM_LENGTH_MM) // ZONES_PER_SIDE
-    zones = [{"name": str(z + 1), "springs": list(range(z * per_zone, (z + 1) * per_zone))}
-             for z in range(2 * ZONES_PER_SIDE)]
+    zones = [
+        {"name": str(z + 1), "springs": list(range(z * per_zone, (z + 1) * per_zone))}
+        for z in range(2 * ZONES_PER_SIDE)
+    ]
     angle = np.radians(LOAD_ANGLE_DEG)
     force = [LOAD_N * np.sin(angle), -LOAD_N * np.cos(angle)]  # on the head: down, tilted laterally
     return {
@@ -87,22 +92,28 @@ def stem_request(shear_stiffness: float = 0.0) -> dict:
             {"name": "femur", "fixed": True},
             {"name": "stem", "centroid_mm": [0.0, -STEM_LENGTH_MM / 2]},
         ],
-        "interfaces": [{
-            "name": "stem-bone",
-            "bodies": ["femur", "stem"],
-            "points_mm": np.round(points, 6).tolist(),
-            "normals": np.round(normals, 9).tolist(),
-            "areas_mm2": np.round(areas, 9).tolist(),
-            "normal": {"behaviour": "compression_only", "stiffness_mpa_per_mm": NORMAL_STIFFNESS},
-            "shear": {"stiffness_mpa_per_mm": shear_stiffness, "mode": "in_contact"},
-            "zones": zones,
-        }],
-        "loads": {"cases": [{
-            "label": f"single stance, k_s={shear_stiffness:g}",
-            "body": "stem",
-            "force_n": [round(f, 9) for f in force],
-            "point_mm": list(HEAD_CENTRE_MM),
-        }]},
+        "interfaces": [
+            {
+                "name": "stem-bone",
+                "bodies": ["femur", "stem"],
+                "points_mm": np.round(points, 6).tolist(),
+                "normals": np.round(normals, 9).tolist(),
+                "areas_mm2": np.round(areas, 9).tolist(),
+                "normal": {"behaviour": "compression_only", "stiffness_mpa_per_mm": NORMAL_STIFFNESS},
+                "shear": {"stiffness_mpa_per_mm": shear_stiffness, "mode": "in_contact"},
+                "zones": zones,
+            }
+        ],
+        "loads": {
+            "cases": [
+                {
+                    "label": f"single stance, k_s={shear_stiffness:g}",
+                    "body": "stem",
+                    "force_n": [round(f, 9) for f in force],
+                    "point_mm": list(HEAD_CENTRE_MM),
+                }
+            ]
+        },
     }
 
 

@@ -37,11 +37,15 @@ def footing_2d(
     if gaps is not None:
         face["gaps_mm"] = gaps
     return {
-        "analysis": "rbsm", "dimension": 2,
+        "analysis": "rbsm",
+        "dimension": 2,
         "bodies": [{"name": "bed", "fixed": True}, {"name": "block", "centroid_mm": [0.0, 5.0]}],
         "interfaces": [face],
-        "loads": {"cases": [{"label": "load", "body": "block", "force_n": [horizontal, -force],
-                             "point_mm": [eccentricity, 0.0]}]},
+        "loads": {
+            "cases": [
+                {"label": "load", "body": "block", "force_n": [horizontal, -force], "point_mm": [eccentricity, 0.0]}
+            ]
+        },
         "solver": {"max_iterations": max_iterations},
     }
 
@@ -63,17 +67,28 @@ def plate_3d(
     grid_x, grid_y = np.meshgrid(x, y, indexing="ij")
     points = np.stack([grid_x.ravel(), grid_y.ravel(), np.zeros(nx * ny)], axis=1)
     return {
-        "analysis": "rbsm", "dimension": 3,
+        "analysis": "rbsm",
+        "dimension": 3,
         "bodies": [{"name": "bed", "fixed": True}, {"name": "plate", "centroid_mm": [0.0, 0.0, 4.0]}],
-        "interfaces": [{
-            "bodies": ["bed", "plate"],
-            "points_mm": points.tolist(),
-            "normals": [[0.0, 0.0, 1.0]] * (nx * ny),
-            "areas_mm2": [a * b / (nx * ny)] * (nx * ny),
-            "normal": normal or {"behaviour": "compression_only", "stiffness_mpa_per_mm": stiffness},
-        }],
-        "loads": {"cases": [{"label": "load", "body": "plate", "force_n": [0.0, 0.0, -force],
-                             "point_mm": [eccentricity[0], eccentricity[1], 0.0]}]},
+        "interfaces": [
+            {
+                "bodies": ["bed", "plate"],
+                "points_mm": points.tolist(),
+                "normals": [[0.0, 0.0, 1.0]] * (nx * ny),
+                "areas_mm2": [a * b / (nx * ny)] * (nx * ny),
+                "normal": normal or {"behaviour": "compression_only", "stiffness_mpa_per_mm": stiffness},
+            }
+        ],
+        "loads": {
+            "cases": [
+                {
+                    "label": "load",
+                    "body": "plate",
+                    "force_n": [0.0, 0.0, -force],
+                    "point_mm": [eccentricity[0], eccentricity[1], 0.0],
+                }
+            ]
+        },
     }
 
 

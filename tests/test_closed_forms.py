@@ -140,8 +140,16 @@ def test_uniform_compression_with_a_nonlinear_law(law):
     """Centric load on a layer of thickness h: every spring at σ(ε) = −F/A, u = ε h."""
     h, modulus, force = 2.0, 0.6, 300.0
     request = footing_2d(10, force=force)
-    request["interfaces"][0]["normal"] = {"behaviour": "compression_only", "cartilage": {
-        "model": "nonlinear", "aggregate_modulus_mpa": modulus, "beta": 0.3, "law": law, "thickness_mm": h}}
+    request["interfaces"][0]["normal"] = {
+        "behaviour": "compression_only",
+        "cartilage": {
+            "model": "nonlinear",
+            "aggregate_modulus_mpa": modulus,
+            "beta": 0.3,
+            "law": law,
+            "thickness_mm": h,
+        },
+    }
     request["solver"]["tolerance"] = 1e-10  # the default 1e-6 leaves stresses good to ~1e-7
     case = _case(request)
     strain = case["bodies"]["block"]["displacement_mm"][1] / h
@@ -154,8 +162,12 @@ def test_linear_elastic_constants_give_e_prime_over_h():
     """k_d = E'/h with E' = (1−ν)E/((1+ν)(1−2ν)), eq. 10 and 13."""
     e_mod, nu, h = 11.85, 0.45, 2.66
     request = footing_2d(10, force=F)
-    request["interfaces"][0]["normal"] = {"behaviour": "compression_only", "youngs_modulus_mpa": e_mod,
-                                          "poisson_ratio": nu, "thickness_mm": h}
+    request["interfaces"][0]["normal"] = {
+        "behaviour": "compression_only",
+        "youngs_modulus_mpa": e_mod,
+        "poisson_ratio": nu,
+        "thickness_mm": h,
+    }
     case = _case(request)
     k = (1 - nu) * e_mod / ((1 + nu) * (1 - 2 * nu)) / h
     assert case["bodies"]["block"]["displacement_mm"][1] == pytest.approx(-F / (L * B) / k, rel=1e-10)
@@ -190,17 +202,24 @@ def test_unresisted_rotation_of_a_sphere_is_not_singular():
     directions /= np.linalg.norm(directions, axis=1, keepdims=True)
     radius = 25.0
     request = {
-        "analysis": "rbsm", "dimension": 3,
+        "analysis": "rbsm",
+        "dimension": 3,
         "bodies": [{"name": "socket", "fixed": True}, {"name": "head", "centroid_mm": [0, 0, 0]}],
-        "interfaces": [{
-            "bodies": ["socket", "head"],
-            "points_mm": (radius * directions).tolist(),
-            "normals": (-directions).tolist(),  # from socket into the head
-            "areas_mm2": [2 * np.pi * radius**2 / 2000] * 2000,
-            "normal": {"behaviour": "compression_only", "stiffness_mpa_per_mm": 5.0},
-        }],
-        "loads": {"cases": [{"label": "axial", "body": "head", "force_n": [0, 2000, 0]},
-                            {"label": "oblique", "body": "head", "force_n": [300, 1500, -400]}]},
+        "interfaces": [
+            {
+                "bodies": ["socket", "head"],
+                "points_mm": (radius * directions).tolist(),
+                "normals": (-directions).tolist(),  # from socket into the head
+                "areas_mm2": [2 * np.pi * radius**2 / 2000] * 2000,
+                "normal": {"behaviour": "compression_only", "stiffness_mpa_per_mm": 5.0},
+            }
+        ],
+        "loads": {
+            "cases": [
+                {"label": "axial", "body": "head", "force_n": [0, 2000, 0]},
+                {"label": "oblique", "body": "head", "force_n": [300, 1500, -400]},
+            ]
+        },
     }
     for case in run(request)["cases"]:
         assert case["status"] == "converged", case["message"]

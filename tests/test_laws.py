@@ -26,9 +26,11 @@ def test_stress_is_the_derivative_of_energy(law):
 def test_wrong_sign_tangent_fails_the_taylor_check(law):
     """The twin: the tangent with the sign of its ε-dependent part flipped (a typical
     slip, e.g. +2α2ε written −2α2ε) must be caught by the same check."""
+
     def wrong(d):
         t = law.tangent(STRAINS)
         return (2 * law.modulus_mpa - t) * d
+
     errors = taylor_errors(law.stress, wrong, STRAINS, np.ones_like(STRAINS))
     assert not is_second_order(errors)
 

@@ -1,0 +1,75 @@
+"""The dea command: the contract on files and pipes; exit 2 and no traceback on bad input."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+from tests.helpers import footing_2d
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def dea(*args, stdin=None):
+    return subprocess.run(
+        [sys.executable, "-m", "dea_engine.cli", *args],
+        input=stdin,
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=120,
+    )
+
+
+def test_solve_file_to_file_and_summary(tmp_path):
+    request = tmp_path / "req.json"
+    request.write_text(json.dumps(footing_2d(10, eccentricity=30.0)))
+    out = tmp_path / "res.json"
+    done = dea("solve", str(request), "-o", str(out), "--summary")
+    assert done.returncode == 0, done.stderr
+    result = json.loads(out.read_text())
+    assert result["cases"][0]["status"] == "converged"
+    assert "converged after" in done.stdout and "force balance error" in done.stdout
+
+
+def test_solve_stdin_to_stdout():
+    done = dea("solve", stdin=json.dumps(footing_2d(6)))
+    assert done.returncode == 0, done.stderr
+    assert json.loads(done.stdout)["analysis"] == "rbsm"
+
+
+def test_validate():
+    done = dea("validate", stdin=json.dumps(footing_2d(6)))
+    assert done.returncode == 0
+    assert json.loads(done.stdout) == {
+        "valid": True,
+        "analysis": "rbsm",
+        "dimension": 2,
+        "bodies": 2,
+        "free_dofs": 3,
+        "springs": 6,
+        "cases": 1,
+    }
+
+
+def test_bad_input_exits_2_with_the_field_and_no_traceback(tmp_path):
+    request = footing_2d(6)
+    request["interfaces"][0]["areas_mm2"][1] = -2.0
+    for args, stdin in ((("solve",), json.dumps(request)), (("validate",), json.dumps(request))):
+        done = dea(*args, stdin=stdin)
+        assert done.returncode == 2
+        assert "interfaces[0].areas_mm2[1]" in done.stderr and "Traceback" not in done.stderr
+        assert done.stdout == ""
+
+
+def test_nan_in_json_and_broken_json_and_missing_file(tmp_path):
+    text = json.dumps(footing_2d(6)).replace("[0.0, -1000.0]", "[0.0, NaN]")
+    assert "NaN" in text
+    for args, stdin, words in (
+        (("solve",), text, "NaN"),
+        (("solve",), "{not json", "not valid JSON"),
+        (("solve", str(tmp_path / "missing.json")), None, "cannot read"),
+    ):
+        done = dea(*args, stdin=stdin)
+        assert done.returncode == 2, done.stderr
+        assert words in done.stderr and "Traceback" not in done.stderr
