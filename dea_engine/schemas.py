@@ -11,9 +11,10 @@ Units: mm, N, MPa, degrees (radians only where a name says ``_rad``).
 
 from __future__ import annotations
 
+import itertools
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, ValidationError, model_validator
 
 from . import constants
 from .errors import FieldProblem, InputError, json_path
@@ -171,15 +172,36 @@ class RbsmRequest(ContractModel):
     solver: SolverSettings = SolverSettings()
 
 
-def problems_from_validation(error: ValidationError, prefix: tuple[str | int, ...] = ()) -> InputError:
+#: Union fields whose discriminator tag Pydantic puts into an error's location; the tag
+#: is not a field of the request, so it is left out of the JSON path.
+_TAGGED_UNIONS = {
+    "geometry": {"spherical_cap", "radiograph", "mesh"},
+    "cartilage": {"linear", "nonlinear"},
+}
+_HIP_TAGGED_UNIONS = _TAGGED_UNIONS | {"loads": {"cases", "activity"}}
+
+
+def _request_path(loc: tuple[str | int, ...], unions: dict[str, set[str]]) -> tuple[str | int, ...]:
+    out: list[str | int] = []
+    tags: set[str] = set()  # the tags that may follow the part just kept
+    for part in loc:
+        if isinstance(part, str) and (part.startswith("function-") or part in tags):
+            tags = set()
+            continue
+        out.append(part)
+        tags = unions.get(part, set()) if isinstance(part, str) else set()
+    return tuple(out)
+
+
+def problems_from_validation(error: ValidationError, unions: dict[str, set[str]] | None = None) -> InputError:
     """Turn Pydantic's errors into an ``InputError`` of JSON paths and plain reasons."""
     problems = []
     for item in error.errors(include_url=False):
-        loc = tuple(part for part in item["loc"] if not (isinstance(part, str) and part.startswith("function-")))
+        loc = _request_path(tuple(item["loc"]), _TAGGED_UNIONS if unions is None else unions)
         message = item["msg"].removeprefix("Value error, ")
         if item["type"] == "extra_forbidden":
             message = "unknown field (not part of the contract)"
-        problems.append(FieldProblem(json_path(prefix + loc), message))
+        problems.append(FieldProblem(json_path(loc), message))
     return InputError(problems)
 
 
@@ -188,4 +210,207 @@ def parse(model: type[ContractModel], data: object) -> ContractModel:
     try:
         return model.model_validate(data)
     except ValidationError as exc:
-        raise problems_from_validation(exc) from None
+        unions = _HIP_TAGGED_UNIONS if model.__name__ == "HipRequest" else _TAGGED_UNIONS
+        raise problems_from_validation(exc, unions) from None
+
+
+# ---------------------------------------------------------------- analysis "hip_contact"
+
+Point2 = Annotated[list[float], Field(min_length=2, max_length=2)]
+Point3 = Annotated[list[float], Field(min_length=3, max_length=3)]
+Side = Literal["right", "left"]
+
+
+class Cone(ContractModel):
+    """A cone of directions around ``axis`` (from the head centre), ``half_angle_deg`` wide."""
+
+    axis: Point3
+    half_angle_deg: Annotated[float, Field(gt=0, lt=180)]
+
+
+class SphericalCapGeometry(ContractModel):
+    """The articular surface is every point of the head sphere within ``half_angle_deg`` of
+    ``axis`` (centre -> the socket's pole). ``radial_clearance_mm``: the socket's radius
+    exceeds the head's by this much (an incongruent joint). ``fossa``: a cone excluded."""
+
+    kind: Literal["spherical_cap"]
+    side: Side = "right"
+    center_mm: Point3 = [0.0, 0.0, 0.0]
+    radius_mm: Positive
+    axis: Point3 = [0.0, 1.0, 0.0]
+    half_angle_deg: Annotated[float, Field(gt=0, lt=180)] = 90.0
+    radial_clearance_mm: NonNegative = 0.0
+    fossa: Cone | None = None
+
+
+class FemoralHead(ContractModel):
+    """The head on the radiograph: a contour to fit (>= 5 points) or a centre and radius;
+    in mm, or in pixels (``_px``) with the geometry's ``pixel_spacing_mm``."""
+
+    contour_mm: list[Point2] | None = None
+    contour_px: list[Point2] | None = None
+    center_mm: Point2 | None = None
+    radius_mm: Positive | None = None
+    center_px: Point2 | None = None
+    radius_px: Positive | None = None
+
+    @model_validator(mode="after")
+    def _one_way(self) -> FemoralHead:
+        ways = [
+            self.contour_mm is not None,
+            self.contour_px is not None,
+            self.center_mm is not None or self.radius_mm is not None,
+            self.center_px is not None or self.radius_px is not None,
+        ]
+        if sum(ways) != 1:
+            raise ValueError(
+                "give exactly one of: contour_mm, contour_px, center_mm with radius_mm, center_px with radius_px"
+            )
+        if ways[2] and (self.center_mm is None or self.radius_mm is None):
+            raise ValueError("center_mm and radius_mm go together")
+        if ways[3] and (self.center_px is None or self.radius_px is None):
+            raise ValueError("center_px and radius_px go together")
+        return self
+
+
+class RadiographGeometry(ContractModel):
+    """What is digitised on an AP radiograph, (lateral, superior) coordinates."""
+
+    kind: Literal["radiograph"]
+    side: Side
+    pixel_spacing_mm: Positive | None = None
+    femoral_head: FemoralHead
+    lateral_edge_mm: Point2 | None = None
+    lateral_edge_px: Point2 | None = None
+    anterior_edge_mm: Annotated[list[Point2], Field(min_length=1)] | None = None
+    anterior_edge_px: Annotated[list[Point2], Field(min_length=1)] | None = None
+    posterior_edge_mm: Annotated[list[Point2], Field(min_length=1)] | None = None
+    posterior_edge_px: Annotated[list[Point2], Field(min_length=1)] | None = None
+    fossa_outline_mm: Annotated[list[Point2], Field(min_length=3)] | None = None
+    fossa_outline_px: Annotated[list[Point2], Field(min_length=3)] | None = None
+
+    @model_validator(mode="after")
+    def _units_agree(self) -> RadiographGeometry:
+        head = self.femoral_head
+        px = [
+            name
+            for name in ("lateral_edge_px", "anterior_edge_px", "posterior_edge_px", "fossa_outline_px")
+            if getattr(self, name) is not None
+        ]
+        px += [f"femoral_head.{n}" for n in ("contour_px", "center_px") if getattr(head, n) is not None]
+        mm = [
+            name
+            for name in ("lateral_edge_mm", "anterior_edge_mm", "posterior_edge_mm", "fossa_outline_mm")
+            if getattr(self, name) is not None
+        ]
+        mm += [f"femoral_head.{n}" for n in ("contour_mm", "center_mm") if getattr(head, n) is not None]
+        if px and mm:
+            raise ValueError(f"coordinates mix mm ({', '.join(mm)}) and pixels ({', '.join(px)})")
+        if px and self.pixel_spacing_mm is None:
+            raise ValueError("pixel coordinates (_px) need pixel_spacing_mm")
+        if mm and self.pixel_spacing_mm is not None:
+            raise ValueError("pixel_spacing_mm is given but the coordinates are in mm")
+        unit = "px" if px else "mm"
+        for edge in ("lateral_edge", "anterior_edge", "posterior_edge"):
+            if getattr(self, f"{edge}_{unit}") is None:
+                raise ValueError(f"{edge}_{unit} is required")
+        return self
+
+
+class MeshGeometry(ContractModel):
+    """An acetabular surface from CT or MRI against a spherical head (one spring per face)."""
+
+    kind: Literal["mesh"]
+    side: Side = "right"
+    vertices_mm: Annotated[list[Point3], Field(min_length=3)]
+    faces: Annotated[list[list[Annotated[int, Field(ge=0)]]], Field(min_length=1)]
+    head_center_mm: Point3
+    head_radius_mm: Positive
+
+
+HipGeometry = Annotated[SphericalCapGeometry | RadiographGeometry | MeshGeometry, Field(discriminator="kind")]
+
+
+class MeshSettings(ContractModel):
+    """Target element area (the seed used about 4,000 elements of ~1 mm² on the acetabulum)."""
+
+    element_area_mm2: Annotated[float, Field(gt=0)] = 1.0
+
+
+class HipLoadCase(ContractModel):
+    """The force the femoral head exerts on the acetabulum, joint frame (N)."""
+
+    label: Name
+    force_n: Point3
+
+
+class HipCases(ContractModel):
+    cases: Annotated[list[HipLoadCase], Field(min_length=1, max_length=constants.MAX_CASES)]
+
+
+class Posture(ContractModel):
+    """Hip posture, degrees: flexion (knee forward), adduction (knee to the midline),
+    internal rotation (about the femur's axis)."""
+
+    flexion_deg: Annotated[float, Field(ge=-90, le=150)] = 0.0
+    adduction_deg: Annotated[float, Field(ge=-90, le=90)] = 0.0
+    rotation_deg: Annotated[float, Field(ge=-90, le=90)] = 0.0
+
+
+class PostureKeyframe(Posture):
+    cycle_percent: Annotated[float, Field(ge=0, le=100)]
+
+
+ACTIVITY_NAMES = (
+    "slow_walking",
+    "normal_walking",
+    "fast_walking",
+    "upstairs",
+    "downstairs",
+    "standing_up",
+    "sitting_down",
+    "knee_bend",
+)
+
+
+class ActivityLoads(ContractModel):
+    """An activity of Bergmann et al. (2001) scaled by body weight. The posture is the
+    client's (constant ``posture`` or a ``posture_curve`` over the cycle) or, when neither
+    is given, the engine's assumed typical posture for the activity."""
+
+    activity: Literal[ACTIVITY_NAMES]  # type: ignore[valid-type]
+    body_weight_n: Annotated[float, Field(gt=0, le=5000)]
+    frames: Literal["peak", "cycle"] = "peak"
+    posture: Posture | None = None
+    posture_curve: Annotated[list[PostureKeyframe], Field(min_length=2)] | None = None
+
+    @model_validator(mode="after")
+    def _one_posture(self) -> ActivityLoads:
+        if self.posture is not None and self.posture_curve is not None:
+            raise ValueError("give posture or posture_curve, not both")
+        if self.posture_curve is not None:
+            pct = [k.cycle_percent for k in self.posture_curve]
+            if any(b <= a for a, b in itertools.pairwise(pct)):
+                raise ValueError("posture_curve: cycle_percent must increase")
+        return self
+
+
+def _loads_kind(value: object) -> str:
+    return "cases" if isinstance(value, dict) and "cases" in value else "activity"
+
+
+HipLoads = Annotated[
+    Annotated[HipCases, Tag("cases")] | Annotated[ActivityLoads, Tag("activity")],
+    Discriminator(_loads_kind),
+]
+
+
+class HipRequest(ContractModel):
+    """``analysis: "hip_contact"`` (seed section 4.2)."""
+
+    analysis: Literal["hip_contact"]
+    geometry: HipGeometry
+    cartilage: Cartilage = LinearCartilage()
+    mesh: MeshSettings = MeshSettings()
+    loads: HipLoads
+    solver: SolverSettings = SolverSettings()

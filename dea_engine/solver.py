@@ -257,7 +257,9 @@ def _travel_until_resisted(
     ``UNRESTRAINED_TRAVEL_FACTOR`` model sizes)."""
 
     def slope(t: float) -> float:
-        return float((evaluate(system, it.u + t * direction).force - load) @ direction)
+        value = float((evaluate(system, it.u + t * direction).force - load) @ direction)
+        # Past a barrier law's domain (ε <= −1) the energy is +inf: the slope is "up".
+        return value if np.isfinite(value) else np.finfo(np.float64).max
 
     # The first spring to engage along the direction: before it, the slope is constant.
     first = np.inf

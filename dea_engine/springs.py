@@ -182,7 +182,8 @@ def group_state(group: SpringGroup, u: FloatArray, shear_active: BoolArray | Non
 
 def group_force(group: SpringGroup, state: GroupState) -> FloatArray:
     """Internal force ∂V/∂u on the group's local columns (eq. 23 without −R): (m,) N, N·mm."""
-    force = group.normal_rows.T @ (group.areas_mm2 * state.normal_stress)
+    with np.errstate(invalid="ignore"):  # a barrier law past its domain gives ±inf, not a warning
+        force = group.normal_rows.T @ (group.areas_mm2 * state.normal_stress)
     if group.tangent_rows is not None and state.shear_stress is not None:
         force += np.einsum("ntm,nt->m", group.tangent_rows, group.areas_mm2[:, None] * state.shear_stress)
     return force
