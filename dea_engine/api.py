@@ -7,9 +7,11 @@ from typing import Any
 
 from . import rbsm
 from .errors import InputError
+from .hip import analysis as hip
 
 ANALYSES: dict[str, tuple[Callable[[dict], dict], Callable[[dict], Any]]] = {
     "rbsm": (rbsm.run, rbsm.build_model),
+    "hip_contact": (hip.run, hip.validate),
 }
 
 
@@ -31,6 +33,8 @@ def validate(request: dict) -> dict:
     """Check a request without solving it; returns a short description of what it holds."""
     name = _analysis(request)
     model = ANALYSES[name][1](request)
+    if name == "hip_contact":
+        return model
     if name == "rbsm":
         return {
             "analysis": name,

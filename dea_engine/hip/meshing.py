@@ -122,7 +122,7 @@ def mesh_region(
     Parameters
     ----------
     inside : unit directions (m, 3) -> (m,) bool
-    centre : (3,) a direction inside the region, far from its edge (the projection's origin)
+    centre : (3,) the projection's origin; its antipode must lie outside the region
     boundaries : closed loops (k, 3) of unit vectors on the region's edge
     """
     count = lattice_count(radius_mm, element_area_mm2)

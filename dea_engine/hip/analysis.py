@@ -1,0 +1,174 @@
+"""The ``"hip_contact"`` analysis: request -> articulation -> springs -> frames -> result.
+
+The acetabulum is fixed and the femoral head is a free rigid body. Only its three
+translations are unknowns. Frictionless springs on a sphere, all normal to it, carry
+no moment about its centre, so the head's rotation is set by the posture and not by the
+contact; it takes no part in the equilibrium (seed sec. 4.2: shear resistance ignored).
+One compression-only spring sits at each element centroid, along its normal (seed sec.
+3, 4.2), with stiffness from the cartilage law (linear k = E'/h, or non-linear).
+
+Frames of a cycle share the mesh and the spring rows, and each frame starts from the
+previous frame's solution.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .. import __version__
+from ..errors import FieldProblem, InputError
+from ..rbsm import cartilage_law
+from ..schemas import (
+    ActivityLoads,
+    HipCases,
+    HipRequest,
+    MeshGeometry,
+    RadiographGeometry,
+    SphericalCapGeometry,
+    parse,
+)
+from ..solver import Solution, SolverOptions, SpringSystem, solve
+from ..springs import SpringGroup
+from . import loads as hip_loads
+from .geometry import REGIONS, Articulation, cap_articulation, mesh_articulation, radiograph_articulation
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True, eq=False)
+class Frames:
+    """The load cases to solve: labels, (k, 3) forces on the acetabulum (N), and for an
+    activity the cycle percent, body weight and posture of each."""
+
+    labels: tuple[str, ...]
+    forces_n: FloatArray
+    cycle_percent: FloatArray | None
+    body_weight_n: float | None
+    posture_deg: FloatArray | None
+    posture_assumed: bool
+    activity: str | None
+
+
+def articulation_for(request: HipRequest) -> Articulation:
+    """The articular surface of a checked request (meshed, regions labelled)."""
+    geometry = request.geometry
+    area = request.mesh.element_area_mm2
+    if isinstance(geometry, MeshGeometry):
+        return mesh_articulation(geometry)
+    if isinstance(geometry, SphericalCapGeometry):
+        return cap_articulation(geometry, area)
+    assert isinstance(geometry, RadiographGeometry)
+    return radiograph_articulation(geometry, area)
+
+
+def frames_for(request: HipRequest) -> Frames:
+    """Explicit cases, or an activity's peak instant or whole cycle (N, joint frame)."""
+    loads = request.loads
+    if isinstance(loads, HipCases):
+        forces = np.asarray([c.force_n for c in loads.cases], dtype=np.float64)
+        problems = [
+            FieldProblem(f"loads.cases[{k}].force_n", "a zero force: there is nothing to solve")
+            for k in np.flatnonzero(np.linalg.norm(forces, axis=1) == 0)
+        ]
+        labels = [c.label for c in loads.cases]
+        if len(set(labels)) != len(labels):
+            problems.append(FieldProblem("loads.cases", "labels must be unique"))
+        if problems:
+            raise InputError(problems)
+        return Frames(tuple(labels), forces, None, None, None, False, None)
+    assert isinstance(loads, ActivityLoads)
+    measured = hip_loads.activity_forces(loads.activity)
+    pct = measured.cycle_percent
+    if loads.posture is not None:
+        posture = np.tile(
+            [loads.posture.flexion_deg, loads.posture.adduction_deg, loads.posture.rotation_deg], (len(pct), 1)
+        )
+    elif loads.posture_curve is not None:
+        keys = {
+            angle: [(k.cycle_percent, getattr(k, angle)) for k in loads.posture_curve]
+            for angle in hip_loads.POSTURE_ANGLES
+        }
+        posture = hip_loads.posture_at(keys, pct)
+    else:
+        posture = hip_loads.posture_at(hip_loads.TYPICAL_POSTURES[loads.activity], pct)
+    forces = hip_loads.acetabulum_forces(measured, loads.body_weight_n, posture)
+    chosen = np.arange(len(pct)) if loads.frames == "cycle" else np.array([measured.peak_index])
+    return Frames(
+        tuple(f"{loads.activity} {pct[k]:g}%" for k in chosen),
+        forces[chosen],
+        pct[chosen],
+        loads.body_weight_n,
+        posture[chosen],
+        loads.posture is None and loads.posture_curve is None,
+        loads.activity,
+    )
+
+
+def spring_system(articulation: Articulation, request: HipRequest) -> SpringSystem:
+    """One compression-only spring per element on the head's three translations (eq. 20–22:
+    for a translation the row n_iᵀ B_i is the spring's direction n_i)."""
+    law, thickness = cartilage_law(request.cartilage)
+    group = SpringGroup(
+        columns=np.arange(3),
+        normal_rows=np.ascontiguousarray(articulation.normals),
+        tangent_rows=None,
+        areas_mm2=articulation.areas_mm2,
+        gaps_mm=articulation.gaps_mm,
+        thickness_mm=thickness,
+        law=law,
+        behaviour="compression_only",
+        shear_stiffness=0.0,
+        shear_mode="in_contact",
+    )
+    return SpringSystem(
+        (group,),
+        3,
+        np.zeros(3, dtype=bool),
+        articulation.radius_mm,
+        ("head u_x (anterior)", "head u_y (superior)", "head u_z (lateral)"),
+    )
+
+
+def solve_frames(system: SpringSystem, forces_n: FloatArray, options: SolverOptions) -> list[Solution]:
+    """Solve each frame, starting from the last converged frame's displacement."""
+    solutions = []
+    start = None
+    for force in forces_n:
+        solution = solve(system, force, options, start)
+        if solution.status == "converged":
+            start = solution.displacement
+        solutions.append(solution)
+    return solutions
+
+
+def run(request: dict) -> dict:
+    """Solve a hip_contact request; the result per the contract."""
+    from .results import hip_result
+
+    req = parse(HipRequest, request)
+    assert isinstance(req, HipRequest)
+    frames = frames_for(req)
+    articulation = articulation_for(req)
+    system = spring_system(articulation, req)
+    options = SolverOptions(req.solver.tolerance, req.solver.max_iterations)
+    return hip_result(articulation, frames, solve_frames(system, frames.forces_n, options), __version__)
+
+
+def validate(request: dict) -> dict:
+    """Check a hip_contact request and mesh it, without solving."""
+    req = parse(HipRequest, request)
+    assert isinstance(req, HipRequest)
+    frames = frames_for(req)
+    articulation = articulation_for(req)
+    return {
+        "analysis": "hip_contact",
+        "elements": len(articulation.areas_mm2),
+        "articular_area_mm2": articulation.articular_area_mm2,
+        "cases": len(frames.labels),
+        "ce_angle_deg": articulation.ce_angle_deg,
+        "warnings": list(articulation.warnings),
+        "regions": REGIONS,
+    }

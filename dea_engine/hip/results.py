@@ -1,0 +1,153 @@
+"""hip_contact results per the contract, computed for all frames at once.
+
+The force balance of each case is checked independently of the solver: the springs'
+forces ``Σ p_i ΔS_i n_i`` on the head plus the load must vanish.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..solver import Solution
+from .analysis import Frames
+from .geometry import REGIONS, Articulation
+
+FloatArray = NDArray[np.float64]
+
+
+def pressure_matrix(solutions: list[Solution], elements: int) -> tuple[FloatArray, NDArray[np.bool_]]:
+    """(k, n) contact pressure (MPa, compression positive; zero where not converged) and
+    (k,) converged mask."""
+    converged = np.array([s.status == "converged" for s in solutions], dtype=bool)
+    pressure = np.zeros((len(solutions), elements))
+    for k in np.flatnonzero(converged):
+        states = solutions[k].states
+        assert states is not None
+        pressure[k] = 0.0 - states[0].normal_stress
+    return pressure, converged
+
+
+def hip_result(articulation: Articulation, frames: Frames, solutions: list[Solution], version: str) -> dict:
+    """The contract result: geometry, mesh, one entry per case, and the summary."""
+    n = len(articulation.areas_mm2)
+    pressure, converged = pressure_matrix(solutions, n)
+    areas = articulation.areas_mm2
+    contact = pressure > 0.0
+    element_force = pressure * areas  # N, per element
+    total = element_force.sum(axis=1)
+    contact_area = (contact * areas).sum(axis=1)
+    peak_index = np.argmax(pressure, axis=1)
+    peak = pressure[np.arange(len(pressure)), peak_index]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        mean = np.where(contact_area > 0, total / contact_area, 0.0)
+        centre_of_pressure = (element_force @ articulation.centroids_mm) / total[:, None]
+    balance = np.linalg.norm(frames.forces_n + element_force @ articulation.normals, axis=1)
+    percent = 100.0 * contact_area / articulation.articular_area_mm2
+    displacement = np.array([s.displacement if s.status == "converged" else np.zeros(3) for s in solutions])
+    magnitude = np.linalg.norm(frames.forces_n, axis=1)
+    pressure_lists = pressure.tolist()
+
+    cases = []
+    for k, solution in enumerate(solutions):  # one entry per frame (101 at most): bookkeeping, not springs
+        entry: dict = {
+            "label": frames.labels[k],
+            "status": solution.status,
+            "message": solution.message,
+            "force_n": frames.forces_n[k].tolist(),
+            "iterations": solution.iterations,
+            "cycle_percent": None if frames.cycle_percent is None else float(frames.cycle_percent[k]),
+            "contact_force_percent_bw": None
+            if frames.body_weight_n is None
+            else float(100.0 * magnitude[k] / frames.body_weight_n),
+        }
+        if frames.posture_deg is not None:
+            entry["posture_deg"] = dict(
+                zip(("flexion", "adduction", "rotation"), frames.posture_deg[k].tolist(), strict=True)
+            )
+        if converged[k]:
+            entry |= {
+                "peak_pressure_mpa": float(peak[k]),
+                "peak_location_mm": articulation.centroids_mm[peak_index[k]].tolist(),
+                "peak_region": REGIONS[articulation.regions[peak_index[k]]],
+                "mean_pressure_mpa": float(mean[k]),
+                "contact_area_mm2": float(contact_area[k]),
+                "contact_area_percent": float(percent[k]),
+                "center_of_pressure_mm": centre_of_pressure[k].tolist(),
+                "head_displacement_mm": displacement[k].tolist(),
+                "force_balance_error_n": float(balance[k]),
+                "pressure_mpa": pressure_lists[k],
+            }
+        else:
+            entry |= dict.fromkeys(
+                (
+                    "peak_pressure_mpa",
+                    "peak_location_mm",
+                    "peak_region",
+                    "mean_pressure_mpa",
+                    "contact_area_mm2",
+                    "contact_area_percent",
+                    "center_of_pressure_mm",
+                    "head_displacement_mm",
+                    "force_balance_error_n",
+                    "pressure_mpa",
+                )
+            )
+        cases.append(entry)
+
+    summary: dict = dict.fromkeys(
+        (
+            "peak_pressure_mpa",
+            "peak_case",
+            "peak_region",
+            "cycle_percent",
+            "contact_area_percent",
+            "contact_force_percent_bw",
+        )
+    )
+    summary["cases_converged"] = int(converged.sum())
+    summary["cases"] = len(solutions)
+    if converged.any():
+        best = int(np.flatnonzero(converged)[np.argmax(peak[converged])])
+        summary |= {
+            k: cases[best][k]
+            for k in (
+                "peak_pressure_mpa",
+                "peak_region",
+                "cycle_percent",
+                "contact_area_percent",
+                "contact_force_percent_bw",
+            )
+        }
+        summary["peak_case"] = cases[best]["label"]
+    region_areas = np.bincount(articulation.regions, weights=areas, minlength=len(REGIONS))
+    return {
+        "analysis": "hip_contact",
+        "engine_version": version,
+        "geometry": {
+            "side": articulation.side,
+            "head_center_mm": articulation.head_center_mm.tolist(),
+            "head_radius_mm": articulation.radius_mm,
+            "articular_area_mm2": articulation.articular_area_mm2,
+            "elements": n,
+            "ce_angle_deg": articulation.ce_angle_deg,
+            "fit_rms_mm": articulation.fit_rms_mm,
+            "pole": articulation.pole.tolist(),
+            "region_areas_mm2": dict(zip(REGIONS, region_areas.tolist(), strict=True)),
+            "warnings": list(articulation.warnings),
+        },
+        "mesh": {
+            "vertices_mm": articulation.vertices_mm.tolist(),
+            "faces": articulation.faces.tolist(),
+            "centroids_mm": articulation.centroids_mm.tolist(),
+            "areas_mm2": areas.tolist(),
+            "regions": [REGIONS[r] for r in articulation.regions],
+        },
+        "loads": {
+            "activity": frames.activity,
+            "body_weight_n": frames.body_weight_n,
+            "posture_assumed": frames.posture_assumed,
+        },
+        "cases": cases,
+        "summary": summary,
+    }
