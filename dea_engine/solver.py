@@ -63,6 +63,20 @@ class SpringSystem:
         """``u = S v``: v is in mm for every DOF (rotations times the length scale)."""
         return np.where(self.rotation_dofs, 1.0 / self.length_scale_mm, 1.0)
 
+    @property
+    def has_preload(self) -> bool:
+        """True when some spring is compressed or stretched at u = 0 (a negative gap)."""
+        return any(bool(np.any(g.gaps_mm < 0)) for g in self.groups)
+
+    @property
+    def tangent_is_constant(self) -> bool:
+        """True when the tangent depends on the contact set only (every law linear)."""
+        return all(g.law.name == "linear" for g in self.groups)
+
+    @property
+    def has_shear(self) -> bool:
+        return any(g.tangent_rows is not None for g in self.groups)
+
 
 @dataclass(frozen=True)
 class SolverOptions:
@@ -160,8 +174,10 @@ def solve(
     load = np.asarray(load, dtype=np.float64)
     u = np.zeros(system.dof_count) if start is None else np.array(start, dtype=np.float64)
     it = evaluate(system, u)
-    preload = evaluate(system, np.zeros(system.dof_count)).force if start is not None else it.force
-    force_scale = max(float(np.linalg.norm(scale * load)), float(np.linalg.norm(scale * preload)))
+    force_scale = float(np.linalg.norm(scale * load))
+    if system.has_preload:
+        preload = evaluate(system, np.zeros(system.dof_count)).force if start is not None else it.force
+        force_scale = max(force_scale, float(np.linalg.norm(scale * preload)))
     if force_scale == 0.0:
         force_scale = 1.0  # no load and no preload: any residual is absolute, in N
 
@@ -177,8 +193,10 @@ def solve(
         key = _contact_key(it)
         if previous_key is not None and key != previous_key:
             changes += 1
-        stiffness = scale[:, None] * tangent_stiffness(system, it) * scale[None, :]
-        eigenvalues, eigenvectors = np.linalg.eigh(stiffness)
+        if previous_key is None or key != previous_key or not system.tangent_is_constant:
+            # With linear laws the tangent changes only with the contact set: reuse it.
+            stiffness = scale[:, None] * tangent_stiffness(system, it) * scale[None, :]
+            eigenvalues, eigenvectors = np.linalg.eigh(stiffness)
         top = max(float(eigenvalues[-1]), 0.0)
         resisted = eigenvalues > constants.NULL_STIFFNESS_RATIO * top if top > 0 else eigenvalues > np.inf
         coefficients = eigenvectors.T @ residual_vector
@@ -243,7 +261,13 @@ def _line_search(system: SpringSystem, it: _Iterate, load: FloatArray, step: Flo
     else:
         trial = it  # no decrease found: stay, and let the iteration cap report it
         alpha = 0.0
-    new = evaluate(system, trial.u)  # contact and shear masks from the new position
+    if system.has_shear:
+        new = evaluate(system, trial.u)  # shear masks from the new position's contact
+    else:  # without shear the trial's states are the new position's: add their force
+        force = np.zeros(system.dof_count)
+        for g, state in zip(system.groups, trial.states, strict=True):
+            force[g.columns] += group_force(g, state)
+        new = _Iterate(trial.u, trial.states, force)
     size = float(np.linalg.norm(new.u / scale))
     ratio = float(np.linalg.norm(alpha * step / scale)) / size if size > 0 else 0.0
     return new, ratio

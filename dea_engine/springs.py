@@ -46,7 +46,8 @@ class SpringGroup:
     Attributes
     ----------
     columns : (m,) int, indices of the local columns in the model's free DOF vector
-    normal_rows : (n, m) float, ``n_iᵀ B_i`` restricted to free DOFs (eq. 22)
+    normal_rows : (n, m) float, ``n_iᵀ B_i`` restricted to free DOFs (eq. 22); stored
+        column-major, so that its transpose is contiguous for the BLAS products
     tangent_rows : (n, t, m) float or None (t = 1 in 2D, 2 in 3D); None without shear
     areas_mm2 : (n,) float, mm², tributary area ΔS_i
     gaps_mm : (n,) float, mm, initial gap (slack for tension-only springs)
@@ -113,7 +114,7 @@ def make_group(
         columns.append(np.asarray(cols, dtype=np.intp))
     return SpringGroup(
         columns=np.concatenate(columns),
-        normal_rows=np.ascontiguousarray(np.concatenate(blocks, axis=1)),
+        normal_rows=np.asfortranarray(np.concatenate(blocks, axis=1)),
         tangent_rows=None if tangents is None else np.concatenate(tangent_blocks, axis=2),
         areas_mm2=np.asarray(areas_mm2, dtype=np.float64),
         gaps_mm=np.asarray(gaps_mm, dtype=np.float64),
@@ -166,7 +167,11 @@ def group_state(group: SpringGroup, u: FloatArray, shear_active: BoolArray | Non
     """
     u_local = u[group.columns]
     strain, engaged = group_strain(group, u_local)
-    with np.errstate(invalid="ignore", over="ignore"):
+    if group.law.has_barrier or not np.all(np.isfinite(group.gaps_mm)):
+        with np.errstate(invalid="ignore", over="ignore"):
+            stress = np.where(engaged, group.law.stress(strain), 0.0)
+            energy_density = np.where(engaged, group.law.energy_density(strain), 0.0)
+    else:
         stress = np.where(engaged, group.law.stress(strain), 0.0)
         energy_density = np.where(engaged, group.law.energy_density(strain), 0.0)
     energy = float(np.dot(group.areas_mm2, energy_density)) * group.thickness_mm
@@ -183,7 +188,7 @@ def group_state(group: SpringGroup, u: FloatArray, shear_active: BoolArray | Non
 def group_force(group: SpringGroup, state: GroupState) -> FloatArray:
     """Internal force ∂V/∂u on the group's local columns (eq. 23 without −R): (m,) N, N·mm."""
     with np.errstate(invalid="ignore"):  # a barrier law past its domain gives ±inf, not a warning
-        force = group.normal_rows.T @ (group.areas_mm2 * state.normal_stress)
+        force = group.normal_rows.T @ (group.areas_mm2 * state.normal_stress)  # (m, n) contiguous
     if group.tangent_rows is not None and state.shear_stress is not None:
         force += np.einsum("ntm,nt->m", group.tangent_rows, group.areas_mm2[:, None] * state.shear_stress)
     return force
@@ -193,8 +198,8 @@ def group_tangent(group: SpringGroup, state: GroupState) -> FloatArray:
     """Tangent stiffness on the local columns, eq. 26–29: (m, m), N/mm (and N·mm/rad)."""
     with np.errstate(invalid="ignore", over="ignore"):
         c = np.where(state.engaged, group.areas_mm2 * group.law.tangent(state.strain) / group.thickness_mm, 0.0)
-    rows = group.normal_rows
-    stiffness = (rows * c[:, None]).T @ rows
+    rows_t = group.normal_rows.T  # (m, n), contiguous: the fast layout for this product
+    stiffness = (rows_t * c) @ rows_t.T
     if group.tangent_rows is not None:
         cs = np.where(state.shear_active, group.areas_mm2 * group.shear_stiffness, 0.0)
         t_rows = group.tangent_rows

@@ -113,7 +113,7 @@ def spring_system(articulation: Articulation, request: HipRequest) -> SpringSyst
     law, thickness = cartilage_law(request.cartilage)
     group = SpringGroup(
         columns=np.arange(3),
-        normal_rows=np.ascontiguousarray(articulation.normals),
+        normal_rows=np.asfortranarray(articulation.normals),
         tangent_rows=None,
         areas_mm2=articulation.areas_mm2,
         gaps_mm=articulation.gaps_mm,

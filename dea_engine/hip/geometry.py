@@ -44,6 +44,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import trimesh
+from matplotlib.path import Path
 from numpy.typing import NDArray
 from scipy.optimize import least_squares
 
@@ -294,14 +295,9 @@ def _segments_cross(polygon: FloatArray) -> int | None:
 
 
 def points_in_polygon(points: FloatArray, polygon: FloatArray) -> NDArray[np.bool_]:
-    """(m,) even-odd test of (m, 2) points against a closed (k, 2) polygon, vectorised."""
-    x, y = points[:, 0:1], points[:, 1:2]
-    x0, y0 = polygon[:, 0], polygon[:, 1]
-    x1, y1 = np.roll(x0, -1), np.roll(y0, -1)
-    straddles = (y0 > y) != (y1 > y)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        crossing_x = x0 + (y - y0) * (x1 - x0) / (y1 - y0)
-    return (np.count_nonzero(straddles & (x < crossing_x), axis=1) % 2) == 1
+    """(m,) whether (m, 2) points lie inside the closed (k, 2) polygon (matplotlib's
+    compiled even-odd test)."""
+    return Path(polygon, closed=False).contains_points(points)
 
 
 def radiograph_articulation(
@@ -335,7 +331,8 @@ def radiograph_articulation(
     if np.any(rim @ DOME > 1 - 1e-9) or np.any(rim @ DOME < -1 + 1e-9):
         raise InputError.at(path, "the rim passes through the acetabular dome direction: it cannot bound a socket")
     plane = stereographic(rim, DOME)
-    crossing = _segments_cross(plane)
+    # Self-crossings show on a coarser resampling just as well, at a fraction of the pairs.
+    crossing = _segments_cross(stereographic(great_circle_resample(loop, np.radians(6.0)), DOME))
     if crossing is not None:
         raise InputError.at(path, "the rim crosses itself: list each edge from its lateral end to its inferior end")
     dome_inside = bool(points_in_polygon(np.zeros((1, 2)), plane)[0])

@@ -74,7 +74,11 @@ def stereographic(directions: FloatArray, centre: FloatArray) -> FloatArray:
     """(m, 2) projection of unit vectors from the antipode of ``centre`` (centre -> origin)."""
     frame = frame_from_axis(centre)
     local = directions @ frame.T
-    return local[:, :2] / (1.0 + local[:, 2:3])
+    denominator = 1.0 + local[:, 2:3]
+    at_antipode = denominator[:, 0] < 1e-12
+    out = local[:, :2] / np.where(at_antipode[:, None], 1.0, denominator)
+    out[at_antipode] = (1e12, 0.0)  # the antipode goes to infinity: keep it finite, far outside
+    return out
 
 
 def great_circle_resample(loop: FloatArray, spacing_rad: float, closed: bool = True) -> FloatArray:
