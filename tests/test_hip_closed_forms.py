@@ -4,6 +4,8 @@ K = E'/h is the spring stiffness per unit area (N/mm³); for the default cartila
 (E = 11.85 MPa, ν = 0.45, h = 2.66 mm) K = 16.90 N/mm³.
 """
 
+import itertools
+
 import numpy as np
 import pytest
 from scipy.optimize import brentq
@@ -68,7 +70,7 @@ def test_congruent_cap_under_an_axial_load(half_angle):
     else:
         # The rim's chords cut the cap short: the error falls with the element size
         # (measured 4.0e-4, 2.4e-4, 1.0e-4, 4.6e-5).
-        assert all(b < a for a, b in zip(errors, errors[1:], strict=False)) and errors[-1] < 1e-4
+        assert all(b < a for a, b in itertools.pairwise(errors)) and errors[-1] < 1e-4
     case = _case(run(cap_request(half_angle, 0.5)))
     assert case["peak_pressure_mpa"] == pytest.approx(p0, rel=2e-4)
     assert case["head_displacement_mm"][1] == pytest.approx(p0 / K, rel=2e-4)
@@ -99,7 +101,7 @@ def test_incongruent_socket_with_radial_clearance():
 
 def _flat_layer(size_mm: float, pitch_mm: float) -> dict:
     """A flat acetabular 'layer' y = R above the head, triangulated on a square grid."""
-    n = int(round(size_mm / pitch_mm))
+    n = round(size_mm / pitch_mm)
     x = np.linspace(-size_mm / 2, size_mm / 2, n + 1)
     gx, gz = np.meshgrid(x, x, indexing="ij")
     vertices = np.stack([gx.ravel(), np.full(gx.size, R), gz.ravel()], axis=1)
