@@ -1,7 +1,12 @@
 """The ``dea`` command: the contract's command-line door.
 
-    dea solve REQUEST.json [-o RESULT.json] [--summary]   (stdin/stdout when no file or "-")
+    dea solve REQUEST.json [-o RESULT.json] [--summary] [--png DIR] [--glb FILE] [--case LABEL]
     dea validate REQUEST.json
+    dea activities                 the activity presets: what is measured, what is assumed
+
+stdin/stdout when no file or "-". For a ``mesh`` geometry the command line also takes
+``"file": "socket.stl"`` (STL, PLY or OBJ, read with trimesh, relative to the request's
+folder) in place of ``vertices_mm`` and ``faces``.
 
 Exit status: 0 when the request was computed (each case's ``status`` says how it
 ended), 2 for bad input (every bad field named on stderr, no traceback), 1 for an
@@ -44,6 +49,61 @@ def read_request(source: str) -> dict:
         ) from None
 
 
+def load_mesh_file(request: dict, base: Path) -> dict:
+    """Replace ``geometry.file`` of a mesh request by the file's vertices and faces."""
+    geometry = request.get("geometry") if isinstance(request, dict) else None
+    if not (isinstance(geometry, dict) and geometry.get("kind") == "mesh" and "file" in geometry):
+        return request
+    import trimesh
+
+    name = geometry["file"]
+    path = Path(name) if Path(str(name)).is_absolute() else base / str(name)
+    if path.suffix.lower() not in (".stl", ".ply", ".obj"):
+        raise InputError.at("geometry.file", f"{name!r}: give an STL, PLY or OBJ file")
+    try:
+        surface = trimesh.load(path, force="mesh", process=False)
+    except (OSError, ValueError) as exc:
+        raise InputError.at("geometry.file", f"cannot read {name!r}: {exc}") from None
+    rest = {k: v for k, v in geometry.items() if k != "file"}
+    vertices = surface.vertices.tolist()
+    faces = surface.faces.tolist()
+    return request | {"geometry": rest | {"vertices_mm": vertices, "faces": faces}}
+
+
+def _safe(label: str) -> str:
+    return "".join(ch if ch.isalnum() or ch in "-_." else "_" for ch in label)
+
+
+def write_pictures(result: dict, png_dir: str | None, glb_file: str | None, case: str | None, every: bool) -> list[str]:
+    """Write the hip pictures asked for; returns the files written."""
+    from .hip import pictures
+
+    written = []
+    if png_dir is not None:
+        folder = Path(png_dir)
+        folder.mkdir(parents=True, exist_ok=True)
+        converged = [c for c in result["cases"] if c["status"] == "converged"]
+        cycle = [c for c in converged if c.get("cycle_percent") is not None]
+        if case is not None:
+            chosen = [case]
+        elif every or len(cycle) < 2:
+            chosen = [c["label"] for c in converged]
+        else:
+            chosen = [result["summary"]["peak_case"]]
+        for label in chosen:
+            target = folder / f"pressure_{_safe(label)}.png"
+            target.write_bytes(pictures.pressure_map_png(result, label))
+            written.append(str(target))
+        if len(cycle) >= 2:
+            target = folder / "cycle.png"
+            target.write_bytes(pictures.cycle_png(result))
+            written.append(str(target))
+    if glb_file is not None:
+        Path(glb_file).write_bytes(pictures.pressure_glb(result, case))
+        written.append(glb_file)
+    return written
+
+
 def _write(result: dict, target: str | None, out: TextIO) -> None:
     text = json.dumps(result, allow_nan=False)
     if target is None or target == "-":
@@ -55,6 +115,8 @@ def _write(result: dict, target: str | None, out: TextIO) -> None:
 def summary_lines(result: dict) -> list[str]:
     """A short human summary of a result."""
     lines = [f"{result['analysis']} (engine {result['engine_version']})"]
+    if result["analysis"] == "hip_contact":
+        return lines + hip_summary_lines(result)
     for case in result["cases"]:
         lines.append(f"case {case['label']!r}: {case['status']} after {case['iterations']} iterations")
         if case["status"] != "converged":
@@ -80,6 +142,61 @@ def summary_lines(result: dict) -> list[str]:
     return lines
 
 
+def hip_summary_lines(result: dict) -> list[str]:
+    g = result["geometry"]
+    lines = [
+        f"head radius {g['head_radius_mm']:.2f} mm, articular area {g['articular_area_mm2']:.0f} mm², "
+        f"{g['elements']} elements" + (f", CE angle {g['ce_angle_deg']:.1f}°" if g["ce_angle_deg"] is not None else "")
+    ]
+    lines += [f"warning: {w}" for w in g["warnings"]]
+    shown = result["cases"] if len(result["cases"]) <= 12 else []
+    for case in shown:
+        if case["status"] != "converged":
+            lines.append(f"case {case['label']!r}: {case['status']}: {case['message']}")
+            continue
+        lines.append(
+            f"case {case['label']!r}: peak {case['peak_pressure_mpa']:.3f} MPa ({case['peak_region']}), "
+            f"contact {case['contact_area_percent']:.1f} %, mean {case['mean_pressure_mpa']:.3f} MPa, "
+            f"balance error {case['force_balance_error_n']:.2g} N, {case['iterations']} iterations"
+        )
+    s = result["summary"]
+    if s["peak_pressure_mpa"] is not None:
+        cycle = f" at {s['cycle_percent']:g} % of the cycle" if s["cycle_percent"] is not None else ""
+        force = f", contact force {s['contact_force_percent_bw']:.0f} %BW" if s["contact_force_percent_bw"] else ""
+        lines.append(
+            f"summary: peak {s['peak_pressure_mpa']:.3f} MPa ({s['peak_region']}) in {s['peak_case']!r}"
+            f"{cycle}, contact area {s['contact_area_percent']:.1f} %{force}; "
+            f"{s['cases_converged']} of {s['cases']} cases converged"
+        )
+    else:
+        lines.append(f"summary: no case converged ({s['cases']} cases)")
+    if result["loads"]["posture_assumed"]:
+        lines.append("note: the hip posture is the engine's ASSUMED typical posture (see `dea activities`)")
+    return lines
+
+
+def activities_lines() -> list[str]:
+    from .hip.loads import SOURCE, describe_activities
+
+    lines = [
+        f"Forces MEASURED: {SOURCE}.",
+        "Postures ASSUMED: typical adult kinematics written for this engine, not measured on that patient;",
+        "send your patient's posture as loads.posture or loads.posture_curve.",
+        "",
+    ]
+    lines.append(
+        f"{'name':<15} {'peak force':>10} {'at':>5}  assumed posture at the peak (flexion, adduction, rotation)"
+    )
+    for a in describe_activities():
+        p = a["posture_at_peak_deg"]
+        lines.append(
+            f"{a['name']:<15} {a['peak_force_percent_bw']:>7.1f}%BW {a['peak_cycle_percent']:>4.0f}%  "
+            f"{p['flexion_deg']:5.1f}°, {p['adduction_deg']:4.1f}°, {p['rotation_deg']:4.1f}°  "
+            f"({a['description']})"
+        )
+    return lines
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="dea", description="Discrete Element Analysis of joint contact")
     parser.add_argument("--version", action="version", version=f"dea {__version__}")
@@ -92,28 +209,47 @@ def _parser() -> argparse.ArgumentParser:
         action="store_true",
         help="print a short summary (to stdout, or to stderr when the result goes to stdout)",
     )
+    solve.add_argument("--png", metavar="DIR", help="hip: write pressure maps (and the cycle plot) as PNGs")
+    solve.add_argument("--png-all", action="store_true", help="hip: a pressure map for every frame of a cycle")
+    solve.add_argument("--glb", metavar="FILE", help="hip: write the acetabulum with pressure colours as GLB")
+    solve.add_argument("--case", metavar="LABEL", help="hip: the case to draw (default: the peak case)")
     check = commands.add_parser("validate", help="check a request without solving it")
     check.add_argument("request", nargs="?", default="-")
+    listing = commands.add_parser("activities", help="list the activity presets and their sources")
+    listing.add_argument("--json", action="store_true", help="as JSON")
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
+    if args.command == "activities":
+        from .hip.loads import describe_activities
+
+        print(json.dumps(describe_activities(), indent=1) if args.json else "\n".join(activities_lines()))
+        return 0
     try:
         request = read_request(args.request)
+        base = Path.cwd() if args.request == "-" else Path(args.request).resolve().parent
+        request = load_mesh_file(request, base)
         if args.command == "validate":
             print(json.dumps({"valid": True} | validate(request)))
             return 0
         result = run(request)
+        pictures = (args.png, args.glb, args.case, args.png_all)
+        if any(pictures[:2]) and result["analysis"] != "hip_contact":
+            raise InputError.at("", "--png and --glb draw hip_contact results only")
+        written = write_pictures(result, args.png, args.glb, args.case, args.png_all) if any(pictures[:2]) else []
     except InputError as exc:
         print("dea: bad input:", file=sys.stderr)
         for problem in exc.problems:
             print(f"  {problem}", file=sys.stderr)
         return EXIT_BAD_INPUT
     _write(result, args.output, sys.stdout)
+    stream = sys.stderr if args.output in (None, "-") else sys.stdout
     if args.summary:
-        stream = sys.stderr if args.output in (None, "-") else sys.stdout
         print("\n".join(summary_lines(result)), file=stream)
+    for name in written:
+        print(f"wrote {name}", file=stream)
     return 0
 
 

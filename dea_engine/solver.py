@@ -318,3 +318,67 @@ def _describe_direction(system: SpringSystem, direction: FloatArray) -> str:
     if system.dof_labels:
         return system.dof_labels[k]
     return f"free DOF {k} ({'a rotation' if system.rotation_dofs[k] else 'a translation'})"
+
+
+#: The fast path gives up (and the general solver takes over) after this many contact sets.
+FAST_PATH_MAX_SETS = 25
+
+
+def solve_linear_unilateral(
+    system: SpringSystem,
+    load: FloatArray,
+    options: SolverOptions | None = None,
+    start: FloatArray | None = None,
+) -> Solution:
+    """The fast path for one group of linear compression-only springs without shear (the
+    hip): the classic active-set iteration, exact for a piecewise-linear system.
+
+    With the contact set S fixed, equilibrium is linear, K_S u = R − Σ_S c_i g_i n_i with
+    c_i = ΔS_i k (eq. 26–28), so each set is solved directly. The set is then updated
+    from the new displacement. When it comes back unchanged, u is the equilibrium: every
+    engaged spring is closed and every other one open, and the next Newton step (eq. 31)
+    is zero. Anything unusual hands over to ``solve``, which has the safeguards: a
+    tangent that is singular in the scaled sense, a set that has not settled after
+    ``FAST_PATH_MAX_SETS`` tries, or a system this path does not cover.
+    ``tests/test_solver_fast_path.py`` checks it against ``solve``.
+    """
+    options = options or SolverOptions()
+    if not (
+        len(system.groups) == 1
+        and system.tangent_is_constant
+        and not system.has_shear
+        and system.groups[0].behaviour == "compression_only"
+        and np.all(np.isfinite(system.groups[0].gaps_mm))
+    ):
+        return solve(system, load, options, start)
+    group = system.groups[0]
+    rows_t = group.normal_rows.T  # (m, n)
+    stiffness = group.areas_mm2 * group.law.modulus_mpa / group.thickness_mm  # c_i, N/mm
+    gaps = group.gaps_mm
+    scale = system.dof_scale
+    force_scale = float(np.linalg.norm(scale * load)) or 1.0
+    u = np.zeros(system.dof_count) if start is None else np.asarray(start, dtype=np.float64)
+    engaged = (u @ rows_t + gaps) <= 0.0
+    residuals: list[float] = []
+    for attempt in range(1, FAST_PATH_MAX_SETS + 1):
+        weighted = rows_t * np.where(engaged, stiffness, 0.0)  # zero weights beat a boolean copy
+        tangent = weighted @ rows_t.T
+        scaled = scale[:, None] * tangent * scale[None, :]
+        eigenvalues = np.linalg.eigvalsh(scaled)
+        if eigenvalues[0] <= constants.NULL_STIFFNESS_RATIO * max(eigenvalues[-1], 0.0) or eigenvalues[-1] <= 0:
+            break  # an unresisted direction: the general solver knows what to do
+        u = np.linalg.solve(tangent, load - weighted @ gaps)
+        now = (u @ rows_t + gaps) <= 0.0
+        if np.array_equal(now, engaged):
+            state = group_state(group, u)
+            force = np.zeros(system.dof_count)
+            force[group.columns] += group_force(group, state)
+            residual = float(np.linalg.norm(scale * (force - load))) / force_scale
+            residuals.append(residual)
+            if residual <= options.tolerance:
+                return Solution("converged", None, u, (state,), attempt, tuple(residuals), (0.0,), attempt - 1)
+            break
+        engaged = now
+        if attempt >= options.max_iterations:
+            break
+    return solve(system, load, options, start)

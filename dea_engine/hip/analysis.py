@@ -30,7 +30,7 @@ from ..schemas import (
     SphericalCapGeometry,
     parse,
 )
-from ..solver import Solution, SolverOptions, SpringSystem, solve
+from ..solver import Solution, SolverOptions, SpringSystem, solve_linear_unilateral
 from ..springs import SpringGroup
 from . import loads as hip_loads
 from .geometry import REGIONS, Articulation, cap_articulation, mesh_articulation, radiograph_articulation
@@ -133,13 +133,18 @@ def spring_system(articulation: Articulation, request: HipRequest) -> SpringSyst
 
 
 def solve_frames(system: SpringSystem, forces_n: FloatArray, options: SolverOptions) -> list[Solution]:
-    """Solve each frame, starting from the last converged frame's displacement."""
+    """Solve each frame, starting from a prediction: the last two converged frames'
+    displacements extrapolated linearly (or the last one alone). Loads of a cycle change
+    smoothly, so the predicted contact set is usually the right one."""
     solutions = []
-    start = None
+    last = before = None
     for force in forces_n:
-        solution = solve(system, force, options, start)
+        start = last if before is None or last is None else 2.0 * last - before
+        solution = solve_linear_unilateral(system, force, options, start)
         if solution.status == "converged":
-            start = solution.displacement
+            before, last = last, solution.displacement
+        else:
+            before = last = None
         solutions.append(solution)
     return solutions
 

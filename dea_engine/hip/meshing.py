@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 import trimesh
 from numpy.typing import NDArray
-from scipy.spatial import Delaunay
+from scipy.spatial import Delaunay, cKDTree
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]
@@ -136,13 +136,9 @@ def mesh_region(
     rims = [great_circle_resample(loop, spacing) for loop in boundaries if len(loop) >= 2]
     if rims:
         rim = np.concatenate(rims)
-        # Drop lattice nodes crowding the rim (closer than half a spacing).
-        near = np.ones(len(lattice), dtype=bool)
-        for start in range(0, len(rim), 512):
-            block = rim[start : start + 512]
-            near &= np.max(lattice @ block.T, axis=1) < np.cos(0.5 * spacing)
-        keep &= near
-        nodes = np.concatenate([lattice[keep], rim])
+        # Drop lattice nodes crowding the rim: closer than half a spacing (as a chord).
+        crowded = cKDTree(rim).query(lattice[keep], k=1, distance_upper_bound=0.5 * spacing)[0] < np.inf
+        nodes = np.concatenate([lattice[keep][~crowded], rim])
     else:
         nodes = lattice[keep]
     if len(nodes) < 3:

@@ -1,0 +1,106 @@
+"""Hip benchmark: a 101-frame cycle on the bundled typical hip, one frame, and 10^6 elements.
+
+Prints medians over ``--repeat`` runs (and peak RSS) of:
+
+* ``run()`` on ``examples/typical_hip_radiograph.json`` (normal walking, 101 frames,
+  ~3,700 elements): parsing, meshing, 101 solves, the contract result;
+* its stages: meshing (radiograph -> articulation), the 101 solves, building the result;
+* one frame's solve, warm-started from the previous frame (the cycle's typical step);
+* 10^6 elements on a hemisphere (element area 0.0039 mm²): meshing, one solve.
+
+Usage: ``python benchmarks/bench_hip.py [--repeat 7] [--skip-million]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import resource
+import statistics
+import time
+from pathlib import Path
+
+import numpy as np
+
+from dea_engine import __version__, run
+from dea_engine.hip import analysis
+from dea_engine.hip.results import hip_result
+from dea_engine.schemas import HipRequest, parse
+from dea_engine.solver import SolverOptions, solve, solve_linear_unilateral
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def median_time(fn, repeat: int) -> float:
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument("--skip-million", action="store_true")
+    args = parser.parse_args()
+
+    request = json.loads((ROOT / "examples" / "typical_hip_radiograph.json").read_text())
+    run(request)  # warm caches (data file, imports)
+    req = parse(HipRequest, request)
+    frames = analysis.frames_for(req)
+    articulation = analysis.articulation_for(req)
+    system = analysis.spring_system(articulation, req)
+    options = SolverOptions()
+    solutions = analysis.solve_frames(system, frames.forces_n, options)
+    iterations = [s.iterations for s in solutions]
+
+    print(
+        f"typical hip, normal walking cycle: {len(frames.labels)} frames, {len(articulation.areas_mm2)} elements, "
+        f"Newton iterations per frame median {statistics.median(iterations):g} (max {max(iterations)})"
+    )
+    rows = [
+        ("run() on the JSON request, whole cycle", lambda: run(request)),
+        ("  meshing (radiograph -> springs)", lambda: analysis.articulation_for(req)),
+        ("  101 solves (warm-started)", lambda: analysis.solve_frames(system, frames.forces_n, options)),
+        ("  building the result", lambda: hip_result(articulation, frames, solutions, __version__)),
+    ]
+    k = int(np.argmax(np.linalg.norm(frames.forces_n, axis=1)))
+    start = solutions[k - 1].displacement
+    peak = frames.forces_n[k]
+    rows += [
+        ("one frame, hip path, warm start (peak frame)", lambda: solve_linear_unilateral(system, peak, options, start)),
+        ("one frame, hip path, cold start", lambda: solve_linear_unilateral(system, peak, options)),
+        ("one frame, general solver, warm start", lambda: solve(system, peak, options, start)),
+        ("one frame, general solver, cold start", lambda: solve(system, peak, options)),
+    ]
+    for name, fn in rows:
+        print(f"{name:<46} {median_time(fn, args.repeat) * 1e3:9.2f} ms")
+
+    if not args.skip_million:
+        big = parse(
+            HipRequest,
+            {
+                "analysis": "hip_contact",
+                "geometry": {"kind": "spherical_cap", "radius_mm": 25.0, "axis": [0, 1, 0], "half_angle_deg": 90},
+                "mesh": {"element_area_mm2": 2 * np.pi * 25.0**2 / 1_000_000},
+                "loads": {"cases": [{"label": "axial", "force_n": [300.0, 2000.0, -200.0]}]},
+            },
+        )
+        t0 = time.perf_counter()
+        big_articulation = analysis.articulation_for(big)
+        meshing = time.perf_counter() - t0
+        big_system = analysis.spring_system(big_articulation, big)
+        force = np.array([300.0, 2000.0, -200.0])
+        solve_time = median_time(lambda: solve_linear_unilateral(big_system, force, options), max(1, args.repeat // 2))
+        solution = solve_linear_unilateral(big_system, force, options)
+        print(
+            f"hemisphere, {len(big_articulation.areas_mm2)} elements: meshing {meshing:.2f} s (once), "
+            f"solve {solve_time:.3f} s (median, {solution.iterations} iterations, {solution.status})"
+        )
+    print(f"peak RSS {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MB; medians of {args.repeat} runs")
+
+
+if __name__ == "__main__":
+    main()

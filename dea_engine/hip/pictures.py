@@ -1,0 +1,180 @@
+"""Pictures of a hip_contact result: a pressure map per case, a cycle plot, a GLB model.
+
+Every function takes the contract result (a dict), so that a stored result can be drawn
+again without solving. matplotlib's object API (``Figure`` + Agg canvas) keeps it free
+of GUI state and safe in worker processes.
+
+The pressure map shows the acetabulum seen from its opening, looking into the socket
+along its pole. It uses an azimuthal equidistant projection: distance from the centre
+is the polar angle from the pole (degrees), superior is up, and anterior is to the
+right for a right hip (to the left for a left hip, which is the mirror image).
+"""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import trimesh
+from matplotlib import colormaps
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.collections import LineCollection
+from matplotlib.figure import Figure
+from numpy.typing import NDArray
+
+from ..errors import InputError
+from .meshing import frame_from_axis
+
+FloatArray = NDArray[np.float64]
+COLORMAP = "turbo"
+
+
+def _case(result: dict, label: str | None) -> dict:
+    cases = [c for c in result["cases"] if c["status"] == "converged"]
+    if not cases:
+        raise InputError.at("case", "no case of this result converged: there is no pressure map to draw")
+    if label is None:
+        label = result["summary"]["peak_case"]
+    for case in cases:
+        if case["label"] == label:
+            return case
+    raise InputError.at("case", f"no converged case labelled {label!r}; cases are {[c['label'] for c in cases]}")
+
+
+def _view(result: dict) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Unit vectors (pole, image right, image up) of the view from the socket's opening."""
+    pole = np.asarray(result["geometry"]["pole"], dtype=np.float64)
+    up = np.array([0.0, 1.0, 0.0]) - pole[1] * pole
+    if np.linalg.norm(up) < 1e-9:
+        up = frame_from_axis(pole)[0]
+    up /= np.linalg.norm(up)
+    right = np.cross(pole, up)
+    return pole, right, up
+
+
+def project(points: FloatArray, result: dict) -> FloatArray:
+    """(n, 2) map coordinates (degrees) of (n, 3) points relative to the head centre."""
+    pole, right, up = _view(result)
+    d = points / np.linalg.norm(points, axis=1, keepdims=True)
+    polar = np.degrees(np.arccos(np.clip(d @ pole, -1.0, 1.0)))
+    planar = np.stack([d @ right, d @ up], axis=1)
+    norm = np.linalg.norm(planar, axis=1, keepdims=True)
+    return planar / np.where(norm > 0, norm, 1.0) * polar[:, None]
+
+
+def _region_borders(faces: NDArray[np.intp], regions: list[str]) -> NDArray[np.intp]:
+    """(k, 2) vertex pairs of edges shared by faces of different regions."""
+    mesh = trimesh.Trimesh(vertices=np.zeros((faces.max() + 1, 3)), faces=faces, process=False)
+    pairs = mesh.face_adjacency
+    labels = np.asarray(regions)
+    differ = labels[pairs[:, 0]] != labels[pairs[:, 1]]
+    return mesh.face_adjacency_edges[differ]
+
+
+def _png(figure: Figure) -> bytes:
+    buffer = io.BytesIO()
+    FigureCanvasAgg(figure).print_png(buffer)
+    return buffer.getvalue()
+
+
+def pressure_map_png(result: dict, label: str | None = None) -> bytes:
+    """PNG of one case's pressure map (the peak case by default)."""
+    case = _case(result, label)
+    vertices = np.asarray(result["mesh"]["vertices_mm"], dtype=np.float64)
+    faces = np.asarray(result["mesh"]["faces"], dtype=np.intp)
+    pressure = np.asarray(case["pressure_mpa"], dtype=np.float64)
+    xy = project(vertices, result)
+    if result["geometry"]["side"] == "left":
+        xy[:, 0] *= -1  # the mirror image: anterior on the left, as the clinician sees it
+    figure = Figure(figsize=(6.4, 5.6), dpi=110)
+    axes = figure.add_subplot()
+    mesh = axes.tripcolor(
+        xy[:, 0],
+        xy[:, 1],
+        faces,
+        facecolors=pressure,
+        cmap=COLORMAP,
+        vmin=0.0,
+        vmax=max(float(pressure.max()), 1e-12),
+        edgecolors="none",
+    )
+    borders = _region_borders(faces, result["mesh"]["regions"])
+    axes.add_collection(LineCollection(xy[borders], colors="white", linewidths=1.2))
+    peak = project(np.asarray([case["peak_location_mm"]]), result)[0]
+    if result["geometry"]["side"] == "left":
+        peak[0] *= -1
+    axes.plot(*peak, marker="x", color="black", markersize=12, markeredgewidth=2.5)
+    axes.annotate(
+        f"peak {case['peak_pressure_mpa']:.2f} MPa\n{case['peak_region'].replace('_', ' ')}",
+        peak,
+        xytext=(8, 8),
+        textcoords="offset points",
+        fontsize=9,
+    )
+    colourbar = figure.colorbar(mesh, ax=axes, shrink=0.85)
+    colourbar.set_label("contact pressure (MPa)")
+    extent = float(np.abs(xy).max()) * 1.08
+    axes.set_xlim(-extent, extent)
+    axes.set_ylim(-extent, extent)
+    axes.set_aspect("equal")
+    anterior_right = result["geometry"]["side"] != "left"
+    axes.set_xlabel(
+        ("posterior  <-  " if anterior_right else "anterior  <-  ")
+        + "degrees from the pole"
+        + ("  ->  anterior" if anterior_right else "  ->  posterior")
+    )
+    axes.set_ylabel("inferior  <-  degrees from the pole  ->  superior")
+    axes.set_title(
+        f"{case['label']}: contact {case['contact_area_percent']:.1f} % of "
+        f"{result['geometry']['articular_area_mm2']:.0f} mm²",
+        fontsize=10,
+    )
+    return _png(figure)
+
+
+def cycle_png(result: dict) -> bytes:
+    """PNG of peak pressure and contact area over the cycle (cases with a cycle percent)."""
+    cases = [c for c in result["cases"] if c["status"] == "converged" and c.get("cycle_percent") is not None]
+    if len(cases) < 2:
+        raise InputError.at("loads.frames", "a cycle plot needs an activity solved over its cycle (frames: cycle)")
+    pct = np.array([c["cycle_percent"] for c in cases])
+    figure = Figure(figsize=(7.0, 4.0), dpi=110)
+    axes = figure.add_subplot()
+    axes.plot(pct, [c["peak_pressure_mpa"] for c in cases], color="tab:red", label="peak pressure")
+    axes.set_xlabel("cycle (%)")
+    axes.set_ylabel("peak pressure (MPa)", color="tab:red")
+    area = axes.twinx()
+    area.plot(pct, [c["contact_area_percent"] for c in cases], color="tab:blue", label="contact area")
+    area.set_ylabel("contact area (% of articular area)", color="tab:blue")
+    area.set_ylim(0, 105)
+    axes.set_ylim(bottom=0)
+    axes.set_xlim(0, 100)
+    axes.grid(alpha=0.3)
+    axes.set_title(
+        f"{result['loads']['activity'] or 'cycle'}: peak {result['summary']['peak_pressure_mpa']:.2f} MPa "
+        f"at {result['summary']['cycle_percent']:g} %",
+        fontsize=10,
+    )
+    figure.tight_layout()
+    return _png(figure)
+
+
+def pressure_glb(result: dict, label: str | None = None) -> bytes:
+    """GLB (binary glTF) of the acetabular surface, pressure as vertex colours (turbo,
+    0 to the case's peak), vertices in mm relative to the head centre."""
+    case = _case(result, label)
+    vertices = np.asarray(result["mesh"]["vertices_mm"], dtype=np.float64)
+    faces = np.asarray(result["mesh"]["faces"], dtype=np.intp)
+    pressure = np.asarray(case["pressure_mpa"], dtype=np.float64)
+    areas = np.asarray(result["mesh"]["areas_mm2"], dtype=np.float64)
+    # Vertex pressure: area-weighted mean of the faces around it.
+    weight = np.zeros(len(vertices))
+    total = np.zeros(len(vertices))
+    for k in range(3):
+        np.add.at(weight, faces[:, k], areas)
+        np.add.at(total, faces[:, k], areas * pressure)
+    vertex_pressure = total / np.where(weight > 0, weight, 1.0)
+    scale = max(float(pressure.max()), 1e-12)
+    colours = (colormaps[COLORMAP](vertex_pressure / scale) * 255).astype(np.uint8)
+    mesh = trimesh.Trimesh(vertices, faces, vertex_colors=colours, process=False)
+    return mesh.export(file_type="glb")
