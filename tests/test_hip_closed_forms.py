@@ -185,3 +185,20 @@ def test_nonlinear_cartilage_balances_and_tends_to_linear(law):
     assert small["peak_pressure_mpa"] == pytest.approx(linear["peak_pressure_mpa"], rel=1e-2)
     request["loads"]["cases"][0]["force_n"] = [0.0, 5 * F, 0.0]
     _case(run(request))  # large strain still converges and balances
+
+
+def test_structured_mesher_for_very_fine_meshes():
+    """Above STRUCTURED_ABOVE_ELEMENTS the cube-sphere mesher takes over: near-equal
+    areas (within √2), the cap's area within the staircase error, the closed form held."""
+    from dea_engine.hip.meshing import STRUCTURED_ABOVE_ELEMENTS
+
+    area = 2 * np.pi * R**2 / (1.5 * STRUCTURED_ABOVE_ELEMENTS)
+    result = run(cap_request(70.0, area))
+    g = result["geometry"]
+    assert g["elements"] > STRUCTURED_ABOVE_ELEMENTS
+    areas = np.array(result["mesh"]["areas_mm2"])
+    assert areas.max() / areas.min() < 1.45
+    exact = 2 * np.pi * R**2 * (1 - np.cos(np.radians(70.0)))
+    assert g["articular_area_mm2"] == pytest.approx(exact, rel=1e-3)
+    p0 = 3 * F / (2 * np.pi * R**2 * (1 - np.cos(np.radians(70.0)) ** 3))
+    assert _case(result)["peak_pressure_mpa"] == pytest.approx(p0, rel=2e-3)

@@ -114,6 +114,30 @@ def lattice_count(radius_mm: float, element_area_mm2: float) -> int:
     return max(12, int(2.0 * np.pi * radius_mm**2 / element_area_mm2 + 0.5))
 
 
+#: Above this many elements (over the region) the structured mesher takes over from the
+#: conforming Delaunay one, whose cost grows to seconds (3 s for 5e5 nodes here).
+STRUCTURED_ABOVE_ELEMENTS = 250_000
+
+
+def structured_sphere(radius_mm: float, element_area_mm2: float) -> tuple[FloatArray, NDArray[np.intp]]:
+    """An equiangular cube-sphere: each cube face an N x N grid of equal angles, two
+    triangles a cell, projected onto the sphere (cell areas within about √2 of each
+    other). Returns unit vertices (6 (N+1)², 3) and faces (12 N², 3); vertices on the
+    cube's seams repeat (faces are independent springs, so nothing needs them merged)."""
+    n = max(1, int(np.ceil(np.sqrt(4.0 * np.pi * radius_mm**2 / (12.0 * element_area_mm2)))))
+    t = np.tan(np.linspace(-np.pi / 4, np.pi / 4, n + 1))
+    a, b = np.meshgrid(t, t, indexing="ij")
+    one = np.ones_like(a)
+    faces_xyz = [(one, a, b), (-one, b, a), (a, one, b), (b, -one, a), (a, b, one), (b, a, -one)]
+    vertices = np.concatenate([np.stack([x.ravel(), y.ravel(), z.ravel()], axis=1) for x, y, z in faces_xyz])
+    vertices /= np.linalg.norm(vertices, axis=1, keepdims=True)
+    grid = np.arange((n + 1) ** 2).reshape(n + 1, n + 1)
+    p, q, r, w = grid[:-1, :-1].ravel(), grid[1:, :-1].ravel(), grid[1:, 1:].ravel(), grid[:-1, 1:].ravel()
+    cell = np.concatenate([np.stack([p, q, r], axis=1), np.stack([p, r, w], axis=1)])
+    offsets = (np.arange(6) * (n + 1) ** 2)[:, None, None]
+    return vertices, (cell[None, :, :] + offsets).reshape(-1, 3)
+
+
 def mesh_region(
     inside: Predicate,
     centre: FloatArray,
@@ -133,6 +157,8 @@ def mesh_region(
     spacing = np.sqrt(4.0 * np.pi / count)  # angular spacing of the lattice, rad
     lattice = fibonacci_directions(count, centre)
     keep = inside(lattice)
+    if 2 * np.count_nonzero(keep) > STRUCTURED_ABOVE_ELEMENTS:
+        return _structured_region(inside, radius_mm, element_area_mm2)
     rims = [great_circle_resample(loop, spacing) for loop in boundaries if len(loop) >= 2]
     if rims:
         rim = np.concatenate(rims)
@@ -150,8 +176,22 @@ def mesh_region(
     triangles = triangles[inside(centroid_dirs)]
     mesh = trimesh.Trimesh(nodes * radius_mm, triangles, process=False)
     mesh.remove_unreferenced_vertices()
-    faces = np.asarray(mesh.faces, dtype=np.intp)
-    vertices = np.asarray(mesh.vertices, dtype=np.float64)
+    return _finish(np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.intp), radius_mm)
+
+
+def _structured_region(inside: Predicate, radius_mm: float, element_area_mm2: float) -> SphereMesh:
+    """The structured mesher's faces whose centroid lies in the region (the rim is then
+    a staircase of elements, an error of the order of the element size)."""
+    unit, faces = structured_sphere(radius_mm, element_area_mm2)
+    centroids = unit[faces].sum(axis=1)
+    faces = faces[inside(centroids / np.linalg.norm(centroids, axis=1, keepdims=True))]
+    used, faces = np.unique(faces, return_inverse=True)
+    return _finish(unit[used] * radius_mm, faces.reshape(-1, 3).astype(np.intp), radius_mm)
+
+
+def _finish(vertices: FloatArray, faces: NDArray[np.intp], radius_mm: float) -> SphereMesh:
+    """Outward winding, spherical centroids and exact spherical areas of a sphere mesh."""
+    faces = faces.copy()
     # Wind every face so that its normal points away from the centre (outward).
     a, b, c = (vertices[faces[:, k]] for k in range(3))
     inward = np.einsum("ij,ij->i", np.cross(b - a, c - a), a + b + c) < 0
