@@ -192,7 +192,7 @@ def test_structured_mesher_for_very_fine_meshes():
     areas (within √2), the cap's area within the staircase error, the closed form held."""
     from dea_engine.hip.meshing import STRUCTURED_ABOVE_ELEMENTS
 
-    area = 2 * np.pi * R**2 / (1.5 * STRUCTURED_ABOVE_ELEMENTS)
+    area = 2 * np.pi * R**2 * (1 - np.cos(np.radians(70.0))) / (1.5 * STRUCTURED_ABOVE_ELEMENTS)
     result = run(cap_request(70.0, area))
     g = result["geometry"]
     assert g["elements"] > STRUCTURED_ABOVE_ELEMENTS
