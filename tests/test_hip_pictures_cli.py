@@ -1,0 +1,99 @@
+"""Pictures of hip results, and the hip doors of the command line."""
+
+import io
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import matplotlib.image
+import numpy as np
+import pytest
+import trimesh
+
+from dea_engine import InputError, run
+from dea_engine.hip import pictures
+
+ROOT = Path(__file__).resolve().parents[1]
+CAP = {"kind": "spherical_cap", "radius_mm": 25.0, "axis": [-0.28, 0.62, -0.74], "half_angle_deg": 85.0}
+
+
+@pytest.fixture(scope="module")
+def cycle_result():
+    return run({"analysis": "hip_contact", "geometry": CAP, "mesh": {"element_area_mm2": 3.0},
+                "loads": {"activity": "normal_walking", "body_weight_n": 700.0, "frames": "cycle"}})
+
+
+def _image(png: bytes) -> np.ndarray:
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"
+    return matplotlib.image.imread(io.BytesIO(png), format="png")
+
+
+def test_pressure_map_and_cycle_png(cycle_result):
+    image = _image(pictures.pressure_map_png(cycle_result))
+    assert image.shape[0] > 400 and image.shape[1] > 500
+    assert np.std(image[..., :3]) > 0.1  # not blank: the map and its colour scale are drawn
+    _image(pictures.cycle_png(cycle_result))
+    label = cycle_result["cases"][3]["label"]
+    _image(pictures.pressure_map_png(cycle_result, label))
+    with pytest.raises(InputError):
+        pictures.pressure_map_png(cycle_result, "no such case")
+
+
+def test_glb_carries_pressure_as_vertex_colours(cycle_result):
+    scene = trimesh.load(io.BytesIO(pictures.pressure_glb(cycle_result)), file_type="glb")
+    mesh = next(iter(scene.geometry.values()))
+    assert len(mesh.faces) == len(cycle_result["mesh"]["faces"])
+    colours = mesh.visual.vertex_colors
+    assert colours.shape == (len(mesh.vertices), 4) and len(np.unique(colours[:, :3], axis=0)) > 20
+
+
+def test_cycle_plot_needs_a_cycle():
+    result = run({"analysis": "hip_contact", "geometry": CAP, "mesh": {"element_area_mm2": 3.0},
+                  "loads": {"cases": [{"label": "a", "force_n": [0, 1000, 0]}]}})
+    with pytest.raises(InputError):
+        pictures.cycle_png(result)
+
+
+def dea(*args, cwd=ROOT):
+    return subprocess.run([sys.executable, "-m", "dea_engine.cli", *args], capture_output=True, text=True,
+                          cwd=cwd, timeout=300)
+
+
+def test_cli_solve_with_pictures(tmp_path):
+    done = dea("solve", "examples/typical_hip_radiograph.json", "-o", str(tmp_path / "r.json"), "--summary",
+               "--png", str(tmp_path / "png"), "--glb", str(tmp_path / "hip.glb"))
+    assert done.returncode == 0, done.stderr
+    assert "lateral_roof" in done.stdout and "ASSUMED" in done.stdout
+    assert (tmp_path / "png" / "cycle.png").stat().st_size > 10_000
+    assert len(list((tmp_path / "png").glob("pressure_*.png"))) == 1  # the peak frame of a cycle
+    assert (tmp_path / "hip.glb").stat().st_size > 10_000
+    assert json.loads((tmp_path / "r.json").read_text())["summary"]["peak_region"] == "lateral_roof"
+
+
+def test_cli_reads_a_mesh_file(tmp_path):
+    """An STL socket (a hemisphere of radius 25.1 around a 25 mm head) through geometry.file."""
+    sphere = trimesh.creation.icosphere(subdivisions=4, radius=25.1)
+    keep = sphere.triangles_center[:, 1] > 0
+    socket = trimesh.Trimesh(sphere.vertices, sphere.faces[keep])
+    socket.export(tmp_path / "socket.stl")
+    request = {"analysis": "hip_contact",
+               "geometry": {"kind": "mesh", "file": "socket.stl", "head_center_mm": [0, 0, 0], "head_radius_mm": 25.0},
+               "loads": {"cases": [{"label": "up", "force_n": [0, 1500, 0]}]}}
+    (tmp_path / "req.json").write_text(json.dumps(request))
+    done = dea("solve", "req.json", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    case = json.loads(done.stdout)["cases"][0]
+    assert case["status"] == "converged" and case["force_balance_error_n"] < 1e-6 * 1500
+    assert 0 < case["contact_area_percent"] < 100  # the 0.1 mm clearance: partial contact
+    (tmp_path / "bad.json").write_text(json.dumps(request | {"geometry": request["geometry"] | {"file": "x.txt"}}))
+    bad = dea("solve", "bad.json", cwd=tmp_path)
+    assert bad.returncode == 2 and "geometry.file" in bad.stderr
+
+
+def test_cli_activities_say_measured_and_assumed():
+    done = dea("activities")
+    assert done.returncode == 0
+    assert "MEASURED" in done.stdout and "ASSUMED" in done.stdout and "sitting_down" in done.stdout
+    listed = json.loads(dea("activities", "--json").stdout)
+    assert len(listed) == 8
