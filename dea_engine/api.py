@@ -9,7 +9,10 @@ from . import rbsm
 from .errors import InputError
 from .hip import analysis as hip
 
-ANALYSES: dict[str, tuple[Callable[[dict], dict], Callable[[dict], Any]]] = {
+#: ``progress(done, total)`` is called as load cases (frames) are solved.
+Progress = Callable[[int, int], None]
+
+ANALYSES: dict[str, tuple[Callable[..., dict], Callable[[dict], Any]]] = {
     "rbsm": (rbsm.run, rbsm.build_model),
     "hip_contact": (hip.run, hip.validate),
 }
@@ -24,9 +27,10 @@ def _analysis(request: object) -> str:
     return name
 
 
-def run(request: dict) -> dict:
-    """Solve a contract request; returns the contract result. Raises ``InputError``."""
-    return ANALYSES[_analysis(request)][0](request)
+def run(request: dict, progress: Progress | None = None) -> dict:
+    """Solve a contract request; returns the contract result. Raises ``InputError``.
+    ``progress(done, total)``, when given, is called after each load case (frame)."""
+    return ANALYSES[_analysis(request)][0](request, progress)
 
 
 def validate(request: dict) -> dict:

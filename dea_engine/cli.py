@@ -3,6 +3,10 @@
     dea solve REQUEST.json [-o RESULT.json] [--summary] [--png DIR] [--glb FILE] [--case LABEL]
     dea validate REQUEST.json
     dea activities                 the activity presets: what is measured, what is assumed
+    dea serve [--workers N] [--host H] [--port P]   the REST service and its workers
+    dea worker [--concurrency N]   workers only (more machines on one PostgreSQL)
+    dea migrate                    bring the database to the latest schema
+    dea openapi [-o FILE]          write the service's OpenAPI document
 
 stdin/stdout when no file or "-". For a ``mesh`` geometry the command line also takes
 ``"file": "socket.stl"`` (STL, PLY or OBJ, read with trimesh, relative to the request's
@@ -217,11 +221,64 @@ def _parser() -> argparse.ArgumentParser:
     check.add_argument("request", nargs="?", default="-")
     listing = commands.add_parser("activities", help="list the activity presets and their sources")
     listing.add_argument("--json", action="store_true", help="as JSON")
+    serve = commands.add_parser("serve", help="run the REST service with its workers (DEA_* settings)")
+    serve.add_argument("--workers", type=int, help="worker processes (default DEA_WORKERS, 2; 0: the API alone)")
+    serve.add_argument("--host", help="address to bind (default DEA_HOST, 127.0.0.1)")
+    serve.add_argument("--port", type=int, help="port (default DEA_PORT, 8000)")
+    serve.add_argument("--database-url", help="SQLAlchemy URL (default DEA_DATABASE_URL)")
+    worker = commands.add_parser("worker", help="run workers only, against DEA_DATABASE_URL")
+    worker.add_argument("--concurrency", type=int, default=2, help="worker processes (default 2)")
+    worker.add_argument("--database-url", help="SQLAlchemy URL (default DEA_DATABASE_URL)")
+    migrate = commands.add_parser("migrate", help="upgrade the database to the latest schema")
+    migrate.add_argument("--database-url", help="SQLAlchemy URL (default DEA_DATABASE_URL)")
+    spec = commands.add_parser("openapi", help="write the service's OpenAPI document")
+    spec.add_argument("-o", "--output", default="openapi/openapi.json")
     return parser
+
+
+def openapi_document() -> dict:
+    """The service's OpenAPI document (what ``openapi/openapi.json`` holds)."""
+    from service.app import create_app
+    from service.settings import Settings
+
+    return create_app(Settings(database_url="sqlite://")).openapi()
+
+
+def _service_command(args: argparse.Namespace) -> int:
+    try:
+        from service import serve as processes
+        from service.migrate import upgrade
+        from service.settings import Settings
+    except ImportError as exc:  # pragma: no cover - only without the service extra
+        print(f"dea: the service needs its extra: pip install 'dea-engine[service]' ({exc})", file=sys.stderr)
+        return 1
+    overrides = {k: v for k, v in {"workers": getattr(args, "workers", None), "host": getattr(args, "host", None),
+                                   "port": getattr(args, "port", None),
+                                   "database_url": getattr(args, "database_url", None)}.items() if v is not None}
+    settings = Settings(**overrides)
+    if args.command == "serve":
+        processes.serve(settings)
+    elif args.command == "worker":
+        processes.workers(settings, args.concurrency)
+    else:
+        upgrade(settings)
+        print("database at the latest schema")
+    return 0
 
 
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
+    if args.command in ("serve", "worker", "migrate"):
+        import logging
+
+        logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+        return _service_command(args)
+    if args.command == "openapi":
+        target = Path(args.output)
+        target.parent.mkdir(parents=True, exist_ok=True)
+        target.write_text(json.dumps(openapi_document(), indent=2, sort_keys=True) + "\n", encoding="utf-8")
+        print(f"wrote {target}")
+        return 0
     if args.command == "activities":
         from .hip.loads import describe_activities
 

@@ -313,10 +313,15 @@ def build_model(request: dict) -> RbsmModel:
     )
 
 
-def run(request: dict) -> dict:
-    """Solve every load case of an rbsm request; the result per the contract."""
+def run(request: dict, progress=None) -> dict:
+    """Solve every load case of an rbsm request; the result per the contract.
+    ``progress(done, total)`` is called after each case."""
     from .results import rbsm_result
 
     model = build_model(request)
-    solutions = [solve(model.system, load, model.options) for load in model.loads]
+    solutions = []
+    for load in model.loads:
+        solutions.append(solve(model.system, load, model.options))
+        if progress is not None:
+            progress(len(solutions), len(model.loads))
     return rbsm_result(model, solutions)

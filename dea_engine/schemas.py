@@ -193,6 +193,15 @@ def _request_path(loc: tuple[str | int, ...], unions: dict[str, set[str]]) -> tu
     return tuple(out)
 
 
+def field_path(loc: tuple[str | int, ...]) -> str:
+    """The JSON path of a Pydantic error location in a contract request. A leading
+    analysis tag (from a union of request kinds, as the service's body) is dropped too."""
+    if loc and loc[0] in ("rbsm", "hip_contact"):
+        unions = _HIP_TAGGED_UNIONS if loc[0] == "hip_contact" else _TAGGED_UNIONS
+        return json_path(_request_path(loc[1:], unions))
+    return json_path(_request_path(loc, _TAGGED_UNIONS))
+
+
 def problems_from_validation(error: ValidationError, unions: dict[str, set[str]] | None = None) -> InputError:
     """Turn Pydantic's errors into an ``InputError`` of JSON paths and plain reasons."""
     problems = []

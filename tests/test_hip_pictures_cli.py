@@ -20,8 +20,14 @@ CAP = {"kind": "spherical_cap", "radius_mm": 25.0, "axis": [-0.28, 0.62, -0.74],
 
 @pytest.fixture(scope="module")
 def cycle_result():
-    return run({"analysis": "hip_contact", "geometry": CAP, "mesh": {"element_area_mm2": 3.0},
-                "loads": {"activity": "normal_walking", "body_weight_n": 700.0, "frames": "cycle"}})
+    return run(
+        {
+            "analysis": "hip_contact",
+            "geometry": CAP,
+            "mesh": {"element_area_mm2": 3.0},
+            "loads": {"activity": "normal_walking", "body_weight_n": 700.0, "frames": "cycle"},
+        }
+    )
 
 
 def _image(png: bytes) -> np.ndarray:
@@ -49,20 +55,36 @@ def test_glb_carries_pressure_as_vertex_colours(cycle_result):
 
 
 def test_cycle_plot_needs_a_cycle():
-    result = run({"analysis": "hip_contact", "geometry": CAP, "mesh": {"element_area_mm2": 3.0},
-                  "loads": {"cases": [{"label": "a", "force_n": [0, 1000, 0]}]}})
+    result = run(
+        {
+            "analysis": "hip_contact",
+            "geometry": CAP,
+            "mesh": {"element_area_mm2": 3.0},
+            "loads": {"cases": [{"label": "a", "force_n": [0, 1000, 0]}]},
+        }
+    )
     with pytest.raises(InputError):
         pictures.cycle_png(result)
 
 
 def dea(*args, cwd=ROOT):
-    return subprocess.run([sys.executable, "-m", "dea_engine.cli", *args], capture_output=True, text=True,
-                          cwd=cwd, timeout=300)
+    return subprocess.run(
+        [sys.executable, "-m", "dea_engine.cli", *args], capture_output=True, text=True, cwd=cwd, timeout=300
+    )
 
 
 def test_cli_solve_with_pictures(tmp_path):
-    done = dea("solve", "examples/typical_hip_radiograph.json", "-o", str(tmp_path / "r.json"), "--summary",
-               "--png", str(tmp_path / "png"), "--glb", str(tmp_path / "hip.glb"))
+    done = dea(
+        "solve",
+        "examples/typical_hip_radiograph.json",
+        "-o",
+        str(tmp_path / "r.json"),
+        "--summary",
+        "--png",
+        str(tmp_path / "png"),
+        "--glb",
+        str(tmp_path / "hip.glb"),
+    )
     assert done.returncode == 0, done.stderr
     assert "lateral_roof" in done.stdout and "ASSUMED" in done.stdout
     assert (tmp_path / "png" / "cycle.png").stat().st_size > 10_000
@@ -77,9 +99,11 @@ def test_cli_reads_a_mesh_file(tmp_path):
     keep = sphere.triangles_center[:, 1] > 0
     socket = trimesh.Trimesh(sphere.vertices, sphere.faces[keep])
     socket.export(tmp_path / "socket.stl")
-    request = {"analysis": "hip_contact",
-               "geometry": {"kind": "mesh", "file": "socket.stl", "head_center_mm": [0, 0, 0], "head_radius_mm": 25.0},
-               "loads": {"cases": [{"label": "up", "force_n": [0, 1500, 0]}]}}
+    request = {
+        "analysis": "hip_contact",
+        "geometry": {"kind": "mesh", "file": "socket.stl", "head_center_mm": [0, 0, 0], "head_radius_mm": 25.0},
+        "loads": {"cases": [{"label": "up", "force_n": [0, 1500, 0]}]},
+    }
     (tmp_path / "req.json").write_text(json.dumps(request))
     done = dea("solve", "req.json", cwd=tmp_path)
     assert done.returncode == 0, done.stderr

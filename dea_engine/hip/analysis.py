@@ -132,7 +132,7 @@ def spring_system(articulation: Articulation, request: HipRequest) -> SpringSyst
     )
 
 
-def solve_frames(system: SpringSystem, forces_n: FloatArray, options: SolverOptions) -> list[Solution]:
+def solve_frames(system: SpringSystem, forces_n: FloatArray, options: SolverOptions, progress=None) -> list[Solution]:
     """Solve each frame, starting from a prediction: the last two converged frames'
     displacements extrapolated linearly (or the last one alone). Loads of a cycle change
     smoothly, so the predicted contact set is usually the right one."""
@@ -146,11 +146,14 @@ def solve_frames(system: SpringSystem, forces_n: FloatArray, options: SolverOpti
         else:
             before = last = None
         solutions.append(solution)
+        if progress is not None:
+            progress(len(solutions), len(forces_n))
     return solutions
 
 
-def run(request: dict) -> dict:
-    """Solve a hip_contact request; the result per the contract."""
+def run(request: dict, progress=None) -> dict:
+    """Solve a hip_contact request; the result per the contract. ``progress(done, total)``
+    is called after each frame."""
     from .results import hip_result
 
     req = parse(HipRequest, request)
@@ -159,7 +162,7 @@ def run(request: dict) -> dict:
     articulation = articulation_for(req)
     system = spring_system(articulation, req)
     options = SolverOptions(req.solver.tolerance, req.solver.max_iterations)
-    return hip_result(articulation, frames, solve_frames(system, frames.forces_n, options), __version__)
+    return hip_result(articulation, frames, solve_frames(system, frames.forces_n, options, progress), __version__)
 
 
 def validate(request: dict) -> dict:

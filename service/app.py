@@ -1,0 +1,318 @@
+"""The FastAPI application: ``create_app(settings)`` builds it with its own engine.
+
+Routes are thin: they parse, call ``service.jobs``, and shape the response. Every error
+is ``application/problem+json`` (RFC 9457): a 422 names each bad field by its JSON path,
+413 is a body over ``DEA_MAX_BODY_BYTES``, and 404 is an unknown job. No traceback
+reaches a client.
+"""
+
+import gzip
+import logging
+import time
+from collections.abc import Iterator
+from typing import Annotated
+
+from fastapi import Depends, FastAPI, Header, Query, Request, Response
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import JSONResponse
+from fastapi.routing import APIRoute
+from sqlalchemy import func, select, text
+from sqlalchemy.orm import Session
+from starlette.exceptions import HTTPException as StarletteHTTPException
+
+from dea_engine import InputError, __version__
+from dea_engine.errors import json_path
+from dea_engine.hip.analysis import articulation_for
+from dea_engine.hip.geometry import REGIONS
+from dea_engine.hip.loads import describe_activities
+from dea_engine.schemas import HipRequest, field_path
+
+from . import jobs
+from .db import make_engine, session_factory
+from .migrate import current_revision, head_revision
+from .models import Worker
+from .schemas import (
+    EXAMPLE_REQUEST,
+    ContractRequest,
+    Health,
+    JobList,
+    JobOut,
+    JobStatus,
+    Preview,
+    PreviewRequest,
+    Problem,
+    Readiness,
+)
+from .settings import Settings, get_settings
+from .store import unpack
+
+log = logging.getLogger("dea.api")
+PROBLEM = "application/problem+json"
+ERRORS = {
+    404: {"model": Problem, "description": "no such job"},
+    422: {"model": Problem, "description": "bad input: each bad field named"},
+}
+
+
+def problem(
+    status: int, title: str, detail: str | None = None, errors: list[dict] | None = None, headers: dict | None = None
+) -> JSONResponse:
+    body = Problem(title=title, status=status, detail=detail, errors=errors or []).model_dump()
+    return JSONResponse(body, status_code=status, media_type=PROBLEM, headers=headers)
+
+
+def _operation_id(route: APIRoute) -> str:
+    return f"{route.tags[0]}-{route.name}" if route.tags else route.name
+
+
+class BodyLimit:
+    """Refuse request bodies over ``limit`` bytes with 413, by Content-Length or as they stream."""
+
+    def __init__(self, app, limit: int):
+        self.app, self.limit = app, limit
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] != "http":
+            return await self.app(scope, receive, send)
+        declared = dict(scope.get("headers") or []).get(b"content-length")
+        if declared is not None and declared.isdigit() and int(declared) > self.limit:
+            return await self._refuse(send)
+        seen = 0
+
+        async def counting_receive():
+            nonlocal seen
+            message = await receive()
+            if message["type"] == "http.request":
+                seen += len(message.get("body", b""))
+                if seen > self.limit:
+                    raise _TooLarge
+            return message
+
+        try:
+            await self.app(scope, counting_receive, send)
+        except _TooLarge:
+            await self._refuse(send)
+
+    async def _refuse(self, send):
+        response = problem(413, "Request body too large", f"the limit is {self.limit} bytes (DEA_MAX_BODY_BYTES)")
+        await send({"type": "http.response.start", "status": 413, "headers": response.raw_headers})
+        await send({"type": "http.response.body", "body": response.body})
+
+
+class _TooLarge(Exception):
+    pass
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    settings = settings or get_settings()
+    engine = make_engine(settings.database_url)
+    factory = session_factory(engine)
+    app = FastAPI(
+        title="DEA contact pressure service",
+        version=__version__,
+        description="Joint contact pressure by Discrete Element Analysis. Submit a request of the contract "
+        "(analysis `hip_contact` or `rbsm`), poll the job, fetch its result.",
+        generate_unique_id_function=_operation_id,
+    )
+    app.state.engine = engine
+    app.state.settings = settings
+    app.add_middleware(BodyLimit, limit=settings.max_body_bytes)
+
+    def session() -> Iterator[Session]:
+        """One session per request: committed when the handler returns, rolled back if it raises."""
+        with factory() as s, s.begin():
+            yield s
+
+    SessionDep = Annotated[Session, Depends(session)]
+
+    @app.exception_handler(RequestValidationError)
+    async def _invalid(_request: Request, exc: RequestValidationError):
+        fields = []
+        for item in exc.errors():
+            loc = tuple(item["loc"])
+            where = field_path(loc[1:]) if loc and loc[0] == "body" else json_path(loc[1:] or loc)
+            message = str(item["msg"]).removeprefix("Value error, ")
+            if item["type"] == "extra_forbidden":
+                message = "unknown field (not part of the contract)"
+            fields.append({"field": where, "message": message})
+        return problem(422, "Invalid request", "; ".join(f"{f['field']}: {f['message']}" for f in fields), fields)
+
+    @app.exception_handler(InputError)
+    async def _bad_input(_request: Request, exc: InputError):
+        return problem(422, "Invalid request", str(exc), exc.as_dicts())
+
+    @app.exception_handler(jobs.NotFound)
+    async def _not_found(_request: Request, exc: jobs.NotFound):
+        return problem(404, "Not found", str(exc))
+
+    @app.exception_handler(jobs.Conflict)
+    async def _conflict(_request: Request, exc: jobs.Conflict):
+        return problem(409, "Conflict", str(exc))
+
+    @app.exception_handler(StarletteHTTPException)
+    async def _http(_request: Request, exc: StarletteHTTPException):
+        return problem(exc.status_code, str(exc.detail))
+
+    @app.exception_handler(Exception)
+    async def _unexpected(_request: Request, exc: Exception):
+        log.exception("unhandled error")
+        return problem(500, "Internal error", "the service failed; the error is in its log")
+
+    @app.post(
+        "/v1/jobs",
+        status_code=202,
+        tags=["jobs"],
+        response_model=JobOut,
+        responses=ERRORS
+        | {
+            409: {"model": Problem, "description": "Idempotency-Key reused for another request"},
+            413: {"model": Problem, "description": "body over the limit"},
+        },
+        openapi_extra={"requestBody": {"content": {"application/json": {"example": EXAMPLE_REQUEST}}}},
+    )
+    def submit(
+        body: ContractRequest,
+        response: Response,
+        s: SessionDep,
+        idempotency_key: Annotated[str | None, Header(max_length=200)] = None,
+    ) -> JobOut:
+        """Queue a contract request. Bad input is refused here (422) and nothing is stored."""
+        request = body.model_dump(mode="json", exclude_unset=True)
+        job, _created = jobs.create(s, request, settings, idempotency_key)
+        s.flush()
+        response.headers["Location"] = f"/v1/jobs/{job.id}"
+        return jobs.job_out(job)
+
+    @app.get("/v1/jobs", tags=["jobs"], response_model=JobList, responses=ERRORS)
+    def list_jobs(
+        s: SessionDep,
+        status: JobStatus | None = None,
+        limit: Annotated[int, Query(ge=1, le=500)] = 50,
+        cursor: str | None = None,
+    ) -> JobList:
+        """Jobs, newest first, a page at a time (``next_cursor``)."""
+        try:
+            rows, next_cursor = jobs.listing(s, status, limit, cursor)
+        except ValueError as exc:
+            raise InputError.at("cursor", str(exc)) from None
+        return JobList(items=[jobs.job_out(j) for j in rows], next_cursor=next_cursor)
+
+    @app.get("/v1/jobs/{job_id}", tags=["jobs"], response_model=JobOut, responses=ERRORS)
+    def get_job(job_id: str, s: SessionDep) -> JobOut:
+        """A job's status, progress, timestamps, attempts and error."""
+        return jobs.job_out(jobs.get(s, job_id))
+
+    @app.delete(
+        "/v1/jobs/{job_id}",
+        tags=["jobs"],
+        responses=ERRORS | {200: {"model": JobOut, "description": "cancelled"}, 204: {"description": "deleted"}},
+    )
+    def delete_job(job_id: str, s: SessionDep):
+        """Cancel a queued or running job (200, the job), or delete a finished one (204)."""
+        job = jobs.cancel_or_delete(s, job_id)
+        if job is None:
+            return Response(status_code=204)
+        return JSONResponse(jobs.job_out(job).model_dump())
+
+    @app.get(
+        "/v1/jobs/{job_id}/result",
+        tags=["jobs"],
+        responses=ERRORS
+        | {
+            200: {"content": {"application/json": {}}, "description": "the contract result"},
+            409: {"model": Problem, "description": "not finished, failed or cancelled"},
+        },
+    )
+    def get_result(job_id: str, request: Request, s: SessionDep) -> Response:
+        """The contract result, gzip-encoded when the client accepts it."""
+        blob = jobs.result_blob(s, job_id)
+        if "gzip" in request.headers.get("accept-encoding", ""):
+            return Response(blob, media_type="application/json", headers={"Content-Encoding": "gzip"})
+        return Response(gzip.decompress(blob), media_type="application/json")
+
+    @app.get(
+        "/v1/jobs/{job_id}/result.png",
+        tags=["jobs"],
+        responses=ERRORS
+        | {200: {"content": {"image/png": {}}, "description": "pressure map"}, 409: {"model": Problem}},
+    )
+    def get_result_png(job_id: str, s: SessionDep, case: str | None = None) -> Response:
+        """A hip case's pressure map (the peak case unless ``case`` names one)."""
+        from dea_engine.hip.pictures import pressure_map_png
+
+        result = _hip_result(s, job_id)
+        return Response(pressure_map_png(result, case), media_type="image/png")
+
+    @app.get(
+        "/v1/jobs/{job_id}/result.glb",
+        tags=["jobs"],
+        responses=ERRORS
+        | {200: {"content": {"model/gltf-binary": {}}, "description": "3D model"}, 409: {"model": Problem}},
+    )
+    def get_result_glb(job_id: str, s: SessionDep, case: str | None = None) -> Response:
+        """The acetabulum with a case's pressure as vertex colours (binary glTF)."""
+        from dea_engine.hip.pictures import pressure_glb
+
+        return Response(pressure_glb(_hip_result(s, job_id), case), media_type="model/gltf-binary")
+
+    @app.get("/v1/activities", tags=["activities"])
+    def list_activities() -> list[dict]:
+        """The activity presets, which of their numbers are measured and which assumed."""
+        return describe_activities()
+
+    @app.post("/v1/geometry/preview", tags=["geometry"], response_model=Preview, responses=ERRORS)
+    def preview_geometry(body: PreviewRequest) -> Preview:
+        """Build the articular surface without solving (for a front-end while a clinician digitises)."""
+        request = HipRequest.model_construct(geometry=body.geometry, mesh=body.mesh)
+        a = articulation_for(request)
+        areas = dict(zip(REGIONS, [float(a.areas_mm2[a.regions == k].sum()) for k in range(len(REGIONS))], strict=True))
+        return Preview(
+            side=a.side,
+            head_center_mm=a.head_center_mm.tolist(),
+            head_radius_mm=a.radius_mm,
+            fit_rms_mm=a.fit_rms_mm,
+            ce_angle_deg=a.ce_angle_deg,
+            articular_area_mm2=a.articular_area_mm2,
+            elements=len(a.areas_mm2),
+            region_areas_mm2=areas,
+            warnings=list(a.warnings),
+        )
+
+    @app.get("/healthz", tags=["health"], response_model=Health)
+    def healthz() -> Health:
+        """The process is alive."""
+        return Health(status="ok")
+
+    @app.get("/readyz", tags=["health"], response_model=Readiness, responses={503: {"model": Readiness}})
+    def readyz():
+        """Ready: the database answers, its schema is at the migrations' head, and a worker is alive."""
+        database = migrated = False
+        live = 0
+        try:
+            with factory() as s:
+                s.execute(text("SELECT 1"))
+                database = True
+                live = (
+                    s.scalar(
+                        select(func.count())
+                        .select_from(Worker)
+                        .where(Worker.last_seen > time.time() - 3 * settings.worker_heartbeat_seconds)
+                    )
+                    or 0
+                )
+            migrated = current_revision(engine) == head_revision(settings)
+        except Exception:
+            log.warning("readiness check failed", exc_info=True)
+        ready = database and migrated and live > 0
+        body = Readiness(
+            status="ready" if ready else "not_ready", database=database, migrations_at_head=migrated, live_workers=live
+        )
+        return JSONResponse(body.model_dump(), status_code=200 if ready else 503)
+
+    def _hip_result(s: Session, job_id: str) -> dict:
+        result = unpack(jobs.result_blob(s, job_id))
+        if result.get("analysis") != "hip_contact":
+            raise jobs.Conflict("pictures are drawn for hip_contact results only")
+        return result
+
+    return app

@@ -1,0 +1,118 @@
+"""The jobs table as a durable queue: claim, renew, finish, all fenced by lease and attempt.
+
+* **Claim**: one ``UPDATE … WHERE id = (SELECT … LIMIT 1) RETURNING``. It takes a
+  queued job that is due, or a running one whose lease has expired (its worker died),
+  and it increments ``attempts``. On PostgreSQL the inner select is
+  ``FOR UPDATE SKIP LOCKED``, so concurrent workers take different jobs without
+  waiting. On SQLite the transaction begins IMMEDIATE (``service.db``), so claims
+  are serialised by the write lock.
+* **Fencing**: every later write by the worker names its lease owner and attempt. A
+  worker whose lease expired and whose job was claimed again writes nothing, so a job is
+  never finished twice.
+* **Retry**: a failed attempt goes back to ``queued`` after ``retry_backoff_seconds ×
+  2^(attempt−1)``, until ``max_attempts``; then it ends ``failed``, and the error is kept.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+from sqlalchemy import Engine, and_, func, or_, select, update
+
+from .db import is_sqlite
+from .models import Job
+
+JOBS = Job.__table__
+
+
+@dataclass(frozen=True)
+class Claim:
+    job_id: str
+    attempt: int
+    max_attempts: int
+    request_gz: bytes
+
+
+def claim(engine: Engine, worker_id: str, lease_seconds: float) -> Claim | None:
+    """Take the next due job, or None. Atomic: two workers never hold the same attempt."""
+    now = time.time()
+    due = or_(
+        and_(JOBS.c.status == "queued", JOBS.c.available_at <= now),
+        and_(JOBS.c.status == "running", JOBS.c.lease_expires_at < now),
+    )
+    candidate = select(JOBS.c.id).where(due).order_by(JOBS.c.available_at, JOBS.c.created_at).limit(1)
+    if not is_sqlite(str(engine.url)):
+        candidate = candidate.with_for_update(skip_locked=True)
+    statement = (
+        update(JOBS)
+        .where(JOBS.c.id == candidate.scalar_subquery())
+        .values(
+            status="running",
+            lease_owner=worker_id,
+            lease_expires_at=now + lease_seconds,
+            attempts=JOBS.c.attempts + 1,
+            started_at=func.coalesce(JOBS.c.started_at, now),
+        )
+        .returning(JOBS.c.id, JOBS.c.attempts, JOBS.c.max_attempts, JOBS.c.request_gz)
+    )
+    with engine.begin() as connection:
+        row = connection.execute(statement).first()
+    return None if row is None else Claim(row.id, row.attempts, row.max_attempts, row.request_gz)
+
+
+def _held(job_id: str, worker_id: str, attempt: int):
+    return and_(
+        JOBS.c.id == job_id, JOBS.c.status == "running", JOBS.c.lease_owner == worker_id, JOBS.c.attempts == attempt
+    )
+
+
+def renew(engine: Engine, claim_: Claim, worker_id: str, lease_seconds: float, done: int, total: int) -> bool:
+    """Extend the lease and record progress; False when the lease is lost or the job cancelled."""
+    statement = (
+        update(JOBS)
+        .where(_held(claim_.job_id, worker_id, claim_.attempt))
+        .values(lease_expires_at=time.time() + lease_seconds, progress_done=done, progress_total=total)
+    )
+    with engine.begin() as connection:
+        return connection.execute(statement).rowcount == 1
+
+
+def succeed(engine: Engine, claim_: Claim, worker_id: str, result_gz: bytes) -> bool:
+    """Store the result and finish the job, if this worker still holds this attempt."""
+    statement = (
+        update(JOBS)
+        .where(_held(claim_.job_id, worker_id, claim_.attempt))
+        .values(
+            status="succeeded",
+            result_gz=result_gz,
+            finished_at=time.time(),
+            lease_owner=None,
+            lease_expires_at=None,
+            progress_done=JOBS.c.progress_total,
+            error=None,
+        )
+    )
+    with engine.begin() as connection:
+        return connection.execute(statement).rowcount == 1
+
+
+def fail(engine: Engine, claim_: Claim, worker_id: str, error: str, backoff_seconds: float, retry: bool = True) -> str:
+    """Record a failed attempt: back to ``queued`` after a backoff, or ``failed`` when no
+    attempts are left (or ``retry`` is False). Returns the new status, or "" if the lease
+    was lost."""
+    now = time.time()
+    final = not retry or claim_.attempt >= claim_.max_attempts
+    values = (
+        {"status": "failed", "finished_at": now}
+        if final
+        else {"status": "queued", "available_at": now + backoff_seconds * 2 ** (claim_.attempt - 1)}
+    )
+    statement = (
+        update(JOBS)
+        .where(_held(claim_.job_id, worker_id, claim_.attempt))
+        .values(**values, error=error[:4000], lease_owner=None, lease_expires_at=None)
+    )
+    with engine.begin() as connection:
+        changed = connection.execute(statement).rowcount == 1
+    return values["status"] if changed else ""

@@ -1,0 +1,129 @@
+"""API models (Pydantic), apart from the ORM models. The request bodies are the
+contract's own models (``dea_engine.schemas``), so the engine, the command line and
+the service accept exactly the same documents."""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from dea_engine.schemas import HipGeometry, HipRequest, MeshSettings, RbsmRequest
+
+ContractRequest = Annotated[RbsmRequest | HipRequest, Field(discriminator="analysis")]
+
+JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
+
+EXAMPLE_REQUEST = {
+    "analysis": "hip_contact",
+    "geometry": {
+        "kind": "spherical_cap",
+        "center_mm": [0, 0, 0],
+        "radius_mm": 25.0,
+        "axis": [0, 1, 0],
+        "half_angle_deg": 90,
+    },
+    "loads": {"cases": [{"label": "axial", "force_n": [0, 2000, 0]}]},
+}
+
+
+class Progress(BaseModel):
+    done: int = Field(description="frames (load cases) solved")
+    total: int = Field(description="frames in the job; 0 until a worker starts it")
+
+
+class JobLinks(BaseModel):
+    self: str
+    result: str
+
+
+class JobOut(BaseModel):
+    """A job's state. Times are ISO 8601, UTC."""
+
+    model_config = ConfigDict(
+        json_schema_extra={
+            "examples": [
+                {
+                    "id": "3f2c0a9e5b7d4c1f8e6a2b9d0c4e7f1a",
+                    "status": "queued",
+                    "analysis": "hip_contact",
+                    "created_at": "2026-12-14T17:00:00.000000Z",
+                    "started_at": None,
+                    "finished_at": None,
+                    "attempts": 0,
+                    "progress": {"done": 0, "total": 0},
+                    "error": None,
+                    "links": {
+                        "self": "/v1/jobs/3f2c0a9e5b7d4c1f8e6a2b9d0c4e7f1a",
+                        "result": "/v1/jobs/3f2c0a9e5b7d4c1f8e6a2b9d0c4e7f1a/result",
+                    },
+                }
+            ]
+        }
+    )
+
+    id: str
+    status: JobStatus
+    analysis: str
+    created_at: str
+    started_at: str | None
+    finished_at: str | None
+    attempts: int = Field(description="times a worker has taken the job")
+    progress: Progress
+    error: str | None = Field(description="why the last attempt failed, if it did")
+    links: JobLinks
+
+
+class JobList(BaseModel):
+    items: list[JobOut]
+    next_cursor: str | None = Field(description="pass as `cursor` for the next page; null on the last")
+
+
+class FieldError(BaseModel):
+    field: str = Field(description="JSON path of the bad field, e.g. geometry.radius_mm")
+    message: str
+
+
+class Problem(BaseModel):
+    """RFC 9457 problem details (``application/problem+json``)."""
+
+    type: str = "about:blank"
+    title: str
+    status: int
+    detail: str | None = None
+    errors: list[FieldError] = []
+
+
+class PreviewRequest(BaseModel):
+    """What a front-end sends while a clinician digitises: the geometry (and mesh size)."""
+
+    model_config = ConfigDict(
+        extra="forbid",
+        json_schema_extra={"examples": [{"geometry": EXAMPLE_REQUEST["geometry"], "mesh": {"element_area_mm2": 1.0}}]},
+    )
+
+    geometry: HipGeometry
+    mesh: MeshSettings = MeshSettings()
+
+
+class Preview(BaseModel):
+    side: str
+    head_center_mm: list[float]
+    head_radius_mm: float
+    fit_rms_mm: float | None
+    ce_angle_deg: float | None
+    articular_area_mm2: float
+    elements: int
+    region_areas_mm2: dict[str, float]
+    warnings: list[str]
+
+
+class Health(BaseModel):
+    status: Literal["ok"]
+
+
+class Readiness(BaseModel):
+    status: Literal["ready", "not_ready"]
+    database: bool
+    migrations_at_head: bool
+    live_workers: int

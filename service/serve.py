@@ -1,0 +1,130 @@
+"""Processes: ``dea serve`` (migrate, N workers, the API) and ``dea worker`` (workers only).
+
+Workers are separate processes started with ``spawn`` (a fresh interpreter: no state
+copied from the API process) with one BLAS thread each, so that N workers use N cores.
+``dea serve`` supervises its workers: one that dies is started again.
+"""
+
+from __future__ import annotations
+
+import logging
+import multiprocessing
+import os
+import signal
+import threading
+from contextlib import contextmanager
+
+from .settings import Settings
+
+log = logging.getLogger("dea.serve")
+ONE_THREAD = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+
+
+def _worker_process(settings_json: str, name: str, stop) -> None:  # runs in the child
+    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent stops us through `stop`
+    from .worker import JobWorker
+
+    settings = Settings.model_validate_json(settings_json)
+    stopping = threading.Event()
+    signal.signal(signal.SIGTERM, lambda *_: stopping.set())
+    threading.Thread(target=lambda: (stop.wait(), stopping.set()), daemon=True).start()
+    JobWorker(settings, name).run_forever(stopping)
+
+
+@contextmanager
+def _one_blas_thread():
+    saved = {k: os.environ.get(k) for k in ONE_THREAD}
+    os.environ.update(ONE_THREAD)
+    try:
+        yield
+    finally:
+        for key, value in saved.items():
+            if value is None:
+                os.environ.pop(key, None)
+            else:
+                os.environ[key] = value
+
+
+class WorkerPool:
+    """N worker processes, restarted if they die, stopped together."""
+
+    def __init__(self, settings: Settings, count: int, prefix: str):
+        self.context = multiprocessing.get_context("spawn")
+        self.settings_json = settings.model_dump_json()
+        self.stop = self.context.Event()
+        self.prefix = prefix
+        self.processes = [self._start(k) for k in range(count)]
+        self._watching = threading.Event()
+
+    def _start(self, k: int):
+        name = f"{self.prefix}:{os.getpid()}:{k}"
+        with _one_blas_thread():
+            process = self.context.Process(target=_worker_process, args=(self.settings_json, name, self.stop),
+                                           name=f"dea-worker-{k}", daemon=False)
+            process.start()
+        return process
+
+    def supervise(self, every_seconds: float = 1.0) -> None:
+        """Restart any worker that died (in a background thread)."""
+        def watch():
+            while not self._watching.wait(every_seconds) and not self.stop.is_set():
+                for k, process in enumerate(self.processes):
+                    if not process.is_alive() and not self.stop.is_set():
+                        log.warning("worker %d (pid %s) died with %s; starting it again", k, process.pid,
+                                    process.exitcode)
+                        self.processes[k] = self._start(k)
+
+        threading.Thread(target=watch, daemon=True, name="supervisor").start()
+
+    def wait(self) -> None:
+        for process in self.processes:
+            process.join()
+
+    def close(self, timeout: float = 10.0) -> None:
+        self._watching.set()
+        self.stop.set()
+        for process in self.processes:
+            process.join(timeout)
+            if process.is_alive():
+                process.terminate()
+                process.join(2.0)
+
+
+def serve(settings: Settings) -> None:
+    """Migrate, start ``settings.workers`` workers, and run the API until interrupted."""
+    import uvicorn
+
+    from .app import create_app
+    from .migrate import upgrade
+
+    upgrade(settings)
+    pool = WorkerPool(settings, settings.workers, "serve")
+    pool.supervise()
+    try:
+        log.info("serving on http://%s:%d with %d workers, database %s", settings.host, settings.port,
+                 settings.workers, _redacted(settings.database_url))
+        uvicorn.run(create_app(settings), host=settings.host, port=settings.port, log_level="info")
+    finally:
+        pool.close()
+
+
+def workers(settings: Settings, concurrency: int) -> None:
+    """Run ``concurrency`` workers against the database until SIGTERM or Ctrl-C."""
+    pool = WorkerPool(settings, concurrency, "worker")
+    pool.supervise()
+    stop = threading.Event()
+    signal.signal(signal.SIGTERM, lambda *_: stop.set())
+    try:
+        while not stop.wait(0.5):
+            pass
+    except KeyboardInterrupt:
+        pass
+    finally:
+        pool.close()
+
+
+def _redacted(url: str) -> str:
+    from sqlalchemy.engine import make_url
+
+    return make_url(url).render_as_string(hide_password=True)

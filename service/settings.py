@@ -1,0 +1,38 @@
+"""Settings, read once per process from ``DEA_`` environment variables (pydantic-settings)."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from pathlib import Path
+
+from pydantic import Field
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+class Settings(BaseSettings):
+    """Every field is ``DEA_<NAME>`` in the environment, e.g. ``DEA_DATABASE_URL``."""
+
+    model_config = SettingsConfigDict(env_prefix="DEA_", extra="ignore")
+
+    database_url: str = Field(
+        "sqlite:///var/dea.sqlite3", description="SQLAlchemy URL: sqlite:///FILE or postgresql+psycopg://user@host/db"
+    )
+    host: str = "127.0.0.1"
+    port: int = Field(8000, ge=1, le=65535)
+    workers: int = Field(2, ge=0, le=64, description="worker processes `dea serve` starts (0: the API alone)")
+    max_body_bytes: int = Field(32 * 1024 * 1024, ge=1024, description="largest request body accepted")
+    lease_seconds: float = Field(
+        30.0, gt=0, description="a claimed job is claimed again this long after its worker's last renewal"
+    )
+    max_attempts: int = Field(3, ge=1, description="attempts before a job that keeps failing ends `failed`")
+    retry_backoff_seconds: float = Field(1.0, ge=0, description="wait before a retry, doubled each attempt")
+    poll_seconds: float = Field(0.02, gt=0, le=5, description="how often an idle worker looks for work")
+    worker_heartbeat_seconds: float = Field(2.0, gt=0)
+    migrations_dir: Path = Field(ROOT / "migrations", description="the Alembic scripts")
+
+
+@lru_cache
+def get_settings() -> Settings:
+    return Settings()

@@ -1,0 +1,142 @@
+"""Worker processes: claim a job, solve it under a renewed lease, store the result.
+
+A worker is one process (started with ``spawn``, one BLAS thread) that loops: claim
+(``service.queue``), solve with ``dea_engine.run``, and store the compressed result,
+or record the failure. While it solves, a thread renews the lease every third of
+``DEA_LEASE_SECONDS`` and reports the frames done. If a renewal finds the lease gone
+(expired and taken by another worker, or the job cancelled), the computation is
+abandoned at its next frame and nothing is written. Another thread keeps the worker's
+heartbeat row, which ``/readyz`` counts.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import socket
+import threading
+import time
+import traceback
+from dataclasses import dataclass, field
+
+from sqlalchemy import Engine
+from sqlalchemy.dialects import postgresql, sqlite
+
+from dea_engine import InputError, run
+
+from . import queue
+from .db import is_sqlite, make_engine
+from .models import Worker
+from .settings import Settings
+from .store import pack, unpack
+
+log = logging.getLogger("dea.worker")
+
+
+class Abandoned(Exception):
+    """The lease was lost (or the job cancelled): stop, and write nothing."""
+
+
+@dataclass
+class _Lease:
+    """What the lease thread and the solving thread share about the job in hand."""
+
+    done: int = 0
+    total: int = 0
+    lost: bool = False
+    finished: threading.Event = field(default_factory=threading.Event)
+
+
+def heartbeat(engine: Engine, worker_id: str, started: float) -> None:
+    """Insert or refresh this worker's row."""
+    now = time.time()
+    values = {"id": worker_id, "host": socket.gethostname(), "pid": os.getpid(), "started_at": started,
+              "last_seen": now}
+    dialect = sqlite if is_sqlite(str(engine.url)) else postgresql
+    statement = dialect.insert(Worker).values(**values).on_conflict_do_update(
+        index_elements=["id"], set_={"last_seen": now})
+    with engine.begin() as connection:
+        connection.execute(statement)
+
+
+class JobWorker:
+    """One worker: ``run_forever`` until ``stop`` is set, or ``run_once`` for one job."""
+
+    def __init__(self, settings: Settings, name: str | None = None):
+        self.settings = settings
+        self.engine = make_engine(settings.database_url)
+        self.id = name or f"{socket.gethostname()}:{os.getpid()}"
+        self.started = time.time()
+
+    def run_forever(self, stop: threading.Event) -> None:
+        beat = threading.Thread(target=self._beat, args=(stop,), daemon=True, name="heartbeat")
+        beat.start()
+        log.info("worker %s started", self.id)
+        while not stop.is_set():
+            try:
+                if not self.run_once():
+                    stop.wait(self.settings.poll_seconds)
+            except Exception:  # a database hiccup: log, wait, go on
+                log.exception("worker %s: error outside a job", self.id)
+                stop.wait(1.0)
+        log.info("worker %s stopped", self.id)
+
+    def _beat(self, stop: threading.Event) -> None:
+        while not stop.is_set():
+            try:
+                heartbeat(self.engine, self.id, self.started)
+            except Exception:
+                log.warning("worker %s: heartbeat failed", self.id, exc_info=True)
+            stop.wait(self.settings.worker_heartbeat_seconds)
+
+    def run_once(self) -> bool:
+        """Claim and finish one job; False when none was due."""
+        claim = queue.claim(self.engine, self.id, self.settings.lease_seconds)
+        if claim is None:
+            return False
+        if claim.attempt > claim.max_attempts:  # its workers kept dying: give up on it
+            queue.fail(self.engine, claim, self.id, f"abandoned after {claim.max_attempts} attempts whose workers "
+                       "stopped without finishing", 0.0, retry=False)
+            return True
+        lease = _Lease()
+        keeper = threading.Thread(target=self._keep_lease, args=(claim, lease), daemon=True, name="lease")
+        keeper.start()
+        try:
+            result = run(unpack(claim.request_gz), progress=self._progress(lease))
+        except Abandoned:
+            log.warning("job %s: lease lost at attempt %d; nothing written", claim.job_id, claim.attempt)
+            return True
+        except InputError as exc:  # refused at the door normally; if not, retrying cannot help
+            queue.fail(self.engine, claim, self.id, f"bad input: {exc}", 0.0, retry=False)
+            return True
+        except Exception as exc:  # noqa: BLE001 - any failure of the computation is recorded
+            log.error("job %s attempt %d failed: %s", claim.job_id, claim.attempt, traceback.format_exc())
+            status = queue.fail(self.engine, claim, self.id, f"{type(exc).__name__}: {exc}",
+                                self.settings.retry_backoff_seconds)
+            log.info("job %s is now %s", claim.job_id, status or "(lease lost)")
+            return True
+        finally:
+            lease.finished.set()
+            keeper.join()
+        if not queue.succeed(self.engine, claim, self.id, pack(result)):
+            log.warning("job %s: lease lost before the result was stored; discarded", claim.job_id)
+        return True
+
+    def _progress(self, lease: _Lease):
+        def report(done: int, total: int) -> None:
+            if lease.lost:
+                raise Abandoned
+            lease.done, lease.total = done, total
+
+        return report
+
+    def _keep_lease(self, claim: queue.Claim, lease: _Lease) -> None:
+        # Renew well inside the lease, and at least every second so that progress shows.
+        interval = min(self.settings.lease_seconds / 3.0, 1.0)
+        while not lease.finished.wait(interval):
+            try:
+                if not queue.renew(self.engine, claim, self.id, self.settings.lease_seconds, lease.done, lease.total):
+                    lease.lost = True
+                    return
+            except Exception:
+                log.warning("job %s: lease renewal failed; will retry", claim.job_id, exc_info=True)
