@@ -118,7 +118,7 @@ class JobWorker:
         finally:
             lease.finished.set()
             keeper.join()
-        if not queue.succeed(self.engine, claim, self.id, pack(result)):
+        if not queue.succeed(self.engine, claim, self.id, pack(result), len(result["cases"])):
             log.warning("job %s: lease lost before the result was stored; discarded", claim.job_id)
         return True
 
