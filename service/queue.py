@@ -78,7 +78,7 @@ def renew(engine: Engine, claim_: Claim, worker_id: str, lease_seconds: float, d
         return connection.execute(statement).rowcount == 1
 
 
-def succeed(engine: Engine, claim_: Claim, worker_id: str, result_gz: bytes) -> bool:
+def succeed(engine: Engine, claim_: Claim, worker_id: str, result_gz: bytes, frames: int) -> bool:
     """Store the result and finish the job, if this worker still holds this attempt."""
     statement = (
         update(JOBS)
@@ -89,7 +89,8 @@ def succeed(engine: Engine, claim_: Claim, worker_id: str, result_gz: bytes) -> 
             finished_at=time.time(),
             lease_owner=None,
             lease_expires_at=None,
-            progress_done=JOBS.c.progress_total,
+            progress_done=frames,
+            progress_total=frames,
             error=None,
         )
     )
