@@ -252,9 +252,16 @@ def _service_command(args: argparse.Namespace) -> int:
     except ImportError as exc:  # pragma: no cover - only without the service extra
         print(f"dea: the service needs its extra: pip install 'dea-engine[service]' ({exc})", file=sys.stderr)
         return 1
-    overrides = {k: v for k, v in {"workers": getattr(args, "workers", None), "host": getattr(args, "host", None),
-                                   "port": getattr(args, "port", None),
-                                   "database_url": getattr(args, "database_url", None)}.items() if v is not None}
+    overrides = {
+        k: v
+        for k, v in {
+            "workers": getattr(args, "workers", None),
+            "host": getattr(args, "host", None),
+            "port": getattr(args, "port", None),
+            "database_url": getattr(args, "database_url", None),
+        }.items()
+        if v is not None
+    }
     settings = Settings(**overrides)
     if args.command == "serve":
         processes.serve(settings)

@@ -202,15 +202,29 @@ def field_path(loc: tuple[str | int, ...]) -> str:
     return json_path(_request_path(loc, _TAGGED_UNIONS))
 
 
+def describe_error(item: dict, path: str) -> FieldProblem:
+    """One Pydantic error as a field problem: a missing or unknown union tag is named by
+    its discriminator field (``analysis``, ``geometry.kind``), an extra field says so."""
+    message = str(item["msg"]).removeprefix("Value error, ")
+    if item["type"] in ("union_tag_invalid", "union_tag_not_found"):
+        tag = str(item.get("ctx", {}).get("discriminator", "")).strip("'")
+        if tag and not tag.startswith("_"):
+            path = f"{path}.{tag}" if path else tag
+        if item["type"] == "union_tag_invalid":
+            message = f"{item.get('ctx', {}).get('tag')!r} is not one of {item.get('ctx', {}).get('expected_tags')}"
+        else:
+            message = "required"
+    elif item["type"] == "extra_forbidden":
+        message = "unknown field (not part of the contract)"
+    return FieldProblem(path, message)
+
+
 def problems_from_validation(error: ValidationError, unions: dict[str, set[str]] | None = None) -> InputError:
     """Turn Pydantic's errors into an ``InputError`` of JSON paths and plain reasons."""
     problems = []
     for item in error.errors(include_url=False):
         loc = _request_path(tuple(item["loc"]), _TAGGED_UNIONS if unions is None else unions)
-        message = item["msg"].removeprefix("Value error, ")
-        if item["type"] == "extra_forbidden":
-            message = "unknown field (not part of the contract)"
-        problems.append(FieldProblem(json_path(loc), message))
+        problems.append(describe_error(item, json_path(loc)))
     return InputError(problems)
 
 
@@ -405,7 +419,9 @@ class ActivityLoads(ContractModel):
 
 
 def _loads_kind(value: object) -> str:
-    return "cases" if isinstance(value, dict) and "cases" in value else "activity"
+    """Which loads model: a dict when validating, a model instance when serialising."""
+    has_cases = "cases" in value if isinstance(value, dict) else hasattr(value, "cases")
+    return "cases" if has_cases else "activity"
 
 
 HipLoads = Annotated[

@@ -25,7 +25,7 @@ from dea_engine.errors import json_path
 from dea_engine.hip.analysis import articulation_for
 from dea_engine.hip.geometry import REGIONS
 from dea_engine.hip.loads import describe_activities
-from dea_engine.schemas import HipRequest, field_path
+from dea_engine.schemas import HipRequest, describe_error, field_path
 
 from . import jobs
 from .db import make_engine, session_factory
@@ -131,10 +131,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         for item in exc.errors():
             loc = tuple(item["loc"])
             where = field_path(loc[1:]) if loc and loc[0] == "body" else json_path(loc[1:] or loc)
-            message = str(item["msg"]).removeprefix("Value error, ")
-            if item["type"] == "extra_forbidden":
-                message = "unknown field (not part of the contract)"
-            fields.append({"field": where, "message": message})
+            fields.append(describe_error(item, where).__dict__)
         return problem(422, "Invalid request", "; ".join(f"{f['field']}: {f['message']}" for f in fields), fields)
 
     @app.exception_handler(InputError)

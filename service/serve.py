@@ -60,19 +60,22 @@ class WorkerPool:
     def _start(self, k: int):
         name = f"{self.prefix}:{os.getpid()}:{k}"
         with _one_blas_thread():
-            process = self.context.Process(target=_worker_process, args=(self.settings_json, name, self.stop),
-                                           name=f"dea-worker-{k}", daemon=False)
+            process = self.context.Process(
+                target=_worker_process, args=(self.settings_json, name, self.stop), name=f"dea-worker-{k}", daemon=False
+            )
             process.start()
         return process
 
     def supervise(self, every_seconds: float = 1.0) -> None:
         """Restart any worker that died (in a background thread)."""
+
         def watch():
             while not self._watching.wait(every_seconds) and not self.stop.is_set():
                 for k, process in enumerate(self.processes):
                     if not process.is_alive() and not self.stop.is_set():
-                        log.warning("worker %d (pid %s) died with %s; starting it again", k, process.pid,
-                                    process.exitcode)
+                        log.warning(
+                            "worker %d (pid %s) died with %s; starting it again", k, process.pid, process.exitcode
+                        )
                         self.processes[k] = self._start(k)
 
         threading.Thread(target=watch, daemon=True, name="supervisor").start()
@@ -102,8 +105,13 @@ def serve(settings: Settings) -> None:
     pool = WorkerPool(settings, settings.workers, "serve")
     pool.supervise()
     try:
-        log.info("serving on http://%s:%d with %d workers, database %s", settings.host, settings.port,
-                 settings.workers, _redacted(settings.database_url))
+        log.info(
+            "serving on http://%s:%d with %d workers, database %s",
+            settings.host,
+            settings.port,
+            settings.workers,
+            _redacted(settings.database_url),
+        )
         uvicorn.run(create_app(settings), host=settings.host, port=settings.port, log_level="info")
     finally:
         pool.close()

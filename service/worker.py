@@ -50,11 +50,17 @@ class _Lease:
 def heartbeat(engine: Engine, worker_id: str, started: float) -> None:
     """Insert or refresh this worker's row."""
     now = time.time()
-    values = {"id": worker_id, "host": socket.gethostname(), "pid": os.getpid(), "started_at": started,
-              "last_seen": now}
+    values = {
+        "id": worker_id,
+        "host": socket.gethostname(),
+        "pid": os.getpid(),
+        "started_at": started,
+        "last_seen": now,
+    }
     dialect = sqlite if is_sqlite(str(engine.url)) else postgresql
-    statement = dialect.insert(Worker).values(**values).on_conflict_do_update(
-        index_elements=["id"], set_={"last_seen": now})
+    statement = (
+        dialect.insert(Worker).values(**values).on_conflict_do_update(index_elements=["id"], set_={"last_seen": now})
+    )
     with engine.begin() as connection:
         connection.execute(statement)
 
@@ -95,8 +101,14 @@ class JobWorker:
         if claim is None:
             return False
         if claim.attempt > claim.max_attempts:  # its workers kept dying: give up on it
-            queue.fail(self.engine, claim, self.id, f"abandoned after {claim.max_attempts} attempts whose workers "
-                       "stopped without finishing", 0.0, retry=False)
+            queue.fail(
+                self.engine,
+                claim,
+                self.id,
+                f"abandoned after {claim.max_attempts} attempts whose workers stopped without finishing",
+                0.0,
+                retry=False,
+            )
             return True
         lease = _Lease()
         keeper = threading.Thread(target=self._keep_lease, args=(claim, lease), daemon=True, name="lease")
@@ -109,10 +121,11 @@ class JobWorker:
         except InputError as exc:  # refused at the door normally; if not, retrying cannot help
             queue.fail(self.engine, claim, self.id, f"bad input: {exc}", 0.0, retry=False)
             return True
-        except Exception as exc:  # noqa: BLE001 - any failure of the computation is recorded
+        except Exception as exc:
             log.error("job %s attempt %d failed: %s", claim.job_id, claim.attempt, traceback.format_exc())
-            status = queue.fail(self.engine, claim, self.id, f"{type(exc).__name__}: {exc}",
-                                self.settings.retry_backoff_seconds)
+            status = queue.fail(
+                self.engine, claim, self.id, f"{type(exc).__name__}: {exc}", self.settings.retry_backoff_seconds
+            )
             log.info("job %s is now %s", claim.job_id, status or "(lease lost)")
             return True
         finally:

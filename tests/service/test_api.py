@@ -1,0 +1,177 @@
+"""The HTTP API in-process (TestClient) on SQLite and PostgreSQL: contract at the door,
+problem+json errors, jobs, pagination, idempotency, cancellation, results."""
+
+import copy
+import gzip
+import json
+from pathlib import Path
+
+import pytest
+from fastapi.testclient import TestClient
+from sqlalchemy import func, select
+
+from service.app import create_app
+from service.db import make_engine
+from service.models import Job
+from service.worker import JobWorker, heartbeat
+
+ROOT = Path(__file__).resolve().parents[2]
+HIP = json.loads((ROOT / "examples" / "typical_hip_radiograph.json").read_text())
+SMALL = {
+    "analysis": "hip_contact",
+    "geometry": {"kind": "spherical_cap", "radius_mm": 25.0, "axis": [0, 1, 0], "half_angle_deg": 90},
+    "mesh": {"element_area_mm2": 4.0},
+    "loads": {"cases": [{"label": "axial", "force_n": [0, 2000, 0]}]},
+}
+
+
+@pytest.fixture
+def client(settings):
+    with TestClient(create_app(settings)) as c:
+        yield c
+
+
+def _jobs(settings) -> int:
+    with make_engine(settings.database_url).connect() as connection:
+        return connection.execute(select(func.count()).select_from(Job)).scalar_one()
+
+
+def test_submit_poll_and_fetch(client, settings):
+    response = client.post("/v1/jobs", json=SMALL)
+    assert response.status_code == 202
+    job = response.json()
+    assert response.headers["location"] == f"/v1/jobs/{job['id']}" == job["links"]["self"]
+    assert job["status"] == "queued" and job["attempts"] == 0
+    pending = client.get(f"/v1/jobs/{job['id']}/result")
+    assert pending.status_code == 409 and pending.headers["content-type"] == "application/problem+json"
+    assert JobWorker(settings, "test-worker").run_once()
+    done = client.get(f"/v1/jobs/{job['id']}").json()
+    assert done["status"] == "succeeded" and done["attempts"] == 1 and done["progress"] == {"done": 1, "total": 1}
+    result = client.get(f"/v1/jobs/{job['id']}/result").json()
+    from dea_engine import run
+
+    assert result == json.loads(json.dumps(run(SMALL)))  # the contract result, exactly as the engine gives it
+    zipped = client.get(f"/v1/jobs/{job['id']}/result", headers={"Accept-Encoding": "gzip"})
+    assert zipped.status_code == 200
+
+
+def test_bad_input_is_refused_at_the_door_and_nothing_is_stored(client, settings):
+    cases = [
+        ({**SMALL, "geometry": {**SMALL["geometry"], "radius_mm": -1}}, "geometry.radius_mm"),
+        ({**SMALL, "loads": {"cases": [{"label": "a", "force_n": [0, float("inf"), 0]}]}}, None),
+        ({**SMALL, "colour": "red"}, "colour"),
+        ({**SMALL, "loads": {"cases": [{"label": "zero", "force_n": [0, 0, 0]}]}}, "loads.cases[0].force_n"),
+        ({"analysis": "fem"}, "analysis"),
+    ]
+    for body, field in cases:
+        text = json.dumps(body, allow_nan=True).replace("Infinity", "1e999")
+        response = client.post("/v1/jobs", content=text, headers={"content-type": "application/json"})
+        assert response.status_code == 422, response.text
+        problem = response.json()
+        assert response.headers["content-type"] == "application/problem+json"
+        assert problem["status"] == 422 and problem["errors"]
+        if field:
+            assert field in [e["field"] for e in problem["errors"]], problem
+    radiograph = copy.deepcopy(HIP)
+    radiograph["geometry"]["anterior_edge_mm"] = radiograph["geometry"]["anterior_edge_mm"][::-1]
+    response = client.post("/v1/jobs", json=radiograph)
+    assert response.status_code == 422 and "crosses itself" in response.json()["detail"]
+    assert _jobs(settings) == 0
+
+
+def test_unknown_job_is_404_and_bad_json_is_422(client):
+    response = client.get("/v1/jobs/0123456789abcdef")
+    assert response.status_code == 404 and response.json()["title"] == "Not found"
+    response = client.post("/v1/jobs", content="{not json", headers={"content-type": "application/json"})
+    assert response.status_code == 422
+
+
+def test_body_over_the_limit_is_413(tmp_path, backend):
+    from tests.service.conftest import fresh_settings
+
+    settings = fresh_settings(backend, tmp_path, max_body_bytes=2048)
+    with TestClient(create_app(settings)) as client:
+        big = {**SMALL, "loads": {"cases": [{"label": f"c{k}", "force_n": [0, 1000 + k, 0]} for k in range(100)]}}
+        response = client.post("/v1/jobs", json=big)
+        assert response.status_code == 413 and response.headers["content-type"] == "application/problem+json"
+        assert client.post("/v1/jobs", json=SMALL).status_code == 202
+
+
+def test_idempotency_key(client, settings):
+    first = client.post("/v1/jobs", json=SMALL, headers={"Idempotency-Key": "plan-42"})
+    again = client.post("/v1/jobs", json=SMALL, headers={"Idempotency-Key": "plan-42"})
+    assert first.json()["id"] == again.json()["id"]
+    other = {**SMALL, "loads": {"cases": [{"label": "axial", "force_n": [0, 2500, 0]}]}}
+    clash = client.post("/v1/jobs", json=other, headers={"Idempotency-Key": "plan-42"})
+    assert clash.status_code == 409
+    assert _jobs(settings) == 1
+
+
+def test_listing_filters_and_pages(client):
+    ids = [client.post("/v1/jobs", json=SMALL).json()["id"] for _ in range(7)]
+    seen, cursor = [], None
+    while True:
+        params = {"limit": 3} | ({"cursor": cursor} if cursor else {})
+        page = client.get("/v1/jobs", params=params).json()
+        seen += [j["id"] for j in page["items"]]
+        cursor = page["next_cursor"]
+        if cursor is None:
+            break
+    assert seen == ids[::-1]  # newest first, each once
+    assert len(client.get("/v1/jobs", params={"status": "succeeded"}).json()["items"]) == 0
+    assert client.get("/v1/jobs", params={"status": "weird"}).status_code == 422
+    assert client.get("/v1/jobs", params={"cursor": "###"}).status_code == 422
+
+
+def test_cancel_then_delete(client, settings):
+    job = client.post("/v1/jobs", json=SMALL).json()
+    cancelled = client.delete(f"/v1/jobs/{job['id']}")
+    assert cancelled.status_code == 200 and cancelled.json()["status"] == "cancelled"
+    assert not JobWorker(settings, "w").run_once()  # a cancelled job is not claimed
+    assert client.get(f"/v1/jobs/{job['id']}/result").status_code == 409
+    assert client.delete(f"/v1/jobs/{job['id']}").status_code == 204
+    assert client.get(f"/v1/jobs/{job['id']}").status_code == 404
+
+
+def test_pictures_of_a_result(client, settings):
+    job = client.post("/v1/jobs", json=SMALL).json()
+    JobWorker(settings, "w").run_once()
+    png = client.get(f"/v1/jobs/{job['id']}/result.png", params={"case": "axial"})
+    assert png.status_code == 200 and png.content[:4] == b"\x89PNG"
+    glb = client.get(f"/v1/jobs/{job['id']}/result.glb")
+    assert glb.status_code == 200 and glb.content[:4] == b"glTF"
+    assert client.get(f"/v1/jobs/{job['id']}/result.png", params={"case": "nope"}).status_code == 422
+
+
+def test_activities_preview_health_and_readiness(client, settings):
+    activities = client.get("/v1/activities").json()
+    assert len(activities) == 8 and all("assumed" in a["posture_is"] for a in activities)
+    preview = client.post("/v1/geometry/preview", json={"geometry": HIP["geometry"]}).json()
+    assert preview["ce_angle_deg"] == pytest.approx(35.2, abs=0.1) and preview["elements"] > 3000
+    bad = client.post(
+        "/v1/geometry/preview",
+        json={
+            "geometry": {**HIP["geometry"], "femoral_head": {"contour_mm": [[0, 0], [1, 1], [2, 2], [3, 3], [4, 4]]}}
+        },
+    )
+    assert bad.status_code == 422 and bad.json()["errors"][0]["field"] == "geometry.femoral_head.contour_mm"
+    assert client.get("/healthz").json() == {"status": "ok"}
+    not_ready = client.get("/readyz")
+    assert not_ready.status_code == 503 and not_ready.json()["live_workers"] == 0
+    heartbeat(make_engine(settings.database_url), "w1", 0.0)
+    ready = client.get("/readyz")
+    assert ready.status_code == 200 and ready.json() == {
+        "status": "ready",
+        "database": True,
+        "migrations_at_head": True,
+        "live_workers": 1,
+    }
+
+
+def test_stored_result_is_compact(client, settings):
+    job = client.post("/v1/jobs", json=HIP).json()  # 101 frames x 3,716 elements
+    JobWorker(settings, "w").run_once()
+    with make_engine(settings.database_url).connect() as connection:
+        stored = connection.execute(select(Job.result_gz).where(Job.id == job["id"])).scalar_one()
+    assert len(stored) < 4_000_000  # measured 2.8 MB; the JSON itself is 6.9 MB
+    assert len(gzip.decompress(stored)) > 6_000_000
