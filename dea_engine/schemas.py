@@ -169,7 +169,7 @@ class RbsmRequest(ContractModel):
     bodies: Annotated[list[Body], Field(min_length=2)]
     interfaces: Annotated[list[Interface], Field(min_length=1)]
     loads: RbsmLoads
-    solver: SolverSettings = SolverSettings()
+    solver: SolverSettings = Field(default_factory=SolverSettings)
 
 
 #: Union fields whose discriminator tag Pydantic puts into an error's location; the tag
@@ -435,7 +435,7 @@ class HipRequest(ContractModel):
 
     analysis: Literal["hip_contact"]
     geometry: HipGeometry
-    cartilage: Cartilage = LinearCartilage()
-    mesh: MeshSettings = MeshSettings()
+    cartilage: Cartilage = Field(default_factory=LinearCartilage)
+    mesh: MeshSettings = Field(default_factory=MeshSettings)
     loads: HipLoads
-    solver: SolverSettings = SolverSettings()
+    solver: SolverSettings = Field(default_factory=SolverSettings)

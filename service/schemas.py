@@ -103,7 +103,7 @@ class PreviewRequest(BaseModel):
     )
 
     geometry: HipGeometry
-    mesh: MeshSettings = MeshSettings()
+    mesh: MeshSettings = Field(default_factory=MeshSettings)
 
 
 class Preview(BaseModel):

@@ -12,7 +12,7 @@ import multiprocessing
 import os
 import signal
 import threading
-from contextlib import contextmanager
+from contextlib import asynccontextmanager, contextmanager
 
 from .settings import Settings
 
@@ -28,7 +28,17 @@ def _worker_process(settings_json: str, name: str, stop) -> None:  # runs in the
     settings = Settings.model_validate_json(settings_json)
     stopping = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stopping.set())
-    threading.Thread(target=lambda: (stop.wait(), stopping.set()), daemon=True).start()
+    parent = os.getppid()
+
+    def watch_parent() -> None:
+        # Stop when told to, or when the parent is gone (killed without a chance to tell us):
+        # a worker must not outlive the process that supervises it.
+        while not stop.wait(1.0):
+            if os.getppid() != parent:
+                break
+        stopping.set()
+
+    threading.Thread(target=watch_parent, daemon=True, name="parent-watch").start()
     JobWorker(settings, name).run_forever(stopping)
 
 
@@ -104,6 +114,18 @@ def serve(settings: Settings) -> None:
     upgrade(settings)
     pool = WorkerPool(settings, settings.workers, "serve")
     pool.supervise()
+    app = create_app(settings)
+    inner = app.router.lifespan_context
+
+    @asynccontextmanager
+    async def lifespan(application):
+        # Uvicorn re-raises SIGTERM after its graceful shutdown, so the `finally` below
+        # does not run then: the workers are stopped here, as the app shuts down.
+        async with inner(application) as state:
+            yield state
+        pool.close()
+
+    app.router.lifespan_context = lifespan
     try:
         log.info(
             "serving on http://%s:%d with %d workers, database %s",
@@ -112,7 +134,7 @@ def serve(settings: Settings) -> None:
             settings.workers,
             _redacted(settings.database_url),
         )
-        uvicorn.run(create_app(settings), host=settings.host, port=settings.port, log_level="info")
+        uvicorn.run(app, host=settings.host, port=settings.port, log_level="info")
     finally:
         pool.close()
 

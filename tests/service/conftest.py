@@ -50,3 +50,20 @@ def backend(request) -> str:
 @pytest.fixture
 def settings(backend, tmp_path) -> Settings:
     return fresh_settings(backend, tmp_path, lease_seconds=30.0, retry_backoff_seconds=0.0)
+
+
+def assert_results_close(a, b, rel: float = 1e-9, abs_: float = 1e-12, path: str = "") -> None:
+    """Two contract results agree: the same structure and strings, numbers within ``rel``
+    (workers run one BLAS thread, so sums come in another order: last bits differ)."""
+    if isinstance(a, dict):
+        assert isinstance(b, dict) and a.keys() == b.keys(), f"{path}: keys differ"
+        for key in a:
+            assert_results_close(a[key], b[key], rel, abs_, f"{path}.{key}")
+    elif isinstance(a, list):
+        assert isinstance(b, list) and len(a) == len(b), f"{path}: lengths differ"
+        for k, (x, y) in enumerate(zip(a, b, strict=True)):
+            assert_results_close(x, y, rel, abs_, f"{path}[{k}]")
+    elif isinstance(a, float) or isinstance(b, float):
+        assert abs(a - b) <= max(rel * max(abs(a), abs(b)), abs_), f"{path}: {a} != {b}"
+    else:
+        assert a == b, f"{path}: {a!r} != {b!r}"

@@ -1,0 +1,142 @@
+"""The durable queue on SQLite and PostgreSQL: atomic claims under concurrency, leases
+fenced by attempt, retries that end ``failed``, cancellation under a running worker."""
+
+import json
+import multiprocessing
+import time
+import uuid
+
+from sqlalchemy import select
+
+from service import queue
+from service.db import make_engine, session_factory, transaction
+from service.jobs import create
+from service.models import Job
+from service.settings import Settings
+from service.worker import JobWorker
+
+SMALL = {
+    "analysis": "hip_contact",
+    "geometry": {"kind": "spherical_cap", "radius_mm": 25.0, "axis": [0, 1, 0], "half_angle_deg": 90},
+    "mesh": {"element_area_mm2": 8.0},
+    "loads": {"cases": [{"label": "axial", "force_n": [0, 2000, 0]}]},
+}
+
+
+def _enqueue(settings, count: int, request=SMALL) -> list[str]:
+    factory = session_factory(make_engine(settings.database_url))
+    ids = []
+    with transaction(factory) as session:
+        for _ in range(count):
+            job, _ = create(session, request, settings, None)
+            ids.append(job.id)
+    return ids
+
+
+def _job(settings, job_id) -> Job:
+    with session_factory(make_engine(settings.database_url))() as session:
+        return session.scalar(select(Job).where(Job.id == job_id))
+
+
+def _claim_all(url: str, name: str, out, start) -> None:
+    engine = make_engine(url)
+    start.wait()  # every process is up before any claims: the claims really race
+    claimed = []
+    while (c := queue.claim(engine, name, 60.0)) is not None:
+        claimed.append(c.job_id)
+    out.put(claimed)
+
+
+def test_concurrent_claims_take_each_job_once(settings):
+    ids = _enqueue(settings, 120)
+    context = multiprocessing.get_context("spawn")
+    out = context.Queue()
+    start = context.Barrier(6)
+    processes = [
+        context.Process(target=_claim_all, args=(settings.database_url, f"p{k}", out, start)) for k in range(6)
+    ]
+    for p in processes:
+        p.start()
+    claimed = [out.get(timeout=120) for _ in processes]
+    for p in processes:
+        p.join(30)
+    everything = [job for batch in claimed for job in batch]
+    assert sorted(everything) == sorted(ids)  # each job exactly once, none lost
+    assert sum(1 for batch in claimed if batch) >= 2  # the claims really were concurrent
+
+
+def test_expired_lease_is_claimed_again_and_the_old_worker_is_fenced(settings):
+    (job_id,) = _enqueue(settings, 1)
+    engine = make_engine(settings.database_url)
+    first = queue.claim(engine, "slow", lease_seconds=0.2)
+    assert first is not None and first.attempt == 1
+    assert queue.claim(engine, "other", 60.0) is None  # held
+    time.sleep(0.3)
+    second = queue.claim(engine, "fast", 60.0)
+    assert second is not None and second.job_id == job_id and second.attempt == 2
+    assert not queue.renew(engine, first, "slow", 60.0, 1, 1)  # fenced
+    assert not queue.succeed(engine, first, "slow", b"stale", 1)
+    assert queue.succeed(engine, second, "fast", b"fresh", 1)
+    job = _job(settings, job_id)
+    assert job.status == "succeeded" and job.result_gz == b"fresh" and job.attempts == 2
+
+
+def test_failures_retry_with_backoff_then_end_failed(settings):
+    (job_id,) = _enqueue(settings, 1)
+    engine = make_engine(settings.database_url)
+    for attempt in range(1, settings.max_attempts + 1):
+        c = queue.claim(engine, "w", 60.0)
+        assert c is not None and c.attempt == attempt
+        status = queue.fail(engine, c, "w", f"boom {attempt}", backoff_seconds=0.05)
+        assert status == ("failed" if attempt == settings.max_attempts else "queued")
+        if status == "queued":
+            assert queue.claim(engine, "w", 60.0) is None  # not due during the backoff
+            time.sleep(0.05 * 2 ** (attempt - 1) + 0.05)
+    job = _job(settings, job_id)
+    assert job.status == "failed" and job.error == f"boom {settings.max_attempts}" and job.finished_at
+
+
+def test_a_computation_that_raises_fails_with_its_reason(settings, monkeypatch):
+    (job_id,) = _enqueue(settings, 1)
+    worker = JobWorker(settings, "w")
+
+    def explode(request, progress=None):
+        raise MemoryError("out of memory in the solver")
+
+    monkeypatch.setattr("service.worker.run", explode)
+    for _ in range(settings.max_attempts):
+        assert worker.run_once()
+    job = _job(settings, job_id)
+    assert job.status == "failed" and "MemoryError: out of memory" in job.error and job.attempts == 3
+
+
+def test_cancel_while_running_discards_the_result(settings):
+    (job_id,) = _enqueue(settings, 1)
+    engine = make_engine(settings.database_url)
+    c = queue.claim(engine, "w", 60.0)
+    factory = session_factory(engine)
+    from service.jobs import cancel_or_delete
+
+    with transaction(factory) as session:
+        cancel_or_delete(session, job_id)
+    assert not queue.renew(engine, c, "w", 60.0, 0, 1)
+    assert not queue.succeed(engine, c, "w", b"late", 1)
+    assert _job(settings, job_id).status == "cancelled"
+
+
+def test_worker_solves_what_the_engine_solves(settings):
+    from dea_engine import run
+    from service.store import unpack
+
+    (job_id,) = _enqueue(settings, 1)
+    assert JobWorker(settings, f"w-{uuid.uuid4().hex[:6]}").run_once()
+    job = _job(settings, job_id)
+    assert job.status == "succeeded"
+    assert unpack(job.result_gz) == json.loads(json.dumps(run(SMALL)))  # the engine is deterministic
+
+
+def test_settings_come_from_the_environment(monkeypatch):
+    monkeypatch.setenv("DEA_LEASE_SECONDS", "7.5")
+    monkeypatch.setenv("DEA_WORKERS", "3")
+    settings = Settings()
+    assert settings.lease_seconds == 7.5 and settings.workers == 3
