@@ -173,5 +173,5 @@ def test_stored_result_is_compact(client, settings):
     JobWorker(settings, "w").run_once()
     with make_engine(settings.database_url).connect() as connection:
         stored = connection.execute(select(Job.result_gz).where(Job.id == job["id"])).scalar_one()
-    assert len(stored) < 4_000_000  # measured 2.8 MB; the JSON itself is 6.9 MB
+    assert len(stored) < 4_000_000  # measured 3.0 MB; the JSON itself is 6.5 MB
     assert len(gzip.decompress(stored)) > 6_000_000

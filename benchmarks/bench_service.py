@@ -1,0 +1,141 @@
+"""Service benchmark: a real `dea serve` (uvicorn + 2 workers) on loopback, SQLite and PostgreSQL.
+
+For each database it prints:
+
+* submit-to-result latency of a one-frame job: POST, poll the job every 2 ms until it
+  has succeeded, GET the result; the median (p50) and p90 over ``--latency-jobs`` jobs
+  sent one at a time;
+* throughput: ``--jobs`` one-frame jobs submitted by 4 client threads, then the time
+  until the last succeeded (jobs per second through the 2 workers);
+* the server's peak RSS (API process and workers, MB).
+
+The one-frame job is a congruent hemisphere, 2 mm² elements (1,963 springs).
+Usage: ``python benchmarks/bench_service.py [--jobs 500] [--latency-jobs 50] [--skip-postgres]``
+PostgreSQL: DEA_BENCH_POSTGRES_URL (default postgresql+psycopg://postgres@127.0.0.1:5432/test; its
+tables ``jobs``, ``workers`` and ``alembic_version`` are dropped first).
+"""
+
+from __future__ import annotations
+
+import argparse
+import concurrent.futures
+import os
+import socket
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import httpx
+from sqlalchemy import create_engine, text
+
+JOB = {
+    "analysis": "hip_contact",
+    "geometry": {"kind": "spherical_cap", "radius_mm": 25.0, "axis": [0, 1, 0], "half_angle_deg": 90},
+    "mesh": {"element_area_mm2": 2.0},
+    "loads": {"cases": [{"label": "axial", "force_n": [0, 2000, 0]}]},
+}
+
+
+def _port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _rss_mb(pid: int) -> float:
+    pids = [pid] + [
+        int(p) for p in subprocess.run(["pgrep", "-P", str(pid)], capture_output=True, text=True).stdout.split()
+    ]
+    total = 0
+    for p in pids:
+        try:
+            for line in Path(f"/proc/{p}/status").read_text().splitlines():
+                if line.startswith("VmHWM:"):
+                    total += int(line.split()[1])
+        except FileNotFoundError:
+            pass
+    return total / 1024
+
+
+def _wait(client: httpx.Client, job_id: str, poll: float) -> None:
+    while client.get(f"/v1/jobs/{job_id}").json()["status"] != "succeeded":
+        time.sleep(poll)
+
+
+def bench(url: str, jobs: int, latency_jobs: int) -> None:
+    port = _port()
+    env = os.environ | {"DEA_DATABASE_URL": url, "DEA_PORT": str(port), "DEA_WORKERS": "2"}
+    with tempfile.TemporaryDirectory() as folder:
+        server = subprocess.Popen(
+            [sys.executable, "-m", "dea_engine.cli", "serve"],
+            env=env,
+            cwd=folder,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
+        try:
+            base = f"http://127.0.0.1:{port}"
+            with httpx.Client(base_url=base, timeout=30) as client:
+                for _ in range(600):
+                    try:
+                        if client.get("/readyz").json().get("live_workers") == 2:
+                            break
+                    except (httpx.TransportError, ValueError):
+                        pass
+                    time.sleep(0.1)
+                latencies = []
+                for _ in range(latency_jobs):
+                    t0 = time.perf_counter()
+                    job_id = client.post("/v1/jobs", json=JOB).json()["id"]
+                    _wait(client, job_id, 0.002)
+                    client.get(f"/v1/jobs/{job_id}/result", headers={"Accept-Encoding": "gzip"})
+                    latencies.append(time.perf_counter() - t0)
+                t0 = time.perf_counter()
+
+                def submit(_k: int) -> str:
+                    return client.post("/v1/jobs", json=JOB).json()["id"]
+
+                with concurrent.futures.ThreadPoolExecutor(4) as pool:
+                    ids = list(pool.map(submit, range(jobs)))
+                submitted = time.perf_counter() - t0
+                for job_id in ids[::-1]:
+                    _wait(client, job_id, 0.01)
+                total = time.perf_counter() - t0
+                statuses = {client.get(f"/v1/jobs/{j}").json()["status"] for j in ids}
+            latencies.sort()
+            kind = url.split(":", 1)[0]
+            print(
+                f"{kind:<22} latency p50 {statistics.median(latencies) * 1e3:6.1f} ms, "
+                f"p90 {latencies[int(0.9 * len(latencies))] * 1e3:6.1f} ms ({latency_jobs} jobs one at a time)"
+            )
+            print(
+                f"{'':<22} {jobs} jobs: submitted in {submitted:.2f} s, all done in {total:.2f} s "
+                f"({jobs / total:.0f} jobs/s), statuses {sorted(statuses)}; peak RSS {_rss_mb(server.pid):.0f} MB"
+            )
+        finally:
+            server.terminate()
+            server.wait(30)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--jobs", type=int, default=500)
+    parser.add_argument("--latency-jobs", type=int, default=50)
+    parser.add_argument("--skip-postgres", action="store_true")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as folder:
+        bench(f"sqlite:///{folder}/bench.sqlite3", args.jobs, args.latency_jobs)
+    if not args.skip_postgres:
+        url = os.environ.get("DEA_BENCH_POSTGRES_URL", "postgresql+psycopg://postgres@127.0.0.1:5432/test")
+        engine = create_engine(url)
+        with engine.begin() as connection:
+            connection.execute(text("DROP TABLE IF EXISTS jobs, workers, alembic_version CASCADE"))
+        engine.dispose()
+        bench(url, args.jobs, args.latency_jobs)
+
+
+if __name__ == "__main__":
+    main()
