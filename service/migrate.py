@@ -8,6 +8,7 @@ from alembic.runtime.migration import MigrationContext
 from alembic.script import ScriptDirectory
 from sqlalchemy import Engine
 
+from .db import make_engine
 from .settings import ROOT, Settings
 
 
@@ -18,12 +19,26 @@ def alembic_config(settings: Settings) -> Config:
     return config
 
 
+def _run(settings: Settings, action, revision: str) -> None:
+    # Through the service's own engine: it creates a SQLite file's folder and sets the
+    # pragmas (WAL, busy timeout) that the queue relies on.
+    engine = make_engine(settings.database_url)
+    try:
+        with engine.connect() as connection:
+            config = alembic_config(settings)
+            config.attributes["connection"] = connection
+            action(config, revision)
+            connection.commit()
+    finally:
+        engine.dispose()
+
+
 def upgrade(settings: Settings, revision: str = "head") -> None:
-    command.upgrade(alembic_config(settings), revision)
+    _run(settings, command.upgrade, revision)
 
 
 def downgrade(settings: Settings, revision: str = "base") -> None:
-    command.downgrade(alembic_config(settings), revision)
+    _run(settings, command.downgrade, revision)
 
 
 def head_revision(settings: Settings) -> str | None:

@@ -1,0 +1,35 @@
+# syntax=docker/dockerfile:1
+# The DEA service: `dea serve` (API and 2 workers) on SQLite in /data, port 8000.
+# For PostgreSQL and workers on other machines, set DEA_DATABASE_URL and run
+# `dea worker` from the same image (see README, Deployment).
+
+FROM python:3.11-slim AS build
+WORKDIR /src
+COPY pyproject.toml README.md alembic.ini ./
+COPY dea_engine ./dea_engine
+COPY service ./service
+COPY migrations ./migrations
+RUN python -m venv /opt/dea \
+    && /opt/dea/bin/pip install --no-cache-dir ".[service]"
+
+FROM python:3.11-slim
+RUN groupadd --system --gid 10001 dea \
+    && useradd --system --uid 10001 --gid dea --home-dir /app --shell /usr/sbin/nologin dea \
+    && mkdir -p /data /app && chown 10001:10001 /data
+COPY --from=build /opt/dea /opt/dea
+COPY --chown=10001:10001 alembic.ini /app/alembic.ini
+COPY --chown=10001:10001 migrations /app/migrations
+ENV PATH="/opt/dea/bin:${PATH}" \
+    PYTHONUNBUFFERED=1 \
+    DEA_HOST=0.0.0.0 \
+    DEA_PORT=8000 \
+    DEA_WORKERS=2 \
+    DEA_DATABASE_URL=sqlite:////data/dea.sqlite3 \
+    DEA_MIGRATIONS_DIR=/app/migrations
+WORKDIR /app
+USER 10001:10001
+VOLUME ["/data"]
+EXPOSE 8000
+HEALTHCHECK --interval=30s --timeout=5s --start-period=20s --retries=3 \
+    CMD ["python", "-c", "import urllib.request, sys; sys.exit(0 if urllib.request.urlopen('http://127.0.0.1:8000/healthz', timeout=4).status == 200 else 1)"]
+CMD ["dea", "serve"]
