@@ -177,3 +177,36 @@ def test_stopping_dea_serve_stops_its_workers(tmp_path):
         if Path(f"/proc/{pid}").exists() and "zombie" not in Path(f"/proc/{pid}/status").read_text().lower()
     ]
     assert alive == [], f"workers outlived dea serve: {alive}"
+
+
+def test_api_alone_and_workers_elsewhere_on_postgres(tmp_path):
+    """The layout for many machines: `dea serve --workers 0` and a separate
+    `dea worker --concurrency 2`, sharing only PostgreSQL."""
+    reset_postgres(POSTGRES_URL)
+    port = free_port()
+    env = os.environ | {"DEA_DATABASE_URL": POSTGRES_URL, "DEA_PORT": str(port)}
+    api = subprocess.Popen([sys.executable, "-m", "dea_engine.cli", "serve", "--workers", "0"], env=env,
+                           cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    workers = None
+    base = f"http://127.0.0.1:{port}"
+    try:
+        for _ in range(300):
+            try:
+                ready = httpx.get(f"{base}/readyz", timeout=1)
+                break
+            except httpx.TransportError:
+                time.sleep(0.1)
+        assert ready.status_code == 503 and ready.json()["live_workers"] == 0  # no workers yet: not ready
+        job_id = httpx.post(f"{base}/v1/jobs", json=HIP).json()["id"]
+        time.sleep(0.3)
+        assert httpx.get(f"{base}/v1/jobs/{job_id}").json()["status"] == "queued"
+        workers = subprocess.Popen([sys.executable, "-m", "dea_engine.cli", "worker", "--concurrency", "2"], env=env,
+                                   cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        job = wait_for(base, job_id)
+        assert job["status"] == "succeeded"
+        assert httpx.get(f"{base}/readyz").json()["live_workers"] == 2
+    finally:
+        for process in (workers, api):
+            if process is not None:
+                process.terminate()
+                process.wait(30)
