@@ -204,7 +204,12 @@ def test_api_alone_and_workers_elsewhere_on_postgres(tmp_path):
                                    cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         job = wait_for(base, job_id)
         assert job["status"] == "succeeded"
-        assert httpx.get(f"{base}/readyz").json()["live_workers"] == 2
+        for _ in range(100):  # the second worker may beat after the first finished the job
+            if httpx.get(f"{base}/readyz").json()["live_workers"] == 2:
+                break
+            time.sleep(0.1)
+        assert httpx.get(f"{base}/readyz").json() == {"status": "ready", "database": True,
+                                                      "migrations_at_head": True, "live_workers": 2}
     finally:
         for process in (workers, api):
             if process is not None:
