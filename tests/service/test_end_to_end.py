@@ -168,6 +168,10 @@ def test_stopping_dea_serve_stops_its_workers(tmp_path):
         time.sleep(0.1)
     children = subprocess.run(["pgrep", "-P", str(process.pid)], capture_output=True, text=True).stdout.split()
     assert len(children) >= 2
+    workers = [pid for pid in children if b"spawn_main" in Path(f"/proc/{pid}/cmdline").read_bytes()]
+    assert len(workers) == 2
+    for pid in workers:  # spawned with one BLAS thread each
+        assert b"OPENBLAS_NUM_THREADS=1" in Path(f"/proc/{pid}/environ").read_bytes().split(b"\0")
     process.send_signal(signal.SIGTERM)
     process.wait(30)
     time.sleep(0.5)
