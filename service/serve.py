@@ -12,6 +12,7 @@ import multiprocessing
 import os
 import signal
 import threading
+import time
 from contextlib import asynccontextmanager, contextmanager
 
 from .settings import Settings
@@ -20,9 +21,9 @@ log = logging.getLogger("dea.serve")
 ONE_THREAD = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
 
 
-def _worker_process(settings_json: str, name: str, stop) -> None:  # runs in the child
+def _worker_process(settings_json: str, name: str) -> None:  # runs in the child
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent stops us through `stop`
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent stops us with SIGTERM
     from .worker import JobWorker
 
     settings = Settings.model_validate_json(settings_json)
@@ -31,12 +32,11 @@ def _worker_process(settings_json: str, name: str, stop) -> None:  # runs in the
     parent = os.getppid()
 
     def watch_parent() -> None:
-        # Stop when told to, or when the parent is gone (killed without a chance to tell us):
-        # a worker must not outlive the process that supervises it.
-        while not stop.wait(1.0):
+        # A worker must not outlive the process that supervises it (killed without a
+        # chance to stop us): when we are re-parented, stop.
+        while not stopping.wait(1.0):
             if os.getppid() != parent:
-                break
-        stopping.set()
+                stopping.set()
 
     threading.Thread(target=watch_parent, daemon=True, name="parent-watch").start()
     JobWorker(settings, name).run_forever(stopping)
@@ -57,21 +57,24 @@ def _one_blas_thread():
 
 
 class WorkerPool:
-    """N worker processes, restarted if they die, stopped together."""
+    """N worker processes, restarted if they die, stopped together with SIGTERM.
+
+    Stopping is by signal, not by a shared ``multiprocessing.Event``: that event's
+    ``set`` waits for every process sleeping on it to wake, and a child that died while
+    waiting never does, so ``set`` would hang for ever."""
 
     def __init__(self, settings: Settings, count: int, prefix: str):
         self.context = multiprocessing.get_context("spawn")
         self.settings_json = settings.model_dump_json()
-        self.stop = self.context.Event()
         self.prefix = prefix
+        self.closing = threading.Event()
         self.processes = [self._start(k) for k in range(count)]
-        self._watching = threading.Event()
 
     def _start(self, k: int):
         name = f"{self.prefix}:{os.getpid()}:{k}"
         with _one_blas_thread():
             process = self.context.Process(
-                target=_worker_process, args=(self.settings_json, name, self.stop), name=f"dea-worker-{k}", daemon=False
+                target=_worker_process, args=(self.settings_json, name), name=f"dea-worker-{k}", daemon=False
             )
             process.start()
         return process
@@ -80,9 +83,9 @@ class WorkerPool:
         """Restart any worker that died (in a background thread)."""
 
         def watch():
-            while not self._watching.wait(every_seconds) and not self.stop.is_set():
+            while not self.closing.wait(every_seconds):
                 for k, process in enumerate(self.processes):
-                    if not process.is_alive() and not self.stop.is_set():
+                    if not process.is_alive() and not self.closing.is_set():
                         log.warning(
                             "worker %d (pid %s) died with %s; starting it again", k, process.pid, process.exitcode
                         )
@@ -90,17 +93,20 @@ class WorkerPool:
 
         threading.Thread(target=watch, daemon=True, name="supervisor").start()
 
-    def wait(self) -> None:
-        for process in self.processes:
-            process.join()
-
     def close(self, timeout: float = 10.0) -> None:
-        self._watching.set()
-        self.stop.set()
+        """SIGTERM every worker (it stops after its current step), wait, then SIGKILL."""
+        if self.closing.is_set():
+            return
+        self.closing.set()
         for process in self.processes:
-            process.join(timeout)
             if process.is_alive():
                 process.terminate()
+        deadline = time.monotonic() + timeout
+        for process in self.processes:
+            process.join(max(0.0, deadline - time.monotonic()))
+            if process.is_alive():
+                log.warning("worker pid %s did not stop in %.0f s: killing it", process.pid, timeout)
+                process.kill()
                 process.join(2.0)
 
 

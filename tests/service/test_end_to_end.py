@@ -189,8 +189,13 @@ def test_api_alone_and_workers_elsewhere_on_postgres(tmp_path):
     reset_postgres(POSTGRES_URL)
     port = free_port()
     env = os.environ | {"DEA_DATABASE_URL": POSTGRES_URL, "DEA_PORT": str(port)}
-    api = subprocess.Popen([sys.executable, "-m", "dea_engine.cli", "serve", "--workers", "0"], env=env,
-                           cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    api = subprocess.Popen(
+        [sys.executable, "-m", "dea_engine.cli", "serve", "--workers", "0"],
+        env=env,
+        cwd=tmp_path,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
     workers = None
     base = f"http://127.0.0.1:{port}"
     try:
@@ -204,16 +209,25 @@ def test_api_alone_and_workers_elsewhere_on_postgres(tmp_path):
         job_id = httpx.post(f"{base}/v1/jobs", json=HIP).json()["id"]
         time.sleep(0.3)
         assert httpx.get(f"{base}/v1/jobs/{job_id}").json()["status"] == "queued"
-        workers = subprocess.Popen([sys.executable, "-m", "dea_engine.cli", "worker", "--concurrency", "2"], env=env,
-                                   cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        workers = subprocess.Popen(
+            [sys.executable, "-m", "dea_engine.cli", "worker", "--concurrency", "2"],
+            env=env,
+            cwd=tmp_path,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
         job = wait_for(base, job_id)
         assert job["status"] == "succeeded"
         for _ in range(100):  # the second worker may beat after the first finished the job
             if httpx.get(f"{base}/readyz").json()["live_workers"] == 2:
                 break
             time.sleep(0.1)
-        assert httpx.get(f"{base}/readyz").json() == {"status": "ready", "database": True,
-                                                      "migrations_at_head": True, "live_workers": 2}
+        assert httpx.get(f"{base}/readyz").json() == {
+            "status": "ready",
+            "database": True,
+            "migrations_at_head": True,
+            "live_workers": 2,
+        }
     finally:
         for process in (workers, api):
             if process is not None:

@@ -1,0 +1,128 @@
+"""Faults survived with real processes on SQLite and PostgreSQL: a worker killed with
+SIGKILL in the middle of a job, and the whole service killed and started again."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import httpx
+import pytest
+from sqlalchemy import create_engine, text
+
+from tests.service.conftest import POSTGRES_URL, reset_postgres
+from tests.service.test_end_to_end import free_port
+
+#: About 400,000 elements: a job of a second or two, long enough to be caught running.
+SLOW = {
+    "analysis": "hip_contact",
+    "geometry": {"kind": "spherical_cap", "radius_mm": 25.0, "axis": [0, 1, 0], "half_angle_deg": 90},
+    "mesh": {"element_area_mm2": 0.01},
+    "loads": {"cases": [{"label": "axial", "force_n": [0, 2000, 0]}]},
+}
+QUICK = {**SLOW, "mesh": {"element_area_mm2": 4.0}}
+
+
+def _database(kind: str, tmp_path: Path) -> str:
+    if kind == "sqlite":
+        return f"sqlite:///{tmp_path / 'dea.sqlite3'}"
+    reset_postgres(POSTGRES_URL)
+    return POSTGRES_URL
+
+
+def _start(url: str, port: int, tmp_path: Path, lease: float) -> subprocess.Popen:
+    env = os.environ | {
+        "DEA_DATABASE_URL": url,
+        "DEA_PORT": str(port),
+        "DEA_LEASE_SECONDS": str(lease),
+        "DEA_WORKER_HEARTBEAT_SECONDS": "0.5",
+    }
+    process = subprocess.Popen(
+        [sys.executable, "-m", "dea_engine.cli", "serve"],
+        env=env,
+        cwd=tmp_path,
+        stdout=open(tmp_path / "serve.log", "a"),
+        stderr=subprocess.STDOUT,
+        start_new_session=True,
+    )
+    for _ in range(600):
+        try:
+            if httpx.get(f"http://127.0.0.1:{port}/readyz", timeout=1).json().get("live_workers", 0) >= 2:
+                return process
+        except (httpx.TransportError, ValueError):
+            pass
+        time.sleep(0.1)
+    pytest.fail("dea serve did not become ready: " + (tmp_path / "serve.log").read_text())
+
+
+def _owner_pid(url: str, job_id: str) -> int:
+    engine = create_engine(url)
+    try:
+        with engine.connect() as connection:
+            return connection.execute(
+                text("SELECT w.pid FROM jobs j JOIN workers w ON w.id = j.lease_owner WHERE j.id = :id"), {"id": job_id}
+            ).scalar_one()
+    finally:
+        engine.dispose()
+
+
+def _wait(base: str, job_id: str, wanted: set[str], timeout: float = 120.0) -> dict:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        job = httpx.get(f"{base}/v1/jobs/{job_id}", timeout=5).json()
+        if job["status"] in wanted:
+            return job
+        time.sleep(0.01)
+    raise AssertionError(f"job {job_id} never reached {wanted}: {job}")
+
+
+@pytest.mark.parametrize("kind", ["sqlite", "postgresql"])
+def test_worker_killed_mid_job_is_replaced_and_the_job_finishes_once(kind, tmp_path):
+    url = _database(kind, tmp_path)
+    port = free_port()
+    base = f"http://127.0.0.1:{port}"
+    server = _start(url, port, tmp_path, lease=2.0)
+    try:
+        job_id = httpx.post(f"{base}/v1/jobs", json=SLOW, timeout=60).json()["id"]
+        _wait(base, job_id, {"running"})
+        victim = _owner_pid(url, job_id)
+        os.kill(victim, signal.SIGSTOP)  # hold it mid-job...
+        os.kill(victim, signal.SIGKILL)  # ...and kill it there
+        job = _wait(base, job_id, {"succeeded", "failed"})
+        assert job["status"] == "succeeded" and job["attempts"] == 2  # claimed again after the lease, once
+        result = httpx.get(f"{base}/v1/jobs/{job_id}/result", timeout=60).json()
+        assert len(result["cases"][0]["pressure_mpa"]) == result["geometry"]["elements"] > 300_000  # whole
+        assert result["cases"][0]["force_balance_error_n"] < 1e-6 * 2000
+        for _ in range(100):  # `dea serve` restarted the dead worker
+            if httpx.get(f"{base}/readyz").json()["live_workers"] >= 2 and not Path(f"/proc/{victim}").exists():
+                break
+            time.sleep(0.1)
+        log = (tmp_path / "serve.log").read_text()
+        assert "died" in log and "starting it again" in log
+    finally:
+        os.killpg(server.pid, signal.SIGTERM)
+        server.wait(30)
+
+
+@pytest.mark.parametrize("kind", ["sqlite", "postgresql"])
+def test_everything_killed_and_restarted_finishes_every_job(kind, tmp_path):
+    url = _database(kind, tmp_path)
+    port = free_port()
+    base = f"http://127.0.0.1:{port}"
+    server = _start(url, port, tmp_path, lease=2.0)
+    ids = [httpx.post(f"{base}/v1/jobs", json=SLOW, timeout=60).json()["id"] for _ in range(2)]
+    ids += [httpx.post(f"{base}/v1/jobs", json=QUICK, timeout=60).json()["id"] for _ in range(20)]
+    _wait(base, ids[0], {"running"})
+    os.killpg(server.pid, signal.SIGKILL)  # the API and every worker, with no chance to clean up
+    server.wait(30)
+    time.sleep(0.5)
+    server = _start(url, port, tmp_path, lease=2.0)
+    try:
+        jobs = [_wait(base, job_id, {"succeeded", "failed", "cancelled"}) for job_id in ids]
+        assert [j["status"] for j in jobs] == ["succeeded"] * len(ids)
+        assert jobs[0]["attempts"] == 2  # the one that was running when everything died
+    finally:
+        os.killpg(server.pid, signal.SIGTERM)
+        server.wait(30)
