@@ -30,6 +30,15 @@ class Settings(BaseSettings):
     retry_backoff_seconds: float = Field(1.0, ge=0, description="wait before a retry, doubled each attempt")
     poll_seconds: float = Field(0.02, gt=0, le=5, description="how often an idle worker looks for work")
     worker_heartbeat_seconds: float = Field(2.0, gt=0)
+    job_timeout_seconds: float | None = Field(
+        600.0, gt=0, description="a job's attempt is stopped after this long and counts as failed (None: no limit)"
+    )
+    job_memory_mb: int | None = Field(
+        None,
+        ge=256,
+        description="address-space cap of a worker's compute "
+        "process; a job over it fails with MemoryError (None: no cap)",
+    )
     migrations_dir: Path = Field(ROOT / "migrations", description="the Alembic scripts")
 
 

@@ -1,12 +1,13 @@
 """Worker processes: claim a job, solve it under a renewed lease, store the result.
 
 A worker is one process (started with ``spawn``, one BLAS thread) that loops: claim
-(``service.queue``), solve with ``dea_engine.run``, and store the compressed result,
-or record the failure. While it solves, a thread renews the lease every third of
-``DEA_LEASE_SECONDS`` and reports the frames done. If a renewal finds the lease gone
-(expired and taken by another worker, or the job cancelled), the computation is
-abandoned at its next frame and nothing is written. Another thread keeps the worker's
-heartbeat row, which ``/readyz`` counts.
+(``service.queue``), solve with ``dea_engine.run`` in its compute process
+(``service.compute``: killed on a time limit, a lost lease or a cancellation), and
+store the compressed result, or record the failure. While it solves, a thread renews
+the lease every third of ``DEA_LEASE_SECONDS`` (at least every second) and reports the
+frames done. If a renewal finds the lease gone (expired and taken by another worker, or
+the job cancelled), the computation is killed and nothing is written. Another thread
+keeps the worker's heartbeat row, which ``/readyz`` counts.
 """
 
 from __future__ import annotations
@@ -16,33 +17,24 @@ import os
 import socket
 import threading
 import time
-import traceback
 from dataclasses import dataclass, field
 
 from sqlalchemy import Engine
 from sqlalchemy.dialects import postgresql, sqlite
 
-from dea_engine import InputError, run
-
 from . import queue
+from .compute import ComputeDied, Computer, JobTimeout, Stopped
 from .db import is_sqlite, make_engine
 from .models import Worker
 from .settings import Settings
-from .store import pack, unpack
 
 log = logging.getLogger("dea.worker")
 
 
-class Abandoned(Exception):
-    """The lease was lost (or the job cancelled): stop, and write nothing."""
-
-
 @dataclass
 class _Lease:
-    """What the lease thread and the solving thread share about the job in hand."""
+    """What the lease thread and the waiting worker share about the job in hand."""
 
-    done: int = 0
-    total: int = 0
     lost: bool = False
     finished: threading.Event = field(default_factory=threading.Event)
 
@@ -73,10 +65,12 @@ class JobWorker:
         self.engine = make_engine(settings.database_url)
         self.id = name or f"{socket.gethostname()}:{os.getpid()}"
         self.started = time.time()
+        self.computer = Computer(settings.job_memory_mb)
 
     def run_forever(self, stop: threading.Event) -> None:
         beat = threading.Thread(target=self._beat, args=(stop,), daemon=True, name="heartbeat")
         beat.start()
+        self.computer.warm_up()
         log.info("worker %s started", self.id)
         while not stop.is_set():
             try:
@@ -85,6 +79,7 @@ class JobWorker:
             except Exception:  # a database hiccup: log, wait, go on
                 log.exception("worker %s: error outside a job", self.id)
                 stop.wait(1.0)
+        self.computer.kill()
         log.info("worker %s stopped", self.id)
 
     def _beat(self, stop: threading.Event) -> None:
@@ -114,41 +109,40 @@ class JobWorker:
         keeper = threading.Thread(target=self._keep_lease, args=(claim, lease), daemon=True, name="lease")
         keeper.start()
         try:
-            result = run(unpack(claim.request_gz), progress=self._progress(lease))
-        except Abandoned:
-            log.warning("job %s: lease lost at attempt %d; nothing written", claim.job_id, claim.attempt)
-            return True
-        except InputError as exc:  # refused at the door normally; if not, retrying cannot help
-            queue.fail(self.engine, claim, self.id, f"bad input: {exc}", 0.0, retry=False)
-            return True
-        except Exception as exc:
-            log.error("job %s attempt %d failed: %s", claim.job_id, claim.attempt, traceback.format_exc())
-            status = queue.fail(
-                self.engine, claim, self.id, f"{type(exc).__name__}: {exc}", self.settings.retry_backoff_seconds
+            kind, payload, frames = self.computer.solve(
+                claim.request_gz, self.settings.job_timeout_seconds, lambda: lease.lost
             )
-            log.info("job %s is now %s", claim.job_id, status or "(lease lost)")
+        except Stopped:
+            log.warning(
+                "job %s: lease lost or job cancelled at attempt %d; stopped, nothing written",
+                claim.job_id,
+                claim.attempt,
+            )
             return True
+        except (JobTimeout, ComputeDied) as exc:
+            kind, payload, frames = "error", str(exc), 0
         finally:
             lease.finished.set()
             keeper.join()
-        if not queue.succeed(self.engine, claim, self.id, pack(result), len(result["cases"])):
-            log.warning("job %s: lease lost before the result was stored; discarded", claim.job_id)
+        if kind == "ok":
+            if not queue.succeed(self.engine, claim, self.id, payload, frames):
+                log.warning("job %s: lease lost before the result was stored; discarded", claim.job_id)
+        elif kind == "bad_input":  # refused at the door normally; if not, retrying cannot help
+            queue.fail(self.engine, claim, self.id, f"bad input: {payload}", 0.0, retry=False)
+        else:
+            status = queue.fail(self.engine, claim, self.id, str(payload), self.settings.retry_backoff_seconds)
+            log.error(
+                "job %s attempt %d failed (%s): now %s", claim.job_id, claim.attempt, payload, status or "(lease lost)"
+            )
         return True
-
-    def _progress(self, lease: _Lease):
-        def report(done: int, total: int) -> None:
-            if lease.lost:
-                raise Abandoned
-            lease.done, lease.total = done, total
-
-        return report
 
     def _keep_lease(self, claim: queue.Claim, lease: _Lease) -> None:
         # Renew well inside the lease, and at least every second so that progress shows.
         interval = min(self.settings.lease_seconds / 3.0, 1.0)
         while not lease.finished.wait(interval):
             try:
-                if not queue.renew(self.engine, claim, self.id, self.settings.lease_seconds, lease.done, lease.total):
+                done, total = self.computer.done_total()
+                if not queue.renew(self.engine, claim, self.id, self.settings.lease_seconds, done, total):
                     lease.lost = True
                     return
             except Exception:

@@ -126,3 +126,57 @@ def test_everything_killed_and_restarted_finishes_every_job(kind, tmp_path):
     finally:
         os.killpg(server.pid, signal.SIGTERM)
         server.wait(30)
+
+
+def _enqueue(settings, request) -> str:
+    from service.db import make_engine, session_factory, transaction
+    from service.jobs import create
+
+    with transaction(session_factory(make_engine(settings.database_url))) as session:
+        job, _ = create(session, request, settings, None)
+        return job.id
+
+
+def _job(settings, job_id):
+    from service.db import make_engine, session_factory
+    from service.models import Job
+
+    with session_factory(make_engine(settings.database_url))() as session:
+        return session.get(Job, job_id)
+
+
+def test_time_limit_fails_the_job_after_its_retries_and_the_worker_goes_on(backend, tmp_path):
+    from service.worker import JobWorker
+    from tests.service.conftest import fresh_settings
+
+    settings = fresh_settings(backend, tmp_path, job_timeout_seconds=0.3, retry_backoff_seconds=0.0)
+    slow, quick = _enqueue(settings, SLOW), _enqueue(settings, QUICK)
+    worker = JobWorker(settings, "w")
+    try:
+        while worker.run_once():  # drain the queue: the retries and the other job
+            pass
+        job = _job(settings, slow)
+        assert job.status == "failed" and job.attempts == settings.max_attempts
+        assert "exceeded the time limit of 0.3 s" in job.error
+        assert _job(settings, quick).status == "succeeded"  # the compute process was rebuilt: it ran
+    finally:
+        worker.computer.kill()
+
+
+def test_out_of_memory_fails_the_job_and_the_worker_goes_on(backend, tmp_path):
+    from service.worker import JobWorker
+    from tests.service.conftest import fresh_settings
+
+    # 500 MB of address space: the small job fits, the 400,000-element one does not.
+    settings = fresh_settings(backend, tmp_path, job_memory_mb=500, retry_backoff_seconds=0.0, max_attempts=2)
+    big, small = _enqueue(settings, SLOW), _enqueue(settings, QUICK)
+    worker = JobWorker(settings, "w")
+    try:
+        while worker.run_once():
+            pass
+        job = _job(settings, big)
+        assert job.status == "failed" and job.attempts == settings.max_attempts
+        assert "MemoryError" in job.error or "process died" in job.error, job.error
+        assert _job(settings, small).status == "succeeded"
+    finally:
+        worker.computer.kill()

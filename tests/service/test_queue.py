@@ -96,20 +96,6 @@ def test_failures_retry_with_backoff_then_end_failed(settings):
     assert job.status == "failed" and job.error == f"boom {settings.max_attempts}" and job.finished_at
 
 
-def test_a_computation_that_raises_fails_with_its_reason(settings, monkeypatch):
-    (job_id,) = _enqueue(settings, 1)
-    worker = JobWorker(settings, "w")
-
-    def explode(request, progress=None):
-        raise MemoryError("out of memory in the solver")
-
-    monkeypatch.setattr("service.worker.run", explode)
-    for _ in range(settings.max_attempts):
-        assert worker.run_once()
-    job = _job(settings, job_id)
-    assert job.status == "failed" and "MemoryError: out of memory" in job.error and job.attempts == 3
-
-
 def test_cancel_while_running_discards_the_result(settings):
     (job_id,) = _enqueue(settings, 1)
     engine = make_engine(settings.database_url)

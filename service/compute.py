@@ -1,0 +1,131 @@
+"""The computation, in a child process of the worker, so that a job can be stopped.
+
+A worker hands each job to its compute process: a single-process pool (spawn, one BLAS
+thread, inherited from the worker). The worker then waits, and kills the child when the
+job exceeds ``DEA_JOB_TIMEOUT_SECONDS``, when its lease is lost, or when it is
+cancelled. A computation that runs out of memory, or crashes the interpreter, kills
+only the child. In each of these cases the pool is rebuilt before the next job and
+the worker goes on. ``DEA_JOB_MEMORY_MB`` caps the child's address space, so that a
+job too large for the machine fails with ``MemoryError`` instead of starving the
+others. The child returns the packed result (bytes), so little crosses between the
+two processes.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import resource
+import time
+from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import TimeoutError as FutureTimeout
+from concurrent.futures.process import BrokenProcessPool
+
+_progress = None  # in the child: the shared (done, total) counters
+
+
+class JobTimeout(Exception):
+    """The job ran longer than its time limit."""
+
+
+class ComputeDied(Exception):
+    """The compute process died (out of memory, a crash) before it answered."""
+
+
+class Stopped(Exception):
+    """The worker asked the computation to stop (lease lost, job cancelled)."""
+
+
+def _initialise(progress, memory_mb: int | None) -> None:
+    global _progress
+    _progress = progress
+    if memory_mb:
+        limit = memory_mb * 1024 * 1024
+        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+    import dea_engine  # noqa: F401 - loaded once, not per job
+
+
+def _solve(request_gz: bytes) -> tuple[str, object, int]:
+    """In the child: ("ok", result_gz, frames) | ("bad_input", message, 0) | ("error", message, 0)."""
+    from dea_engine import InputError, run
+
+    from .store import pack, unpack
+
+    def report(done: int, total: int) -> None:
+        _progress[0], _progress[1] = done, total
+
+    try:
+        result = run(unpack(request_gz), progress=report)
+        return "ok", pack(result), len(result["cases"])
+    except InputError as exc:
+        return "bad_input", str(exc), 0
+    except MemoryError:
+        return "error", "MemoryError: the computation ran out of memory (DEA_JOB_MEMORY_MB)", 0
+    except Exception as exc:
+        return "error", f"{type(exc).__name__}: {exc}", 0
+
+
+class Computer:
+    """A worker's compute process; ``solve`` blocks until done, timed out, stopped or dead."""
+
+    def __init__(self, memory_mb: int | None = None):
+        self.context = multiprocessing.get_context("spawn")
+        self.progress = self.context.Array("q", 2, lock=False)
+        self.memory_mb = memory_mb
+        self._pool: ProcessPoolExecutor | None = None
+
+    def _ensure(self) -> ProcessPoolExecutor:
+        """The pool, its child started and its imports done (a second), so that no job's
+        time limit pays for them."""
+        if self._pool is None:
+            self._pool = ProcessPoolExecutor(
+                1, mp_context=self.context, initializer=_initialise, initargs=(self.progress, self.memory_mb)
+            )
+            self._pool.submit(int).result()
+        return self._pool
+
+    def warm_up(self) -> None:
+        """Start the child now, not with the first job."""
+        self._ensure()
+
+    def kill(self) -> None:
+        """Kill the child (if any) and drop the pool; the next job starts a new one."""
+        pool, self._pool = self._pool, None
+        if pool is None:
+            return
+        for process in list(getattr(pool, "_processes", {}).values()):
+            if process.is_alive():
+                process.kill()
+        pool.shutdown(wait=False, cancel_futures=True)
+
+    def solve(
+        self, request_gz: bytes, timeout_seconds: float | None, should_stop: Callable[[], bool]
+    ) -> tuple[str, object, int]:
+        self.progress[0] = self.progress[1] = 0
+        try:
+            pool = self._ensure()
+        except BrokenProcessPool:  # the child cannot even start (e.g. DEA_JOB_MEMORY_MB too small)
+            self.kill()
+            raise ComputeDied("the computation's process could not start (DEA_JOB_MEMORY_MB too small?)") from None
+        future = pool.submit(_solve, request_gz)
+        deadline = None if timeout_seconds is None else time.monotonic() + timeout_seconds
+        while True:
+            try:
+                return future.result(timeout=0.05)
+            except FutureTimeout:
+                if should_stop():
+                    self.kill()
+                    raise Stopped from None
+                if deadline is not None and time.monotonic() > deadline:
+                    self.kill()
+                    raise JobTimeout(
+                        f"exceeded the time limit of {timeout_seconds:g} s (DEA_JOB_TIMEOUT_SECONDS)"
+                    ) from None
+            except BrokenProcessPool:
+                self.kill()
+                raise ComputeDied(
+                    "the computation's process died before it finished (out of memory, or a crash)"
+                ) from None
+
+    def done_total(self) -> tuple[int, int]:
+        return int(self.progress[0]), int(self.progress[1])
