@@ -45,10 +45,15 @@ def _port() -> int:
         return s.getsockname()[1]
 
 
+def _descendants(pid: int) -> list[int]:
+    found = subprocess.run(["pgrep", "-P", str(pid)], capture_output=True, text=True).stdout.split()
+    children = [int(p) for p in found]
+    return children + [d for c in children for d in _descendants(c)]
+
+
 def _rss_mb(pid: int) -> float:
-    pids = [pid] + [
-        int(p) for p in subprocess.run(["pgrep", "-P", str(pid)], capture_output=True, text=True).stdout.split()
-    ]
+    """Peak RSS of the server and all its descendants (workers and their compute processes)."""
+    pids = [pid, *_descendants(pid)]
     total = 0
     for p in pids:
         try:

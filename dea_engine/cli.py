@@ -6,6 +6,7 @@
     dea serve [--workers N] [--host H] [--port P]   the REST service and its workers
     dea worker [--concurrency N]   workers only (more machines on one PostgreSQL)
     dea migrate                    bring the database to the latest schema
+    dea prune --older-than 30d     delete finished jobs older than that (retention)
     dea openapi [-o FILE]          write the service's OpenAPI document
 
 stdin/stdout when no file or "-". For a ``mesh`` geometry the command line also takes
@@ -231,9 +232,25 @@ def _parser() -> argparse.ArgumentParser:
     worker.add_argument("--database-url", help="SQLAlchemy URL (default DEA_DATABASE_URL)")
     migrate = commands.add_parser("migrate", help="upgrade the database to the latest schema")
     migrate.add_argument("--database-url", help="SQLAlchemy URL (default DEA_DATABASE_URL)")
+    prune = commands.add_parser("prune", help="delete finished jobs older than an age (retention)")
+    prune.add_argument("--older-than", required=True, metavar="AGE", help="e.g. 30d, 12h, 90m, 3600s")
+    prune.add_argument("--database-url", help="SQLAlchemy URL (default DEA_DATABASE_URL)")
     spec = commands.add_parser("openapi", help="write the service's OpenAPI document")
     spec.add_argument("-o", "--output", default="openapi/openapi.json")
     return parser
+
+
+def parse_age(text: str) -> float:
+    """``30d`` / ``12h`` / ``90m`` / ``3600s`` -> seconds; raises ``InputError``."""
+    units = {"d": 86400.0, "h": 3600.0, "m": 60.0, "s": 1.0}
+    number, unit = text[:-1], text[-1:].lower()
+    try:
+        value = float(number) * units[unit]
+    except (KeyError, ValueError):
+        raise InputError.at("--older-than", f"{text!r}: give a number and a unit d, h, m or s (e.g. 30d)") from None
+    if value < 0:
+        raise InputError.at("--older-than", "an age cannot be negative")
+    return value
 
 
 def openapi_document() -> dict:
@@ -263,6 +280,14 @@ def _service_command(args: argparse.Namespace) -> int:
         if v is not None
     }
     settings = Settings(**overrides)
+    if args.command == "prune":
+        from service.db import make_engine, session_factory, transaction
+        from service.jobs import prune
+
+        seconds = parse_age(args.older_than)
+        with transaction(session_factory(make_engine(settings.database_url))) as session:
+            print(f"deleted {prune(session, seconds)} finished jobs older than {args.older_than}")
+        return 0
     if args.command == "serve":
         processes.serve(settings)
     elif args.command == "worker":
@@ -275,11 +300,15 @@ def _service_command(args: argparse.Namespace) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
-    if args.command in ("serve", "worker", "migrate"):
+    if args.command in ("serve", "worker", "migrate", "prune"):
         import logging
 
         logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-        return _service_command(args)
+        try:
+            return _service_command(args)
+        except InputError as exc:
+            print(f"dea: bad input: {exc}", file=sys.stderr)
+            return EXIT_BAD_INPUT
     if args.command == "openapi":
         target = Path(args.output)
         target.parent.mkdir(parents=True, exist_ok=True)

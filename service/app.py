@@ -17,6 +17,7 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from fastapi.routing import APIRoute
 from sqlalchemy import func, select, text
+from sqlalchemy.exc import DBAPIError
 from sqlalchemy.orm import Session
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
@@ -29,6 +30,7 @@ from dea_engine.schemas import HipRequest, describe_error, field_path
 
 from . import jobs
 from .db import make_engine, session_factory
+from .metrics import metrics_text
 from .migrate import current_revision, head_revision
 from .models import Worker
 from .schemas import (
@@ -145,6 +147,17 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     @app.exception_handler(jobs.Conflict)
     async def _conflict(_request: Request, exc: jobs.Conflict):
         return problem(409, "Conflict", str(exc))
+
+    @app.exception_handler(DBAPIError)
+    async def _database_down(_request: Request, exc: DBAPIError):
+        # Locked past the busy timeout, or unreachable: the client should come back shortly.
+        log.warning("database unavailable: %s", type(exc.orig).__name__ if exc.orig else exc)
+        return problem(
+            503,
+            "Database unavailable",
+            "the database did not answer in time; retry shortly",
+            headers={"Retry-After": "2"},
+        )
 
     @app.exception_handler(StarletteHTTPException)
     async def _http(_request: Request, exc: StarletteHTTPException):
@@ -274,6 +287,16 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             region_areas_mm2=areas,
             warnings=list(a.warnings),
         )
+
+    @app.get(
+        "/metrics",
+        tags=["health"],
+        response_class=Response,
+        responses={200: {"content": {"text/plain": {}}, "description": "Prometheus text format"}},
+    )
+    def metrics(s: SessionDep) -> Response:
+        """Queue depth, jobs by status, job durations (histogram), live workers (Prometheus)."""
+        return Response(metrics_text(s, settings), media_type="text/plain; version=0.0.4")
 
     @app.get("/healthz", tags=["health"], response_model=Health)
     def healthz() -> Health:

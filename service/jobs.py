@@ -136,3 +136,11 @@ def result_blob(session: Session, job_id: str) -> bytes:
             detail += f": {job.error}"
         raise Conflict(detail)
     return job.result_gz
+
+
+def prune(session: Session, older_than_seconds: float) -> int:
+    """Delete finished jobs (and their results) that finished longer ago than this; the
+    number deleted. Queued and running jobs are never pruned."""
+    cutoff = time.time() - older_than_seconds
+    deleted = session.execute(delete(Job).where(Job.status.in_(FINISHED), Job.finished_at < cutoff))
+    return deleted.rowcount

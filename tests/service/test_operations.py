@@ -1,0 +1,95 @@
+"""Operations: a database that does not answer gives 503 problems, /metrics, dea prune."""
+
+import subprocess
+import sys
+import time
+
+from fastapi.testclient import TestClient
+from sqlalchemy import update
+
+from service.app import create_app
+from service.db import make_engine
+from service.models import Job
+from service.settings import Settings
+from service.worker import JobWorker
+
+SMALL = {
+    "analysis": "hip_contact",
+    "geometry": {"kind": "spherical_cap", "radius_mm": 25.0},
+    "mesh": {"element_area_mm2": 8.0},
+    "loads": {"cases": [{"label": "a", "force_n": [0, 1000, 0]}]},
+}
+
+
+def test_unreachable_database_is_a_503_problem_not_a_traceback():
+    settings = Settings(database_url="postgresql+psycopg://postgres@127.0.0.1:1/test")  # nothing listens on port 1
+    with TestClient(create_app(settings), raise_server_exceptions=False) as client:
+        response = client.post("/v1/jobs", json=SMALL)
+        assert response.status_code == 503 and response.headers["retry-after"] == "2"
+        assert response.headers["content-type"] == "application/problem+json"
+        assert "Traceback" not in response.text
+        assert client.get("/v1/jobs/abc").status_code == 503
+        assert client.get("/healthz").status_code == 200  # the process itself is alive
+        assert client.get("/readyz").status_code == 503
+
+
+def test_metrics_in_prometheus_format(settings):
+    with TestClient(create_app(settings)) as client:
+        for _ in range(3):
+            client.post("/v1/jobs", json=SMALL)
+        JobWorker(settings, "w").run_once()
+        text = client.get("/metrics").text
+    assert "dea_queue_depth 2" in text and 'dea_jobs{status="succeeded"} 1' in text
+    assert 'dea_job_duration_seconds_bucket{le="+Inf"} 1' in text and "dea_job_duration_seconds_count 1" in text
+    assert "# TYPE dea_job_duration_seconds histogram" in text
+
+
+def test_prune_deletes_only_old_finished_jobs(settings):
+    with TestClient(create_app(settings)) as client:
+        ids = [client.post("/v1/jobs", json=SMALL).json()["id"] for _ in range(3)]
+        worker = JobWorker(settings, "w")
+        worker.run_once()
+        worker.run_once()
+        engine = make_engine(settings.database_url)
+        with engine.begin() as connection:  # one finished job is 40 days old
+            connection.execute(
+                update(Job)
+                .where(Job.status == "succeeded")
+                .where(Job.id == ids[0])
+                .values(finished_at=time.time() - 40 * 86400)
+            )
+        done = subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "dea_engine.cli",
+                "prune",
+                "--older-than",
+                "30d",
+                "--database-url",
+                settings.database_url,
+            ],
+            capture_output=True,
+            text=True,
+            timeout=120,
+        )
+        assert done.returncode == 0, done.stderr
+        assert "deleted 1 finished jobs" in done.stdout
+        statuses = {j: client.get(f"/v1/jobs/{j}").status_code for j in ids}
+    assert statuses == {ids[0]: 404, ids[1]: 200, ids[2]: 200}
+    bad = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "dea_engine.cli",
+            "prune",
+            "--older-than",
+            "soon",
+            "--database-url",
+            settings.database_url,
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert bad.returncode == 2 and "--older-than" in bad.stderr
