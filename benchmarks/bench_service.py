@@ -137,7 +137,7 @@ def main() -> None:
         url = os.environ.get("DEA_BENCH_POSTGRES_URL", "postgresql+psycopg://postgres@127.0.0.1:5432/test")
         engine = create_engine(url)
         with engine.begin() as connection:
-            connection.execute(text("DROP TABLE IF EXISTS jobs, workers, alembic_version CASCADE"))
+            connection.execute(text("DROP TABLE IF EXISTS jobs, workers, api_keys, alembic_version CASCADE"))
         engine.dispose()
         bench(url, args.jobs, args.latency_jobs)
 

@@ -7,6 +7,7 @@
     dea worker [--concurrency N]   workers only (more machines on one PostgreSQL)
     dea migrate                    bring the database to the latest schema
     dea prune --older-than 30d     delete finished jobs older than that (retention)
+    dea keys create|list|revoke [NAME]   API keys (a key is shown once, stored hashed)
     dea openapi [-o FILE]          write the service's OpenAPI document
 
 stdin/stdout when no file or "-". For a ``mesh`` geometry the command line also takes
@@ -232,12 +233,43 @@ def _parser() -> argparse.ArgumentParser:
     worker.add_argument("--database-url", help="SQLAlchemy URL (default DEA_DATABASE_URL)")
     migrate = commands.add_parser("migrate", help="upgrade the database to the latest schema")
     migrate.add_argument("--database-url", help="SQLAlchemy URL (default DEA_DATABASE_URL)")
+    keys = commands.add_parser("keys", help="manage the service's API keys")
+    keys.add_argument("action", choices=["create", "list", "revoke"])
+    keys.add_argument("name", nargs="?", help="the client's name (create, revoke)")
+    keys.add_argument("--database-url", help="SQLAlchemy URL (default DEA_DATABASE_URL)")
     prune = commands.add_parser("prune", help="delete finished jobs older than an age (retention)")
     prune.add_argument("--older-than", required=True, metavar="AGE", help="e.g. 30d, 12h, 90m, 3600s")
     prune.add_argument("--database-url", help="SQLAlchemy URL (default DEA_DATABASE_URL)")
     spec = commands.add_parser("openapi", help="write the service's OpenAPI document")
     spec.add_argument("-o", "--output", default="openapi/openapi.json")
     return parser
+
+
+def _keys_command(args: argparse.Namespace, settings) -> int:
+    from service import auth
+    from service.db import make_engine, session_factory, transaction
+    from service.migrate import upgrade
+
+    upgrade(settings)
+    with transaction(session_factory(make_engine(settings.database_url))) as session:
+        if args.action == "list":
+            for key in auth.list_keys(session):
+                state = "revoked" if key.revoked_at else "active"
+                print(f"{key.name}\t{key.id}\t{state}")
+            return 0
+        if not args.name:
+            raise InputError.at("name", f"`dea keys {args.action}` needs the client's name")
+        if args.action == "create":
+            if any(k.name == args.name for k in auth.list_keys(session)):
+                raise InputError.at("name", f"a key named {args.name!r} exists; revoke it or choose another name")
+            _record, key = auth.create_key(session, args.name)
+            print(key)
+            print("(shown once: only its hash is stored)", file=sys.stderr)
+            return 0
+        if not auth.revoke_key(session, args.name):
+            raise InputError.at("name", f"no active key named {args.name!r}")
+        print(f"revoked {args.name}")
+        return 0
 
 
 def parse_age(text: str) -> float:
@@ -280,6 +312,8 @@ def _service_command(args: argparse.Namespace) -> int:
         if v is not None
     }
     settings = Settings(**overrides)
+    if args.command == "keys":
+        return _keys_command(args, settings)
     if args.command == "prune":
         from service.db import make_engine, session_factory, transaction
         from service.jobs import prune
@@ -300,7 +334,7 @@ def _service_command(args: argparse.Namespace) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
-    if args.command in ("serve", "worker", "migrate", "prune"):
+    if args.command in ("serve", "worker", "migrate", "prune", "keys"):
         import logging
 
         logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")

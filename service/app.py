@@ -14,8 +14,10 @@ from typing import Annotated
 
 from fastapi import Depends, FastAPI, Header, Query, Request, Response
 from fastapi.exceptions import RequestValidationError
+from fastapi.middleware.cors import CORSMiddleware
 from fastapi.responses import JSONResponse
 from fastapi.routing import APIRoute
+from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 from sqlalchemy import func, select, text
 from sqlalchemy.exc import DBAPIError
 from sqlalchemy.orm import Session
@@ -29,6 +31,7 @@ from dea_engine.hip.loads import describe_activities
 from dea_engine.schemas import HipRequest, describe_error, field_path
 
 from . import jobs
+from .auth import RateLimited, RateLimiter, Unauthorized, authenticate
 from .db import make_engine, session_factory
 from .metrics import metrics_text
 from .migrate import current_revision, head_revision
@@ -119,6 +122,16 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.engine = engine
     app.state.settings = settings
     app.add_middleware(BodyLimit, limit=settings.max_body_bytes)
+    if settings.cors_origins:
+        app.add_middleware(
+            CORSMiddleware,
+            allow_origins=settings.cors_origins,
+            allow_methods=["GET", "POST", "DELETE"],
+            allow_headers=["Authorization", "Content-Type", "Idempotency-Key", "Patient-Ref"],
+            expose_headers=["Location", "Retry-After"],
+        )
+    limiter = RateLimiter(settings.rate_limit_per_minute)
+    bearer = HTTPBearer(auto_error=False, description="an API key from `dea keys create`")
 
     def session() -> Iterator[Session]:
         """One session per request: committed when the handler returns, rolled back if it raises."""
@@ -126,6 +139,18 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             yield s
 
     SessionDep = Annotated[Session, Depends(session)]
+
+    def client(
+        request: Request, s: SessionDep, credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(bearer)]
+    ) -> str | None:
+        """The calling client's id (its API key), rate-limited; None when no key is configured."""
+        authorization = f"Bearer {credentials.credentials}" if credentials else None
+        client_id = authenticate(s, authorization)
+        if client_id is not None:  # the limit is per key; keyless mode serves loopback only
+            limiter.check(client_id)
+        return client_id
+
+    ClientDep = Annotated[str | None, Depends(client)]
 
     @app.exception_handler(RequestValidationError)
     async def _invalid(_request: Request, exc: RequestValidationError):
@@ -139,6 +164,14 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     @app.exception_handler(InputError)
     async def _bad_input(_request: Request, exc: InputError):
         return problem(422, "Invalid request", str(exc), exc.as_dicts())
+
+    @app.exception_handler(Unauthorized)
+    async def _unauthorized(_request: Request, exc: Unauthorized):
+        return problem(401, "Unauthorized", str(exc), headers={"WWW-Authenticate": "Bearer"})
+
+    @app.exception_handler(RateLimited)
+    async def _rate_limited(_request: Request, exc: RateLimited):
+        return problem(429, "Too many requests", str(exc), headers={"Retry-After": str(exc.retry_after)})
 
     @app.exception_handler(jobs.NotFound)
     async def _not_found(_request: Request, exc: jobs.NotFound):
@@ -184,11 +217,15 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         body: ContractRequest,
         response: Response,
         s: SessionDep,
+        client_id: ClientDep,
         idempotency_key: Annotated[str | None, Header(max_length=200)] = None,
+        patient_ref: Annotated[
+            str | None, Header(alias="Patient-Ref", max_length=64, pattern=r"^[A-Za-z0-9._-]+$")
+        ] = None,
     ) -> JobOut:
         """Queue a contract request. Bad input is refused here (422) and nothing is stored."""
         request = body.model_dump(mode="json", exclude_unset=True)
-        job, _created = jobs.create(s, request, settings, idempotency_key)
+        job, _created = jobs.create(s, request, settings, idempotency_key, client_id, patient_ref)
         s.flush()
         response.headers["Location"] = f"/v1/jobs/{job.id}"
         return jobs.job_out(job)
@@ -196,30 +233,32 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     @app.get("/v1/jobs", tags=["jobs"], response_model=JobList, responses=ERRORS)
     def list_jobs(
         s: SessionDep,
+        client_id: ClientDep,
         status: JobStatus | None = None,
         limit: Annotated[int, Query(ge=1, le=500)] = 50,
         cursor: str | None = None,
+        patient_ref: Annotated[str | None, Query(max_length=64)] = None,
     ) -> JobList:
-        """Jobs, newest first, a page at a time (``next_cursor``)."""
+        """This client's jobs, newest first, a page at a time (``next_cursor``)."""
         try:
-            rows, next_cursor = jobs.listing(s, status, limit, cursor)
+            rows, next_cursor = jobs.listing(s, status, limit, cursor, client_id, patient_ref)
         except ValueError as exc:
             raise InputError.at("cursor", str(exc)) from None
         return JobList(items=[jobs.job_out(j) for j in rows], next_cursor=next_cursor)
 
     @app.get("/v1/jobs/{job_id}", tags=["jobs"], response_model=JobOut, responses=ERRORS)
-    def get_job(job_id: str, s: SessionDep) -> JobOut:
+    def get_job(job_id: str, s: SessionDep, client_id: ClientDep) -> JobOut:
         """A job's status, progress, timestamps, attempts and error."""
-        return jobs.job_out(jobs.get(s, job_id))
+        return jobs.job_out(jobs.get(s, job_id, client_id))
 
     @app.delete(
         "/v1/jobs/{job_id}",
         tags=["jobs"],
         responses=ERRORS | {200: {"model": JobOut, "description": "cancelled"}, 204: {"description": "deleted"}},
     )
-    def delete_job(job_id: str, s: SessionDep):
+    def delete_job(job_id: str, s: SessionDep, client_id: ClientDep):
         """Cancel a queued or running job (200, the job), or delete a finished one (204)."""
-        job = jobs.cancel_or_delete(s, job_id)
+        job = jobs.cancel_or_delete(s, job_id, client_id)
         if job is None:
             return Response(status_code=204)
         return JSONResponse(jobs.job_out(job).model_dump())
@@ -233,9 +272,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             409: {"model": Problem, "description": "not finished, failed or cancelled"},
         },
     )
-    def get_result(job_id: str, request: Request, s: SessionDep) -> Response:
+    def get_result(job_id: str, request: Request, s: SessionDep, client_id: ClientDep) -> Response:
         """The contract result, gzip-encoded when the client accepts it."""
-        blob = jobs.result_blob(s, job_id)
+        blob = jobs.result_blob(s, job_id, client_id)
         if "gzip" in request.headers.get("accept-encoding", ""):
             return Response(blob, media_type="application/json", headers={"Content-Encoding": "gzip"})
         return Response(gzip.decompress(blob), media_type="application/json")
@@ -246,11 +285,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         responses=ERRORS
         | {200: {"content": {"image/png": {}}, "description": "pressure map"}, 409: {"model": Problem}},
     )
-    def get_result_png(job_id: str, s: SessionDep, case: str | None = None) -> Response:
+    def get_result_png(job_id: str, s: SessionDep, client_id: ClientDep, case: str | None = None) -> Response:
         """A hip case's pressure map (the peak case unless ``case`` names one)."""
         from dea_engine.hip.pictures import pressure_map_png
 
-        result = _hip_result(s, job_id)
+        result = _hip_result(s, job_id, client_id)
         return Response(pressure_map_png(result, case), media_type="image/png")
 
     @app.get(
@@ -259,19 +298,19 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         responses=ERRORS
         | {200: {"content": {"model/gltf-binary": {}}, "description": "3D model"}, 409: {"model": Problem}},
     )
-    def get_result_glb(job_id: str, s: SessionDep, case: str | None = None) -> Response:
+    def get_result_glb(job_id: str, s: SessionDep, client_id: ClientDep, case: str | None = None) -> Response:
         """The acetabulum with a case's pressure as vertex colours (binary glTF)."""
         from dea_engine.hip.pictures import pressure_glb
 
-        return Response(pressure_glb(_hip_result(s, job_id), case), media_type="model/gltf-binary")
+        return Response(pressure_glb(_hip_result(s, job_id, client_id), case), media_type="model/gltf-binary")
 
     @app.get("/v1/activities", tags=["activities"])
-    def list_activities() -> list[dict]:
+    def list_activities(_client: ClientDep) -> list[dict]:
         """The activity presets, which of their numbers are measured and which assumed."""
         return describe_activities()
 
     @app.post("/v1/geometry/preview", tags=["geometry"], response_model=Preview, responses=ERRORS)
-    def preview_geometry(body: PreviewRequest) -> Preview:
+    def preview_geometry(body: PreviewRequest, _client: ClientDep) -> Preview:
         """Build the articular surface without solving (for a front-end while a clinician digitises)."""
         request = HipRequest.model_construct(geometry=body.geometry, mesh=body.mesh)
         a = articulation_for(request)
@@ -329,8 +368,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         )
         return JSONResponse(body.model_dump(), status_code=200 if ready else 503)
 
-    def _hip_result(s: Session, job_id: str) -> dict:
-        result = unpack(jobs.result_blob(s, job_id))
+    def _hip_result(s: Session, job_id: str, client_id: str | None) -> dict:
+        result = unpack(jobs.result_blob(s, job_id, client_id))
         if result.get("analysis") != "hip_contact":
             raise jobs.Conflict("pictures are drawn for hip_contact results only")
         return result

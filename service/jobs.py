@@ -43,17 +43,27 @@ def job_out(job: Job) -> JobOut:
         attempts=job.attempts,
         progress=Progress(done=job.progress_done, total=job.progress_total),
         error=job.error,
+        patient_ref=job.patient_ref,
         links=JobLinks(self=f"/v1/jobs/{job.id}", result=f"/v1/jobs/{job.id}/result"),
     )
 
 
-def create(session: Session, request: dict, settings: Settings, idempotency_key: str | None) -> tuple[Job, bool]:
+def create(
+    session: Session,
+    request: dict,
+    settings: Settings,
+    idempotency_key: str | None,
+    client_id: str | None = None,
+    patient_ref: str | None = None,
+) -> tuple[Job, bool]:
     """Check the request as the engine will (``InputError`` on bad input: nothing is
-    stored), then store it queued. Returns (job, created); a repeated Idempotency-Key
-    returns the first job, and a key reused for another request is a ``Conflict``."""
+    stored), then store it queued for ``client_id``. Returns (job, created); a repeated
+    Idempotency-Key (per client) returns the first job, and a key reused for another
+    request is a ``Conflict``."""
     validate(request)
     packed = pack(request)
     if idempotency_key is not None:
+        idempotency_key = f"{client_id or '-'}:{idempotency_key}"  # keys are each client's own
         existing = session.scalar(select(Job).where(Job.idempotency_key == idempotency_key))
         if existing is not None:
             if unpack(existing.request_gz) != unpack(packed):
@@ -72,14 +82,17 @@ def create(session: Session, request: dict, settings: Settings, idempotency_key:
         max_attempts=settings.max_attempts,
         progress_done=0,
         progress_total=0,
+        client_id=client_id,
+        patient_ref=patient_ref,
     )
     session.add(job)
     return job, True
 
 
-def get(session: Session, job_id: str) -> Job:
+def get(session: Session, job_id: str, client_id: str | None = None) -> Job:
+    """The job, if it is this client's (another client's job is "not found", not "forbidden")."""
     job = session.get(Job, job_id)
-    if job is None:
+    if job is None or job.client_id != client_id:
         raise NotFound(f"no job {job_id!r}")
     return job
 
@@ -96,9 +109,18 @@ def _decode_cursor(cursor: str) -> tuple[float, str]:
         raise ValueError("not a cursor this service gave out") from None
 
 
-def listing(session: Session, status: str | None, limit: int, cursor: str | None) -> tuple[list[Job], str | None]:
-    """Jobs newest first, ``limit`` a page, after ``cursor`` (keyset pagination)."""
-    query = select(Job)
+def listing(
+    session: Session,
+    status: str | None,
+    limit: int,
+    cursor: str | None,
+    client_id: str | None = None,
+    patient_ref: str | None = None,
+) -> tuple[list[Job], str | None]:
+    """This client's jobs newest first, ``limit`` a page, after ``cursor`` (keyset pagination)."""
+    query = select(Job).where(Job.client_id.is_(None) if client_id is None else Job.client_id == client_id)
+    if patient_ref is not None:
+        query = query.where(Job.patient_ref == patient_ref)
     if status is not None:
         query = query.where(Job.status == status)
     if cursor is not None:
@@ -110,9 +132,9 @@ def listing(session: Session, status: str | None, limit: int, cursor: str | None
     return rows, (_cursor(rows[-1]) if more and rows else None)
 
 
-def cancel_or_delete(session: Session, job_id: str) -> Job | None:
+def cancel_or_delete(session: Session, job_id: str, client_id: str | None = None) -> Job | None:
     """Cancel a queued or running job (returns it), or delete a finished one (None)."""
-    job = get(session, job_id)
+    job = get(session, job_id, client_id)
     if job.status in FINISHED:
         session.execute(delete(Job).where(Job.id == job_id))
         return None
@@ -125,9 +147,9 @@ def cancel_or_delete(session: Session, job_id: str) -> Job | None:
     return job
 
 
-def result_blob(session: Session, job_id: str) -> bytes:
+def result_blob(session: Session, job_id: str, client_id: str | None = None) -> bytes:
     """The stored, compressed contract result; ``Conflict`` until the job has succeeded."""
-    job = get(session, job_id)
+    job = get(session, job_id, client_id)
     if job.status != "succeeded" or job.result_gz is None:
         detail = f"job {job_id} is {job.status}"
         if job.status in ("queued", "running"):

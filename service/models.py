@@ -48,6 +48,8 @@ class Job(Base):
     progress_total: Mapped[int] = mapped_column(Integer, nullable=False, default=0)
     error: Mapped[str | None] = mapped_column(Text, nullable=True)
     result_gz: Mapped[bytes | None] = mapped_column(LargeBinary, nullable=True)
+    client_id: Mapped[str | None] = mapped_column(String(32), nullable=True, index=True)  # the API key's id
+    patient_ref: Mapped[str | None] = mapped_column(String(64), nullable=True)
 
     __table_args__ = (
         Index("ix_jobs_status_available_at", "status", "available_at"),
@@ -65,3 +67,15 @@ class Worker(Base):
     pid: Mapped[int] = mapped_column(Integer, nullable=False)
     started_at: Mapped[float] = mapped_column(Float, nullable=False)
     last_seen: Mapped[float] = mapped_column(Float, nullable=False)
+
+
+class ApiKey(Base):
+    """A client's API key, stored as its SHA-256 (the key itself is shown once, at creation)."""
+
+    __tablename__ = "api_keys"
+
+    id: Mapped[str] = mapped_column(String(32), primary_key=True)
+    name: Mapped[str] = mapped_column(String(100), nullable=False, unique=True)
+    key_sha256: Mapped[str] = mapped_column(String(64), nullable=False, unique=True)
+    created_at: Mapped[float] = mapped_column(Float, nullable=False)
+    revoked_at: Mapped[float | None] = mapped_column(Float, nullable=True)

@@ -71,6 +71,7 @@ class JobOut(BaseModel):
     attempts: int = Field(description="times a worker has taken the job")
     progress: Progress
     error: str | None = Field(description="why the last attempt failed, if it did")
+    patient_ref: str | None = Field(None, description="the client's opaque reference (never a name)")
     links: JobLinks
 
 

@@ -118,6 +118,7 @@ def serve(settings: Settings) -> None:
     from .migrate import upgrade
 
     upgrade(settings)
+    check_binding(settings)
     pool = WorkerPool(settings, settings.workers, "serve")
     pool.supervise()
     app = create_app(settings)
@@ -143,6 +144,34 @@ def serve(settings: Settings) -> None:
         uvicorn.run(app, host=settings.host, port=settings.port, log_level="info")
     finally:
         pool.close()
+
+
+class RefusedToStart(SystemExit):
+    pass
+
+
+def check_binding(settings: Settings) -> None:
+    """Without API keys the service is open to anyone who can reach it: then it serves
+    loopback only, says so, and refuses any other address."""
+    from .auth import LOOPBACK_HOSTS, keys_active
+    from .db import make_engine, session_factory
+
+    with session_factory(make_engine(settings.database_url))() as session:
+        protected = keys_active(session)
+    if protected:
+        log.info("API keys are configured: every /v1 request needs one")
+    elif settings.host in LOOPBACK_HOSTS:
+        log.warning(
+            "no API keys are configured: serving loopback (%s) only; create keys with "
+            "`dea keys create NAME` before binding any other address",
+            settings.host,
+        )
+    else:
+        raise RefusedToStart(
+            f"dea: refusing to serve on {settings.host}: no API keys are configured, so anyone "
+            "who can reach it could read every job. Create one with `dea keys create NAME`, or "
+            "bind 127.0.0.1."
+        )
 
 
 def workers(settings: Settings, concurrency: int) -> None:

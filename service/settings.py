@@ -40,6 +40,15 @@ class Settings(BaseSettings):
         "process; a job over it fails with MemoryError (None: no cap)",
     )
     migrations_dir: Path = Field(ROOT / "migrations", description="the Alembic scripts")
+    rate_limit_per_minute: int = Field(
+        6000,
+        ge=1,
+        description="requests a minute for each API key (a client polling a job 10 times a second makes 600)",
+    )
+    cors_origins: list[str] = Field(
+        default_factory=list,
+        description="front-end origins allowed by CORS, as JSON: DEA_CORS_ORIGINS='[\"https://planner.example\"]'",
+    )
 
 
 @lru_cache

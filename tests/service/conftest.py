@@ -24,7 +24,7 @@ def reset_postgres(url: str) -> None:
     engine = create_engine(url)
     try:
         with engine.begin() as connection:
-            connection.execute(text("DROP TABLE IF EXISTS jobs, workers, alembic_version CASCADE"))
+            connection.execute(text("DROP TABLE IF EXISTS jobs, workers, api_keys, alembic_version CASCADE"))
     except Exception as exc:
         pytest.fail(f"PostgreSQL is not reachable at {url} ({type(exc).__name__}: {exc}); {START_HINT}")
     finally:

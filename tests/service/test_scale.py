@@ -15,8 +15,12 @@ from service.models import Job
 from service.settings import Settings
 from tests.service.conftest import POSTGRES_URL, reset_postgres
 
-SMALL = {"analysis": "hip_contact", "geometry": {"kind": "spherical_cap", "radius_mm": 25.0},
-         "mesh": {"element_area_mm2": 8.0}, "loads": {"cases": [{"label": "a", "force_n": [0, 1000, 0]}]}}
+SMALL = {
+    "analysis": "hip_contact",
+    "geometry": {"kind": "spherical_cap", "radius_mm": 25.0},
+    "mesh": {"element_area_mm2": 8.0},
+    "loads": {"cases": [{"label": "a", "force_n": [0, 1000, 0]}]},
+}
 
 
 def test_three_worker_processes_drain_a_thousand_jobs_once_each(tmp_path):
@@ -27,16 +31,24 @@ def test_three_worker_processes_drain_a_thousand_jobs_once_each(tmp_path):
         for _ in range(1000):
             create(session, SMALL, settings, None)
     env = os.environ | {"DEA_DATABASE_URL": POSTGRES_URL}
-    workers = [subprocess.Popen([sys.executable, "-m", "dea_engine.cli", "worker", "--concurrency", "2"], env=env,
-                                cwd=tmp_path, stdout=open(tmp_path / f"w{k}.log", "w"),  # noqa: SIM115
-                                stderr=subprocess.STDOUT) for k in range(3)]
+    workers = [
+        subprocess.Popen(
+            [sys.executable, "-m", "dea_engine.cli", "worker", "--concurrency", "2"],
+            env=env,
+            cwd=tmp_path,
+            stdout=open(tmp_path / f"w{k}.log", "w"),
+            stderr=subprocess.STDOUT,
+        )
+        for k in range(3)
+    ]
     engine = create_engine(POSTGRES_URL)
     try:
         deadline = time.monotonic() + 300
         while time.monotonic() < deadline:
             with engine.connect() as connection:
-                left = connection.execute(select(func.count()).select_from(Job).where(
-                    Job.status.in_(("queued", "running")))).scalar_one()
+                left = connection.execute(
+                    select(func.count()).select_from(Job).where(Job.status.in_(("queued", "running")))
+                ).scalar_one()
             if left == 0:
                 break
             time.sleep(0.5)
