@@ -31,7 +31,7 @@ from dea_engine.hip.loads import describe_activities
 from dea_engine.schemas import HipRequest, describe_error, field_path
 
 from . import jobs
-from .auth import RateLimited, RateLimiter, Unauthorized, authenticate
+from .auth import Authenticator, RateLimited, RateLimiter, Unauthorized
 from .db import make_engine, session_factory
 from .metrics import metrics_text
 from .migrate import current_revision, head_revision
@@ -131,6 +131,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             expose_headers=["Location", "Retry-After"],
         )
     limiter = RateLimiter(settings.rate_limit_per_minute)
+    authenticator = Authenticator()
     bearer = HTTPBearer(auto_error=False, description="an API key from `dea keys create`")
 
     def session() -> Iterator[Session]:
@@ -145,7 +146,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     ) -> str | None:
         """The calling client's id (its API key), rate-limited; None when no key is configured."""
         authorization = f"Bearer {credentials.credentials}" if credentials else None
-        client_id = authenticate(s, authorization)
+        client_id = authenticator.client_id(s, authorization)
         if client_id is not None:  # the limit is per key; keyless mode serves loopback only
             limiter.check(client_id)
         return client_id

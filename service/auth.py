@@ -69,19 +69,40 @@ def keys_active(session: Session) -> bool:
     return session.scalar(select(ApiKey.id).where(ApiKey.revoked_at.is_(None)).limit(1)) is not None
 
 
-def authenticate(session: Session, authorization: str | None) -> str | None:
-    """The client id for this request: None when no key is configured (loopback mode);
-    ``Unauthorized`` when keys are configured and this request has no valid one."""
-    if not keys_active(session):
-        return None
-    scheme, _, token = (authorization or "").partition(" ")
-    if scheme.lower() != "bearer" or not token:
-        raise Unauthorized("this service needs an API key: send Authorization: Bearer <key>")
-    digest = key_hash(token.strip())
-    record = session.scalar(select(ApiKey).where(ApiKey.key_sha256 == digest))
-    if record is None or record.revoked_at is not None or not hmac.compare_digest(record.key_sha256, digest):
+class Authenticator:
+    """Checks keys against a snapshot of the active ones (SHA-256 -> client id), read from
+    the database at most once every ``ttl_seconds`` per API process, so that a request
+    costs no query. A key created or revoked takes effect within that time."""
+
+    def __init__(self, ttl_seconds: float = 1.0):
+        self.ttl = ttl_seconds
+        self._snapshot: dict[str, str] = {}
+        self._read_at = -float("inf")
+        self._lock = threading.Lock()
+
+    def _active(self, session: Session) -> dict[str, str]:
+        now = time.monotonic()
+        with self._lock:
+            if now - self._read_at > self.ttl:
+                rows = session.execute(select(ApiKey.key_sha256, ApiKey.id).where(ApiKey.revoked_at.is_(None)))
+                self._snapshot = {digest: client for digest, client in rows}
+                self._read_at = now
+            return self._snapshot
+
+    def client_id(self, session: Session, authorization: str | None) -> str | None:
+        """The client id for this request: None when no key is configured (loopback
+        mode); ``Unauthorized`` when keys are configured and this request has no valid one."""
+        active = self._active(session)
+        if not active:
+            return None
+        scheme, _, token = (authorization or "").partition(" ")
+        if scheme.lower() != "bearer" or not token:
+            raise Unauthorized("this service needs an API key: send Authorization: Bearer <key>")
+        digest = key_hash(token.strip())
+        for known, client in active.items():  # a handful of keys: compare each in constant time
+            if hmac.compare_digest(known, digest):
+                return client
         raise Unauthorized("unknown or revoked API key")
-    return record.id
 
 
 @dataclass
