@@ -19,16 +19,23 @@ from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, Validatio
 from . import constants
 from .errors import FieldProblem, InputError, json_path
 
-Positive = Annotated[float, Field(gt=0)]
-NonNegative = Annotated[float, Field(ge=0)]
-Vector = list[float]
+#: No length (mm), force (N) or stress (MPa) of a joint comes near 1e9; the bound keeps
+#: every product finite, so that absurd input is a 422 naming its field, not an overflow.
+LIMIT = 1e9
+Number = Annotated[float, Field(ge=-LIMIT, le=LIMIT)]
+Positive = Annotated[float, Field(gt=0, le=LIMIT)]
+NonNegative = Annotated[float, Field(ge=0, le=LIMIT)]
+Radius = Annotated[float, Field(ge=1.0, le=1000.0, description="mm")]
+Vector = list[Number]
 Name = Annotated[str, Field(min_length=1, max_length=200)]
 
 
 class ContractModel(BaseModel):
     """Unknown fields are refused, numbers must be finite, and models are immutable."""
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True)
+    # Strict: a boolean is not a number and a string is not a list (integers still count as
+    # floats); JSON's own types, nothing coerced.
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, frozen=True, strict=True)
 
 
 # ---------------------------------------------------------------- cartilage and springs
@@ -139,8 +146,8 @@ class Interface(ContractModel):
     bodies: Annotated[list[Name], Field(min_length=2, max_length=2)]
     points_mm: Annotated[list[Vector], Field(min_length=1)]
     normals: list[Vector]
-    areas_mm2: list[float]
-    gaps_mm: list[float] | None = None
+    areas_mm2: list[Number]
+    gaps_mm: list[Number] | None = None
     normal: NormalSprings
     shear: ShearSprings | None = None
     zones: list[Zone] = []
@@ -154,7 +161,7 @@ class RbsmLoadCase(ContractModel):
     body: Name
     force_n: Vector
     point_mm: Vector | None = None
-    moment_nmm: float | Vector = 0.0
+    moment_nmm: Number | Vector = 0.0
 
 
 class RbsmLoads(ContractModel):
@@ -239,8 +246,8 @@ def parse(model: type[ContractModel], data: object) -> ContractModel:
 
 # ---------------------------------------------------------------- analysis "hip_contact"
 
-Point2 = Annotated[list[float], Field(min_length=2, max_length=2)]
-Point3 = Annotated[list[float], Field(min_length=3, max_length=3)]
+Point2 = Annotated[list[Number], Field(min_length=2, max_length=2)]
+Point3 = Annotated[list[Number], Field(min_length=3, max_length=3)]
 Side = Literal["right", "left"]
 
 
@@ -248,7 +255,7 @@ class Cone(ContractModel):
     """A cone of directions around ``axis`` (from the head centre), ``half_angle_deg`` wide."""
 
     axis: Point3
-    half_angle_deg: Annotated[float, Field(gt=0, lt=180)]
+    half_angle_deg: Annotated[float, Field(ge=1, le=179)]
 
 
 class SphericalCapGeometry(ContractModel):
@@ -259,10 +266,10 @@ class SphericalCapGeometry(ContractModel):
     kind: Literal["spherical_cap"]
     side: Side = "right"
     center_mm: Point3 = [0.0, 0.0, 0.0]
-    radius_mm: Positive
+    radius_mm: Radius
     axis: Point3 = [0.0, 1.0, 0.0]
-    half_angle_deg: Annotated[float, Field(gt=0, lt=180)] = 90.0
-    radial_clearance_mm: NonNegative = 0.0
+    half_angle_deg: Annotated[float, Field(ge=1, le=179)] = 90.0
+    radial_clearance_mm: Annotated[float, Field(ge=0, le=100.0)] = 0.0
     fossa: Cone | None = None
 
 
@@ -273,7 +280,7 @@ class FemoralHead(ContractModel):
     contour_mm: list[Point2] | None = None
     contour_px: list[Point2] | None = None
     center_mm: Point2 | None = None
-    radius_mm: Positive | None = None
+    radius_mm: Radius | None = None
     center_px: Point2 | None = None
     radius_px: Positive | None = None
 
@@ -348,7 +355,7 @@ class MeshGeometry(ContractModel):
     vertices_mm: Annotated[list[Point3], Field(min_length=3)]
     faces: Annotated[list[list[Annotated[int, Field(ge=0)]]], Field(min_length=1)]
     head_center_mm: Point3
-    head_radius_mm: Positive
+    head_radius_mm: Radius
 
 
 HipGeometry = Annotated[SphericalCapGeometry | RadiographGeometry | MeshGeometry, Field(discriminator="kind")]
@@ -357,7 +364,7 @@ HipGeometry = Annotated[SphericalCapGeometry | RadiographGeometry | MeshGeometry
 class MeshSettings(ContractModel):
     """Target element area (the seed used about 4,000 elements of ~1 mm² on the acetabulum)."""
 
-    element_area_mm2: Annotated[float, Field(gt=0)] = 1.0
+    element_area_mm2: Annotated[float, Field(gt=0, le=LIMIT)] = 1.0
 
 
 class HipLoadCase(ContractModel):

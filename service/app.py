@@ -53,10 +53,27 @@ from .store import unpack
 
 log = logging.getLogger("dea.api")
 PROBLEM = "application/problem+json"
+
+
+def _problem_response(description: str) -> dict:
+    return {
+        "model": Problem,
+        "description": description,
+        "content": {PROBLEM: {"schema": {"$ref": "#/components/schemas/Problem"}}},
+    }
+
+
+#: Every route's documented errors (problem+json).
 ERRORS = {
-    404: {"model": Problem, "description": "no such job"},
-    422: {"model": Problem, "description": "bad input: each bad field named"},
+    400: _problem_response("the body is not JSON"),
+    401: _problem_response("an API key is needed (once keys are configured), or it is not valid"),
+    404: _problem_response("no such job (or not this client's)"),
+    413: _problem_response("the request body is over DEA_MAX_BODY_BYTES"),
+    422: _problem_response("bad input: each bad field named by its JSON path"),
+    429: _problem_response("this key's rate limit; see Retry-After"),
+    503: _problem_response("the database did not answer; see Retry-After"),
 }
+NOT_READY = _problem_response("the job has not succeeded: not finished, failed or cancelled")
 
 
 def problem(
@@ -195,7 +212,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     @app.exception_handler(StarletteHTTPException)
     async def _http(_request: Request, exc: StarletteHTTPException):
-        return problem(exc.status_code, str(exc.detail))
+        return problem(exc.status_code, str(exc.detail), headers=getattr(exc, "headers", None))
 
     @app.exception_handler(Exception)
     async def _unexpected(_request: Request, exc: Exception):
@@ -209,8 +226,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         response_model=JobOut,
         responses=ERRORS
         | {
-            409: {"model": Problem, "description": "Idempotency-Key reused for another request"},
-            413: {"model": Problem, "description": "body over the limit"},
+            409: _problem_response("Idempotency-Key reused for another request"),
+            413: _problem_response("body over the limit"),
         },
         openapi_extra={"requestBody": {"content": {"application/json": {"example": EXAMPLE_REQUEST}}}},
     )
@@ -237,7 +254,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         client_id: ClientDep,
         status: JobStatus | None = None,
         limit: Annotated[int, Query(ge=1, le=500)] = 50,
-        cursor: str | None = None,
+        cursor: Annotated[str | None, Query(min_length=4, max_length=200, pattern=r"^[A-Za-z0-9_=-]+$")] = None,
         patient_ref: Annotated[str | None, Query(max_length=64)] = None,
     ) -> JobList:
         """This client's jobs, newest first, a page at a time (``next_cursor``)."""
@@ -270,7 +287,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         responses=ERRORS
         | {
             200: {"content": {"application/json": {}}, "description": "the contract result"},
-            409: {"model": Problem, "description": "not finished, failed or cancelled"},
+            409: NOT_READY,
         },
     )
     def get_result(job_id: str, request: Request, s: SessionDep, client_id: ClientDep) -> Response:
@@ -284,7 +301,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         "/v1/jobs/{job_id}/result.png",
         tags=["jobs"],
         responses=ERRORS
-        | {200: {"content": {"image/png": {}}, "description": "pressure map"}, 409: {"model": Problem}},
+        | {
+            200: {"content": {"image/png": {}}, "description": "pressure map"},
+            409: NOT_READY,
+        },
     )
     def get_result_png(job_id: str, s: SessionDep, client_id: ClientDep, case: str | None = None) -> Response:
         """A hip case's pressure map (the peak case unless ``case`` names one)."""
@@ -297,7 +317,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         "/v1/jobs/{job_id}/result.glb",
         tags=["jobs"],
         responses=ERRORS
-        | {200: {"content": {"model/gltf-binary": {}}, "description": "3D model"}, 409: {"model": Problem}},
+        | {
+            200: {"content": {"model/gltf-binary": {}}, "description": "3D model"},
+            409: NOT_READY,
+        },
     )
     def get_result_glb(job_id: str, s: SessionDep, client_id: ClientDep, case: str | None = None) -> Response:
         """The acetabulum with a case's pressure as vertex colours (binary glTF)."""
@@ -305,7 +328,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
         return Response(pressure_glb(_hip_result(s, job_id, client_id), case), media_type="model/gltf-binary")
 
-    @app.get("/v1/activities", tags=["activities"])
+    @app.get("/v1/activities", tags=["activities"], responses=ERRORS)
     def list_activities(_client: ClientDep) -> list[dict]:
         """The activity presets, which of their numbers are measured and which assumed."""
         return describe_activities()

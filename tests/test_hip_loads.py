@@ -132,7 +132,7 @@ def test_activities_list_says_what_is_measured_and_what_is_assumed():
             "finite",
         ),
         (lambda r: r.update(mesh={"element_area_mm2": 1e-5}), "mesh.element_area_mm2", "at most 2000000"),
-        (lambda r: r["geometry"].update(radius_mm=-3), "geometry.radius_mm", "greater than 0"),
+        (lambda r: r["geometry"].update(radius_mm=-3), "geometry.radius_mm", "greater than or equal to 1"),
         (lambda r: r["geometry"].update(axis=[0, 0, 0]), "geometry.axis", "zero length"),
         (lambda r: r["geometry"].update(colour="red"), "geometry.colour", "unknown field"),
         (

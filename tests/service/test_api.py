@@ -58,6 +58,7 @@ def test_submit_poll_and_fetch(client, settings):
 def test_bad_input_is_refused_at_the_door_and_nothing_is_stored(client, settings):
     cases = [
         ({**SMALL, "geometry": {**SMALL["geometry"], "radius_mm": -1}}, "geometry.radius_mm"),
+        ({**SMALL, "geometry": {**SMALL["geometry"], "radial_clearance_mm": False}}, "geometry.radial_clearance_mm"),
         ({**SMALL, "loads": {"cases": [{"label": "a", "force_n": [0, float("inf"), 0]}]}}, None),
         ({**SMALL, "colour": "red"}, "colour"),
         ({**SMALL, "loads": {"cases": [{"label": "zero", "force_n": [0, 0, 0]}]}}, "loads.cases[0].force_n"),
