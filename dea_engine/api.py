@@ -22,7 +22,7 @@ def _analysis(request: object) -> str:
     if not isinstance(request, dict):
         raise InputError.at("", f"a request is a JSON object, got {type(request).__name__}")
     name = request.get("analysis")
-    if name not in ANALYSES:
+    if not isinstance(name, str) or name not in ANALYSES:
         raise InputError.at("analysis", f"unknown analysis {name!r}; this engine runs {sorted(ANALYSES)}")
     return name
 

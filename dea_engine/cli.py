@@ -335,9 +335,11 @@ def _service_command(args: argparse.Namespace) -> int:
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     if args.command in ("serve", "worker", "migrate", "prune", "keys"):
-        import logging
+        import os
 
-        logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+        from service.logs import configure
+
+        configure("json" if os.environ.get("DEA_LOG_FORMAT") == "json" else "text")
         try:
             return _service_command(args)
         except InputError as exc:

@@ -22,11 +22,12 @@ ONE_THREAD = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THRE
 
 
 def _worker_process(settings_json: str, name: str) -> None:  # runs in the child
-    logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent stops us with SIGTERM
+    from .logs import configure
     from .worker import JobWorker
 
     settings = Settings.model_validate_json(settings_json)
+    configure(settings.log_format)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent stops us with SIGTERM
     stopping = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stopping.set())
     parent = os.getppid()
@@ -141,7 +142,7 @@ def serve(settings: Settings) -> None:
             settings.workers,
             _redacted(settings.database_url),
         )
-        uvicorn.run(app, host=settings.host, port=settings.port, log_level="info")
+        uvicorn.run(app, host=settings.host, port=settings.port, log_level="info", log_config=None)
     finally:
         pool.close()
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 from pathlib import Path
+from typing import Literal
 
 from pydantic import Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
@@ -40,6 +41,7 @@ class Settings(BaseSettings):
         "process; a job over it fails with MemoryError (None: no cap)",
     )
     migrations_dir: Path = Field(ROOT / "migrations", description="the Alembic scripts")
+    log_format: Literal["text", "json"] = Field("text", description="json: one JSON object a line, with job ids")
     rate_limit_per_minute: int = Field(
         6000,
         ge=1,

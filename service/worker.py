@@ -104,7 +104,9 @@ class JobWorker:
                 0.0,
                 retry=False,
             )
+            log.error("job %s abandoned", claim.job_id, extra=self._fields(claim, "failed"))
             return True
+        log.info("job %s claimed, attempt %d", claim.job_id, claim.attempt, extra=self._fields(claim, "running"))
         lease = _Lease()
         keeper = threading.Thread(target=self._keep_lease, args=(claim, lease), daemon=True, name="lease")
         keeper.start()
@@ -117,6 +119,7 @@ class JobWorker:
                 "job %s: lease lost or job cancelled at attempt %d; stopped, nothing written",
                 claim.job_id,
                 claim.attempt,
+                extra=self._fields(claim, "stopped"),
             )
             return True
         except (JobTimeout, ComputeDied) as exc:
@@ -125,16 +128,30 @@ class JobWorker:
             lease.finished.set()
             keeper.join()
         if kind == "ok":
-            if not queue.succeed(self.engine, claim, self.id, payload, frames):
-                log.warning("job %s: lease lost before the result was stored; discarded", claim.job_id)
+            if queue.succeed(self.engine, claim, self.id, payload, frames):
+                log.info("job %s succeeded (%d frames)", claim.job_id, frames, extra=self._fields(claim, "succeeded"))
+            else:
+                log.warning(
+                    "job %s: lease lost before the result was stored; discarded",
+                    claim.job_id,
+                    extra=self._fields(claim, "discarded"),
+                )
         elif kind == "bad_input":  # refused at the door normally; if not, retrying cannot help
             queue.fail(self.engine, claim, self.id, f"bad input: {payload}", 0.0, retry=False)
         else:
             status = queue.fail(self.engine, claim, self.id, str(payload), self.settings.retry_backoff_seconds)
             log.error(
-                "job %s attempt %d failed (%s): now %s", claim.job_id, claim.attempt, payload, status or "(lease lost)"
+                "job %s attempt %d failed (%s): now %s",
+                claim.job_id,
+                claim.attempt,
+                payload,
+                status or "(lease lost)",
+                extra=self._fields(claim, status or "lost"),
             )
         return True
+
+    def _fields(self, claim: queue.Claim, status: str) -> dict:
+        return {"job_id": claim.job_id, "worker_id": self.id, "attempt": claim.attempt, "status": status}
 
     def _keep_lease(self, claim: queue.Claim, lease: _Lease) -> None:
         # Renew well inside the lease, and at least every second so that progress shows.

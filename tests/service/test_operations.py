@@ -93,3 +93,44 @@ def test_prune_deletes_only_old_finished_jobs(settings):
         timeout=120,
     )
     assert bad.returncode == 2 and "--older-than" in bad.stderr
+
+
+def test_json_logs_carry_job_ids_and_never_request_bodies(tmp_path):
+    import json
+    import os
+
+    import httpx
+
+    from tests.service.test_end_to_end import free_port
+
+    port = free_port()
+    env = os.environ | {"DEA_DATABASE_URL": f"sqlite:///{tmp_path / 'dea.sqlite3'}", "DEA_PORT": str(port),
+                        "DEA_LOG_FORMAT": "json"}
+    log_file = tmp_path / "serve.log"
+    server = subprocess.Popen([sys.executable, "-m", "dea_engine.cli", "serve"], env=env, cwd=tmp_path,
+                              stdout=open(log_file, "w"), stderr=subprocess.STDOUT)  # noqa: SIM115
+    try:
+        base = f"http://127.0.0.1:{port}"
+        for _ in range(300):
+            try:
+                if httpx.get(f"{base}/readyz", timeout=1).json().get("live_workers") == 2:
+                    break
+            except (httpx.TransportError, ValueError):
+                pass
+            time.sleep(0.1)
+        secret = {**SMALL, "loads": {"cases": [{"label": "PatientSmithLeftHip", "force_n": [0, 1000, 0]}]}}
+        job_id = httpx.post(f"{base}/v1/jobs", json=secret, headers={"Patient-Ref": "P-7"}).json()["id"]
+        for _ in range(300):
+            if httpx.get(f"{base}/v1/jobs/{job_id}").json()["status"] == "succeeded":
+                break
+            time.sleep(0.02)
+        time.sleep(0.3)
+    finally:
+        server.terminate()
+        server.wait(30)
+    lines = [line for line in log_file.read_text().splitlines() if line.strip()]
+    entries = [json.loads(line) for line in lines]  # every line is a JSON object
+    mine = [e for e in entries if e.get("job_id") == job_id]
+    assert {e["status"] for e in mine} >= {"running", "succeeded"} and all(e.get("worker_id") for e in mine)
+    text = log_file.read_text()
+    assert "PatientSmithLeftHip" not in text and "spherical_cap" not in text  # no request bodies
