@@ -51,14 +51,15 @@ def _descendants(pid: int) -> list[int]:
     return children + [d for c in children for d in _descendants(c)]
 
 
-def _rss_mb(pid: int) -> float:
-    """Peak RSS of the server and all its descendants (workers and their compute processes)."""
+def _rss_mb(pid: int, field: str = "VmHWM") -> float:
+    """RSS of the server and all its descendants (workers and their compute processes):
+    the peak (VmHWM) by default, the current one with ``field="VmRSS"``."""
     pids = [pid, *_descendants(pid)]
     total = 0
     for p in pids:
         try:
             for line in Path(f"/proc/{p}/status").read_text().splitlines():
-                if line.startswith("VmHWM:"):
+                if line.startswith(f"{field}:"):
                     total += int(line.split()[1])
         except FileNotFoundError:
             pass

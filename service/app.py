@@ -32,7 +32,7 @@ from dea_engine.schemas import HipRequest, describe_error, field_path
 
 from . import jobs
 from .auth import Authenticator, RateLimited, RateLimiter, Unauthorized
-from .db import make_engine, session_factory
+from .db import is_sqlite, make_engine, session_factory
 from .metrics import metrics_text
 from .migrate import current_revision, head_revision
 from .models import Worker
@@ -129,6 +129,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     settings = settings or get_settings()
     engine = make_engine(settings.database_url)
     factory = session_factory(engine)
+    read_engine = make_engine(settings.database_url, write=False) if is_sqlite(settings.database_url) else engine
+    read_factory = session_factory(read_engine)
     app = FastAPI(
         title="DEA contact pressure service",
         version=__version__,
@@ -158,12 +160,18 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     SessionDep = Annotated[Session, Depends(session)]
 
-    def client(
-        request: Request, s: SessionDep, credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(bearer)]
-    ) -> str | None:
+    def read_session() -> Iterator[Session]:
+        """A read-only request's session (deferred BEGIN on SQLite: no write lock)."""
+        with read_factory() as s, s.begin():
+            yield s
+
+    ReadSessionDep = Annotated[Session, Depends(read_session)]
+
+    def client(credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(bearer)]) -> str | None:
         """The calling client's id (its API key), rate-limited; None when no key is configured."""
         authorization = f"Bearer {credentials.credentials}" if credentials else None
-        client_id = authenticator.client_id(s, authorization)
+        with read_factory() as s:
+            client_id = authenticator.client_id(s, authorization)
         if client_id is not None:  # the limit is per key; keyless mode serves loopback only
             limiter.check(client_id)
         return client_id
@@ -250,7 +258,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     @app.get("/v1/jobs", tags=["jobs"], response_model=JobList, responses=ERRORS)
     def list_jobs(
-        s: SessionDep,
+        s: ReadSessionDep,
         client_id: ClientDep,
         status: JobStatus | None = None,
         limit: Annotated[int, Query(ge=1, le=500)] = 50,
@@ -265,7 +273,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         return JobList(items=[jobs.job_out(j) for j in rows], next_cursor=next_cursor)
 
     @app.get("/v1/jobs/{job_id}", tags=["jobs"], response_model=JobOut, responses=ERRORS)
-    def get_job(job_id: str, s: SessionDep, client_id: ClientDep) -> JobOut:
+    def get_job(job_id: str, s: ReadSessionDep, client_id: ClientDep) -> JobOut:
         """A job's status, progress, timestamps, attempts and error."""
         return jobs.job_out(jobs.get(s, job_id, client_id))
 
@@ -290,7 +298,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             409: NOT_READY,
         },
     )
-    def get_result(job_id: str, request: Request, s: SessionDep, client_id: ClientDep) -> Response:
+    def get_result(job_id: str, request: Request, s: ReadSessionDep, client_id: ClientDep) -> Response:
         """The contract result, gzip-encoded when the client accepts it."""
         blob = jobs.result_blob(s, job_id, client_id)
         if "gzip" in request.headers.get("accept-encoding", ""):
@@ -306,7 +314,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             409: NOT_READY,
         },
     )
-    def get_result_png(job_id: str, s: SessionDep, client_id: ClientDep, case: str | None = None) -> Response:
+    def get_result_png(job_id: str, s: ReadSessionDep, client_id: ClientDep, case: str | None = None) -> Response:
         """A hip case's pressure map (the peak case unless ``case`` names one)."""
         from dea_engine.hip.pictures import pressure_map_png
 
@@ -322,7 +330,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             409: NOT_READY,
         },
     )
-    def get_result_glb(job_id: str, s: SessionDep, client_id: ClientDep, case: str | None = None) -> Response:
+    def get_result_glb(job_id: str, s: ReadSessionDep, client_id: ClientDep, case: str | None = None) -> Response:
         """The acetabulum with a case's pressure as vertex colours (binary glTF)."""
         from dea_engine.hip.pictures import pressure_glb
 
@@ -357,7 +365,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         response_class=Response,
         responses={200: {"content": {"text/plain": {}}, "description": "Prometheus text format"}},
     )
-    def metrics(s: SessionDep) -> Response:
+    def metrics(s: ReadSessionDep) -> Response:
         """Queue depth, jobs by status, job durations (histogram), live workers (Prometheus)."""
         return Response(metrics_text(s, settings), media_type="text/plain; version=0.0.4")
 

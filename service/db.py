@@ -23,8 +23,12 @@ def is_sqlite(url: str) -> bool:
     return make_url(url).get_backend_name() == "sqlite"
 
 
-def make_engine(url: str) -> Engine:
-    """The process's engine for ``url`` (creates a SQLite file's folder)."""
+def make_engine(url: str, write: bool = True) -> Engine:
+    """The process's engine for ``url`` (creates a SQLite file's folder). On SQLite a
+    ``write`` engine opens every transaction ``BEGIN IMMEDIATE``; a read engine
+    (``write=False``) keeps SQLite's deferred BEGIN, so in WAL mode its readers wait for
+    no lock and block no writer. Reads must not go through the write engine under load:
+    every GET would queue for the write lock with the workers' claims."""
     if is_sqlite(url):
         database = make_url(url).database
         if database and database != ":memory:":
@@ -41,8 +45,8 @@ def make_engine(url: str) -> Engine:
             cursor.close()
 
         @event.listens_for(engine, "begin")
-        def _begin_immediate(connection):  # pragma: no cover - as above
-            connection.exec_driver_sql("BEGIN IMMEDIATE")
+        def _begin(connection):  # pragma: no cover - as above
+            connection.exec_driver_sql("BEGIN IMMEDIATE" if write else "BEGIN")
 
         return engine
     return create_engine(url, pool_pre_ping=True, pool_size=5, max_overflow=5)

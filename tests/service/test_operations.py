@@ -104,11 +104,19 @@ def test_json_logs_carry_job_ids_and_never_request_bodies(tmp_path):
     from tests.service.test_end_to_end import free_port
 
     port = free_port()
-    env = os.environ | {"DEA_DATABASE_URL": f"sqlite:///{tmp_path / 'dea.sqlite3'}", "DEA_PORT": str(port),
-                        "DEA_LOG_FORMAT": "json"}
+    env = os.environ | {
+        "DEA_DATABASE_URL": f"sqlite:///{tmp_path / 'dea.sqlite3'}",
+        "DEA_PORT": str(port),
+        "DEA_LOG_FORMAT": "json",
+    }
     log_file = tmp_path / "serve.log"
-    server = subprocess.Popen([sys.executable, "-m", "dea_engine.cli", "serve"], env=env, cwd=tmp_path,
-                              stdout=open(log_file, "w"), stderr=subprocess.STDOUT)  # noqa: SIM115
+    server = subprocess.Popen(
+        [sys.executable, "-m", "dea_engine.cli", "serve"],
+        env=env,
+        cwd=tmp_path,
+        stdout=open(log_file, "w"),
+        stderr=subprocess.STDOUT,
+    )
     try:
         base = f"http://127.0.0.1:{port}"
         for _ in range(300):

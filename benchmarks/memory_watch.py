@@ -1,0 +1,74 @@
+"""Memory over time: rounds of one-frame jobs through a real `dea serve` on loopback,
+printing the current RSS (VmRSS, MB) of the API, each worker and each compute process
+after each round. Flat numbers across rounds mean no growth from job to job.
+
+Usage: ``python benchmarks/memory_watch.py [--rounds 3] [--jobs 300]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import httpx
+
+sys.path.insert(0, os.path.dirname(__file__))
+from bench_service import JOB, _descendants, _port
+
+
+def _rss(pid: int) -> int:
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1]) // 1024
+    return 0
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--jobs", type=int, default=300)
+    args = parser.parse_args()
+    folder = tempfile.mkdtemp()
+    port = _port()
+    env = os.environ | {"DEA_DATABASE_URL": f"sqlite:///{folder}/m.sqlite3", "DEA_PORT": str(port)}
+    server = subprocess.Popen(
+        [sys.executable, "-m", "dea_engine.cli", "serve"],
+        env=env,
+        cwd=folder,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    base = f"http://127.0.0.1:{port}"
+    try:
+        for _ in range(600):
+            try:
+                if httpx.get(f"{base}/readyz", timeout=1).json().get("live_workers") == 2:
+                    break
+            except (httpx.TransportError, ValueError):
+                pass
+            time.sleep(0.1)
+        with httpx.Client(base_url=base, timeout=30) as client:
+            for round_ in range(1, args.rounds + 1):
+                ids = [client.post("/v1/jobs", json=JOB).json()["id"] for _ in range(args.jobs)]
+                for job_id in ids:
+                    for _ in range(3000):
+                        if client.get(f"/v1/jobs/{job_id}").json()["status"] == "succeeded":
+                            break
+                        time.sleep(0.005)
+                pids = [server.pid, *_descendants(server.pid)]
+                print(
+                    f"round {round_} ({args.jobs} jobs): "
+                    + ", ".join(f"pid {p} {_rss(p)} MB" for p in pids if Path(f"/proc/{p}").exists())
+                )
+    finally:
+        server.terminate()
+        server.wait(30)
+
+
+if __name__ == "__main__":
+    main()
