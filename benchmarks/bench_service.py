@@ -66,32 +66,40 @@ def _rss_mb(pid: int, field: str = "VmHWM") -> float:
     return total / 1024
 
 
+def start_serve(url: str, folder: str, workers: int = 2) -> tuple[subprocess.Popen, str]:
+    """Start `dea serve` on a free loopback port with ``workers`` workers; return the
+    process and its base URL once every worker is live (at most 60 s)."""
+    port = _port()
+    env = os.environ | {"DEA_DATABASE_URL": url, "DEA_PORT": str(port), "DEA_WORKERS": str(workers)}
+    server = subprocess.Popen(
+        [sys.executable, "-m", "dea_engine.cli", "serve"],
+        env=env,
+        cwd=folder,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    base = f"http://127.0.0.1:{port}"
+    for _ in range(600):
+        try:
+            if httpx.get(f"{base}/readyz", timeout=1).json().get("live_workers") == workers:
+                return server, base
+        except (httpx.TransportError, ValueError):
+            pass
+        time.sleep(0.1)
+    server.terminate()
+    raise RuntimeError("dea serve did not become ready within 60 s")
+
+
 def _wait(client: httpx.Client, job_id: str, poll: float) -> None:
     while client.get(f"/v1/jobs/{job_id}").json()["status"] != "succeeded":
         time.sleep(poll)
 
 
 def bench(url: str, jobs: int, latency_jobs: int) -> None:
-    port = _port()
-    env = os.environ | {"DEA_DATABASE_URL": url, "DEA_PORT": str(port), "DEA_WORKERS": "2"}
     with tempfile.TemporaryDirectory() as folder:
-        server = subprocess.Popen(
-            [sys.executable, "-m", "dea_engine.cli", "serve"],
-            env=env,
-            cwd=folder,
-            stdout=subprocess.DEVNULL,
-            stderr=subprocess.DEVNULL,
-        )
+        server, base = start_serve(url, folder)
         try:
-            base = f"http://127.0.0.1:{port}"
             with httpx.Client(base_url=base, timeout=30) as client:
-                for _ in range(600):
-                    try:
-                        if client.get("/readyz").json().get("live_workers") == 2:
-                            break
-                    except (httpx.TransportError, ValueError):
-                        pass
-                    time.sleep(0.1)
                 latencies = []
                 for _ in range(latency_jobs):
                     t0 = time.perf_counter()

@@ -15,7 +15,6 @@ import argparse
 import os
 import random
 import statistics
-import subprocess
 import sys
 import tempfile
 import threading
@@ -24,7 +23,7 @@ import time
 import httpx
 
 sys.path.insert(0, os.path.dirname(__file__))
-from bench_service import JOB, _port, _rss_mb
+from bench_service import JOB, _rss_mb, start_serve
 
 
 def percentile(values: list[float], q: float) -> float:
@@ -42,16 +41,7 @@ def main() -> int:
     args = parser.parse_args()
     folder = tempfile.mkdtemp()
     url = args.database_url or f"sqlite:///{folder}/load.sqlite3"
-    port = _port()
-    env = os.environ | {"DEA_DATABASE_URL": url, "DEA_PORT": str(port)}
-    server = subprocess.Popen(
-        [sys.executable, "-m", "dea_engine.cli", "serve"],
-        env=env,
-        cwd=folder,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-    )
-    base = f"http://127.0.0.1:{port}"
+    server, base = start_serve(url, folder)
     ids: list[str] = []
     submit_ms: list[float] = []
     read_ms: list[float] = []
@@ -59,13 +49,6 @@ def main() -> int:
     lock = threading.Lock()
     stop = threading.Event()
     try:
-        for _ in range(600):
-            try:
-                if httpx.get(f"{base}/readyz", timeout=1).json().get("live_workers") == 2:
-                    break
-            except (httpx.TransportError, ValueError):
-                pass
-            time.sleep(0.1)
         rss_start = _rss_mb(server.pid, "VmRSS")
         per_client = args.jobs // args.clients
 

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import subprocess
 import sys
 import tempfile
 import time
@@ -18,7 +17,7 @@ from pathlib import Path
 import httpx
 
 sys.path.insert(0, os.path.dirname(__file__))
-from bench_service import JOB, _descendants, _port
+from bench_service import JOB, _descendants, start_serve
 
 
 def _rss(pid: int) -> int:
@@ -34,24 +33,8 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=300)
     args = parser.parse_args()
     folder = tempfile.mkdtemp()
-    port = _port()
-    env = os.environ | {"DEA_DATABASE_URL": f"sqlite:///{folder}/m.sqlite3", "DEA_PORT": str(port)}
-    server = subprocess.Popen(
-        [sys.executable, "-m", "dea_engine.cli", "serve"],
-        env=env,
-        cwd=folder,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-    )
-    base = f"http://127.0.0.1:{port}"
+    server, base = start_serve(f"sqlite:///{folder}/m.sqlite3", folder)
     try:
-        for _ in range(600):
-            try:
-                if httpx.get(f"{base}/readyz", timeout=1).json().get("live_workers") == 2:
-                    break
-            except (httpx.TransportError, ValueError):
-                pass
-            time.sleep(0.1)
         with httpx.Client(base_url=base, timeout=30) as client:
             for round_ in range(1, args.rounds + 1):
                 ids = [client.post("/v1/jobs", json=JOB).json()["id"] for _ in range(args.jobs)]

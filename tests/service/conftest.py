@@ -67,3 +67,24 @@ def assert_results_close(a, b, rel: float = 1e-9, abs_: float = 1e-12, path: str
         assert abs(a - b) <= max(rel * max(abs(a), abs(b)), abs_), f"{path}: {a} != {b}"
     else:
         assert a == b, f"{path}: {a!r} != {b!r}"
+
+
+def wait_ready(base: str, workers: int = 2, timeout: float = 60.0, process=None, log_path=None) -> None:
+    """Wait until `dea serve` at ``base`` reports ``workers`` live workers; fail (with its
+    log) if it exits or takes longer than ``timeout`` seconds."""
+    import time
+
+    import httpx
+
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        try:
+            if httpx.get(f"{base}/readyz", timeout=1).json().get("live_workers", 0) >= workers:
+                return
+        except (httpx.TransportError, ValueError):
+            pass
+        if process is not None and process.poll() is not None:
+            break
+        time.sleep(0.1)
+    log = log_path.read_text() if log_path is not None and log_path.exists() else ""
+    pytest.fail(f"dea serve at {base} did not become ready with {workers} workers: {log[-3000:]}")

@@ -14,7 +14,7 @@ import httpx
 import pytest
 
 from dea_engine import run
-from tests.service.conftest import POSTGRES_URL, assert_results_close, reset_postgres
+from tests.service.conftest import POSTGRES_URL, assert_results_close, reset_postgres, wait_ready
 
 ROOT = Path(__file__).resolve().parents[2]
 HIP = json.loads((ROOT / "examples" / "typical_hip_radiograph.json").read_text())
@@ -41,18 +41,7 @@ def server(request, tmp_path):
     )
     base = f"http://127.0.0.1:{port}"
     try:
-        deadline = time.monotonic() + 60
-        while time.monotonic() < deadline:
-            try:
-                ready = httpx.get(f"{base}/readyz", timeout=1)
-                if ready.status_code == 200 and ready.json()["live_workers"] == 2:
-                    break
-            except httpx.TransportError:
-                pass
-            assert process.poll() is None, (tmp_path / "serve.log").read_text()
-            time.sleep(0.1)
-        else:
-            pytest.fail("dea serve did not become ready: " + (tmp_path / "serve.log").read_text())
+        wait_ready(base, 2, process=process, log_path=tmp_path / "serve.log")
         yield base
     finally:
         process.terminate()
@@ -158,14 +147,7 @@ def test_stopping_dea_serve_stops_its_workers(tmp_path):
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
     )
-    deadline = time.monotonic() + 60
-    while time.monotonic() < deadline:
-        try:
-            if httpx.get(f"http://127.0.0.1:{port}/readyz", timeout=1).json().get("live_workers") == 2:
-                break
-        except (httpx.TransportError, ValueError):
-            pass
-        time.sleep(0.1)
+    wait_ready(f"http://127.0.0.1:{port}", 2, process=process)
     children = subprocess.run(["pgrep", "-P", str(process.pid)], capture_output=True, text=True).stdout.split()
     assert len(children) >= 2
     workers = [pid for pid in children if b"spawn_main" in Path(f"/proc/{pid}/cmdline").read_bytes()]

@@ -12,7 +12,7 @@ import httpx
 import pytest
 from sqlalchemy import create_engine, text
 
-from tests.service.conftest import POSTGRES_URL, reset_postgres
+from tests.service.conftest import POSTGRES_URL, reset_postgres, wait_ready
 from tests.service.test_end_to_end import free_port
 
 #: About 400,000 elements: a job of a second or two, long enough to be caught running.
@@ -47,14 +47,8 @@ def _start(url: str, port: int, tmp_path: Path, lease: float) -> subprocess.Pope
         stderr=subprocess.STDOUT,
         start_new_session=True,
     )
-    for _ in range(600):
-        try:
-            if httpx.get(f"http://127.0.0.1:{port}/readyz", timeout=1).json().get("live_workers", 0) >= 2:
-                return process
-        except (httpx.TransportError, ValueError):
-            pass
-        time.sleep(0.1)
-    pytest.fail("dea serve did not become ready: " + (tmp_path / "serve.log").read_text())
+    wait_ready(f"http://127.0.0.1:{port}", 2, process=process, log_path=tmp_path / "serve.log")
+    return process
 
 
 def _owner_pid(url: str, job_id: str) -> int:

@@ -101,6 +101,7 @@ def test_json_logs_carry_job_ids_and_never_request_bodies(tmp_path):
 
     import httpx
 
+    from tests.service.conftest import wait_ready
     from tests.service.test_end_to_end import free_port
 
     port = free_port()
@@ -119,13 +120,7 @@ def test_json_logs_carry_job_ids_and_never_request_bodies(tmp_path):
     )
     try:
         base = f"http://127.0.0.1:{port}"
-        for _ in range(300):
-            try:
-                if httpx.get(f"{base}/readyz", timeout=1).json().get("live_workers") == 2:
-                    break
-            except (httpx.TransportError, ValueError):
-                pass
-            time.sleep(0.1)
+        wait_ready(base, 2, process=server)
         secret = {**SMALL, "loads": {"cases": [{"label": "PatientSmithLeftHip", "force_n": [0, 1000, 0]}]}}
         job_id = httpx.post(f"{base}/v1/jobs", json=secret, headers={"Patient-Ref": "P-7"}).json()["id"]
         for _ in range(300):
