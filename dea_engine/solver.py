@@ -184,6 +184,11 @@ def solve(
     residuals: list[float] = []
     ratios: list[float] = []
     changes = 0
+
+    def ended(status: Status, message: str) -> Solution:
+        """A solve that ends without an equilibrium: its history, no figures."""
+        return Solution(status, message, None, None, iterations, tuple(residuals), tuple(ratios), changes)
+
     previous_key = None
     iterations = 0
     while True:
@@ -208,17 +213,11 @@ def solve(
         if unresisted_load <= tol and residual <= tol and settled and (step_ratio < tol or residual == 0.0):
             return Solution("converged", None, it.u, it.states, iterations, tuple(residuals), tuple(ratios), changes)
         if iterations >= options.max_iterations:
-            return Solution(
+            return ended(
                 "not_converged",
                 f"no equilibrium within {options.max_iterations} iterations "
                 f"(relative force residual {residual:.3g}, last step ratio "
                 f"{ratios[-1] if ratios else float('nan'):.3g}, tolerance {tol:g})",
-                None,
-                None,
-                iterations,
-                tuple(residuals),
-                tuple(ratios),
-                changes,
             )
         iterations += 1
         previous_key = key
@@ -226,17 +225,11 @@ def solve(
             direction = scale * -(eigenvectors[:, ~resisted] @ coefficients[~resisted])
             travelled = _travel_until_resisted(system, it, load, direction)
             if travelled is None:
-                return Solution(
+                return ended(
                     "unstable",
                     "the springs cannot carry the load: along "
                     f"{_describe_direction(system, direction)} no spring resists it "
                     "(a mechanism, or a load that pulls the bodies apart)",
-                    None,
-                    None,
-                    iterations,
-                    tuple(residuals),
-                    tuple(ratios),
-                    changes,
                 )
             it = travelled
             continue
