@@ -14,7 +14,9 @@ two processes.
 from __future__ import annotations
 
 import multiprocessing
+import os
 import resource
+import threading
 import time
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
@@ -39,6 +41,15 @@ class Stopped(Exception):
 def _initialise(progress, memory_mb: int | None) -> None:
     global _progress
     _progress = progress
+    parent = os.getppid()
+
+    def watch_parent() -> None:
+        # A worker killed with SIGKILL cannot stop its compute process: it stops itself.
+        while os.getppid() == parent:
+            time.sleep(1.0)
+        os._exit(1)
+
+    threading.Thread(target=watch_parent, daemon=True, name="parent-watch").start()
     if memory_mb:
         limit = memory_mb * 1024 * 1024
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))

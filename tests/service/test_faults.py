@@ -82,6 +82,7 @@ def test_worker_killed_mid_job_is_replaced_and_the_job_finishes_once(kind, tmp_p
         job_id = httpx.post(f"{base}/v1/jobs", json=SLOW, timeout=60).json()["id"]
         _wait(base, job_id, {"running"})
         victim = _owner_pid(url, job_id)
+        computing = subprocess.run(["pgrep", "-P", str(victim)], capture_output=True, text=True).stdout.split()
         os.kill(victim, signal.SIGSTOP)  # hold it mid-job...
         os.kill(victim, signal.SIGKILL)  # ...and kill it there
         job = _wait(base, job_id, {"succeeded", "failed"})
@@ -95,6 +96,11 @@ def test_worker_killed_mid_job_is_replaced_and_the_job_finishes_once(kind, tmp_p
             time.sleep(0.1)
         log = (tmp_path / "serve.log").read_text()
         assert "died" in log and "starting it again" in log
+        for _ in range(50):  # the dead worker's compute process stops by itself, too
+            if not any(Path(f"/proc/{pid}").exists() for pid in computing):
+                break
+            time.sleep(0.1)
+        assert computing and not any(Path(f"/proc/{pid}").exists() for pid in computing)
     finally:
         os.killpg(server.pid, signal.SIGTERM)
         server.wait(30)
