@@ -127,9 +127,13 @@ class _TooLarge(Exception):
 
 def create_app(settings: Settings | None = None) -> FastAPI:
     settings = settings or get_settings()
-    engine = make_engine(settings.database_url)
+    engine = make_engine(settings.database_url, timeout_seconds=settings.database_timeout_seconds)
     factory = session_factory(engine)
-    read_engine = make_engine(settings.database_url, write=False) if is_sqlite(settings.database_url) else engine
+    read_engine = (
+        make_engine(settings.database_url, write=False, timeout_seconds=settings.database_timeout_seconds)
+        if is_sqlite(settings.database_url)
+        else engine
+    )
     read_factory = session_factory(read_engine)
     app = FastAPI(
         title="DEA contact pressure service",

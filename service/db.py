@@ -16,14 +16,16 @@ from sqlalchemy import Engine, create_engine, event
 from sqlalchemy.engine import make_url
 from sqlalchemy.orm import Session, sessionmaker
 
-SQLITE_BUSY_TIMEOUT_MS = 30_000
+#: How long a statement waits for a lock (SQLite) or a connection (PostgreSQL) before
+#: it fails; the API then answers 503 and a worker waits and tries again.
+DEFAULT_TIMEOUT_SECONDS = 30.0
 
 
 def is_sqlite(url: str) -> bool:
     return make_url(url).get_backend_name() == "sqlite"
 
 
-def make_engine(url: str, write: bool = True) -> Engine:
+def make_engine(url: str, write: bool = True, timeout_seconds: float = DEFAULT_TIMEOUT_SECONDS) -> Engine:
     """The process's engine for ``url`` (creates a SQLite file's folder). On SQLite a
     ``write`` engine opens every transaction ``BEGIN IMMEDIATE``; a read engine
     (``write=False``) keeps SQLite's deferred BEGIN, so in WAL mode its readers wait for
@@ -33,13 +35,13 @@ def make_engine(url: str, write: bool = True) -> Engine:
         database = make_url(url).database
         if database and database != ":memory:":
             Path(database).parent.mkdir(parents=True, exist_ok=True)
-        engine = create_engine(url, connect_args={"timeout": SQLITE_BUSY_TIMEOUT_MS / 1000, "isolation_level": None})
+        engine = create_engine(url, connect_args={"timeout": timeout_seconds, "isolation_level": None})
 
         @event.listens_for(engine, "connect")
         def _pragmas(dbapi_connection, _record):  # pragma: no cover - exercised through every SQLite test
             cursor = dbapi_connection.cursor()
             cursor.execute("PRAGMA journal_mode=WAL")
-            cursor.execute(f"PRAGMA busy_timeout={SQLITE_BUSY_TIMEOUT_MS}")
+            cursor.execute(f"PRAGMA busy_timeout={int(timeout_seconds * 1000)}")
             cursor.execute("PRAGMA foreign_keys=ON")
             cursor.execute("PRAGMA synchronous=NORMAL")
             cursor.close()
@@ -49,7 +51,14 @@ def make_engine(url: str, write: bool = True) -> Engine:
             connection.exec_driver_sql("BEGIN IMMEDIATE" if write else "BEGIN")
 
         return engine
-    return create_engine(url, pool_pre_ping=True, pool_size=5, max_overflow=5)
+    return create_engine(
+        url,
+        pool_pre_ping=True,
+        pool_size=5,
+        max_overflow=5,
+        connect_args={"connect_timeout": max(1, int(timeout_seconds))},
+        pool_timeout=timeout_seconds,
+    )
 
 
 def session_factory(engine: Engine) -> sessionmaker[Session]:

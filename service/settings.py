@@ -41,6 +41,12 @@ class Settings(BaseSettings):
         "process; a job over it fails with MemoryError (None: no cap)",
     )
     migrations_dir: Path = Field(ROOT / "migrations", description="the Alembic scripts")
+    database_timeout_seconds: float = Field(
+        30.0,
+        gt=0,
+        description="a statement waits this long for a lock or "
+        "a connection; then the API answers 503 and workers retry",
+    )
     log_format: Literal["text", "json"] = Field("text", description="json: one JSON object a line, with job ids")
     rate_limit_per_minute: int = Field(
         6000,

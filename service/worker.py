@@ -62,7 +62,7 @@ class JobWorker:
 
     def __init__(self, settings: Settings, name: str | None = None):
         self.settings = settings
-        self.engine = make_engine(settings.database_url)
+        self.engine = make_engine(settings.database_url, timeout_seconds=settings.database_timeout_seconds)
         self.id = name or f"{socket.gethostname()}:{os.getpid()}"
         self.started = time.time()
         self.computer = Computer(settings.job_memory_mb)

@@ -137,3 +137,42 @@ def test_json_logs_carry_job_ids_and_never_request_bodies(tmp_path):
     assert {e["status"] for e in mine} >= {"running", "succeeded"} and all(e.get("worker_id") for e in mine)
     text = log_file.read_text()
     assert "PatientSmithLeftHip" not in text and "spherical_cap" not in text  # no request bodies
+
+
+def test_a_briefly_locked_database_gives_503_then_recovers_by_itself(tmp_path):
+    """SQLite locked by another writer: a request waits its timeout, answers 503 with a
+    problem body, and works again once the lock is gone; a worker retries by itself."""
+    import sqlite3
+    import threading
+
+    from service.migrate import upgrade
+
+    path = tmp_path / "dea.sqlite3"
+    settings = Settings(database_url=f"sqlite:///{path}", database_timeout_seconds=0.3)
+    upgrade(settings)
+    with TestClient(create_app(settings)) as client:
+        job_id = client.post("/v1/jobs", json=SMALL).json()["id"]
+        locker = sqlite3.connect(path, isolation_level=None)
+        locker.execute("BEGIN IMMEDIATE")  # another writer holds the lock
+        locked = client.post("/v1/jobs", json=SMALL)
+        assert locked.status_code == 503 and locked.headers["retry-after"] == "2"
+        assert locked.headers["content-type"] == "application/problem+json"
+        assert client.get(f"/v1/jobs/{job_id}").status_code == 200  # reads go on (WAL)
+
+        worker = JobWorker(settings, "w")
+        stop = threading.Event()
+        thread = threading.Thread(target=worker.run_forever, args=(stop,), daemon=True)
+        thread.start()
+        time.sleep(1.0)  # the worker's claims fail meanwhile; it logs and waits
+        assert client.get(f"/v1/jobs/{job_id}").json()["status"] == "queued"
+        locker.execute("COMMIT")
+        locker.close()
+        assert client.post("/v1/jobs", json=SMALL).status_code == 202  # recovered by itself
+        for _ in range(200):
+            if client.get(f"/v1/jobs/{job_id}").json()["status"] == "succeeded":
+                break
+            time.sleep(0.05)
+        stop.set()
+        thread.join(10)
+        worker.computer.kill()
+        assert client.get(f"/v1/jobs/{job_id}").json()["status"] == "succeeded"
