@@ -143,6 +143,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         generate_unique_id_function=_operation_id,
     )
     app.state.engine = engine
+    head = head_revision(settings)  # the migrations' head cannot change while the process runs
     app.state.settings = settings
     app.add_middleware(BodyLimit, limit=settings.max_body_bytes)
     if settings.cors_origins:
@@ -255,7 +256,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     ) -> JobOut:
         """Queue a contract request. Bad input is refused here (422) and nothing is stored."""
         request = body.model_dump(mode="json", exclude_unset=True)
-        job, _created = jobs.create(s, request, settings, idempotency_key, client_id, patient_ref)
+        job = jobs.create(s, request, settings, idempotency_key, client_id, patient_ref)
         s.flush()
         response.headers["Location"] = f"/v1/jobs/{job.id}"
         return jobs.job_out(job)
@@ -395,7 +396,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                     )
                     or 0
                 )
-            migrated = current_revision(engine) == head_revision(settings)
+            migrated = current_revision(engine) == head
         except Exception:
             log.warning("readiness check failed", exc_info=True)
         ready = database and migrated and live > 0

@@ -55,11 +55,10 @@ def create(
     idempotency_key: str | None,
     client_id: str | None = None,
     patient_ref: str | None = None,
-) -> tuple[Job, bool]:
+) -> Job:
     """Check the request as the engine will (``InputError`` on bad input: nothing is
-    stored), then store it queued for ``client_id``. Returns (job, created); a repeated
-    Idempotency-Key (per client) returns the first job, and a key reused for another
-    request is a ``Conflict``."""
+    stored), then store it queued for ``client_id``. A repeated Idempotency-Key (per
+    client) returns the first job, and a key reused for another request is a ``Conflict``."""
     validate(request)
     packed = pack(request)
     if idempotency_key is not None:
@@ -68,7 +67,7 @@ def create(
         if existing is not None:
             if unpack(existing.request_gz) != unpack(packed):
                 raise Conflict("this Idempotency-Key was used for a different request")
-            return existing, False
+            return existing
     now = time.time()
     job = Job(
         id=uuid.uuid4().hex,
@@ -86,7 +85,7 @@ def create(
         patient_ref=patient_ref,
     )
     session.add(job)
-    return job, True
+    return job
 
 
 def get(session: Session, job_id: str, client_id: str | None = None) -> Job:

@@ -133,7 +133,7 @@ def _enqueue(settings, request) -> str:
     from service.jobs import create
 
     with transaction(session_factory(make_engine(settings.database_url))) as session:
-        job, _ = create(session, request, settings, None)
+        job = create(session, request, settings, None)
         return job.id
 
 

@@ -28,7 +28,7 @@ def _enqueue(settings, count: int, request=SMALL) -> list[str]:
     ids = []
     with transaction(factory) as session:
         for _ in range(count):
-            job, _ = create(session, request, settings, None)
+            job = create(session, request, settings, None)
             ids.append(job.id)
     return ids
 
