@@ -163,14 +163,17 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         with factory() as s, s.begin():
             yield s
 
-    SessionDep = Annotated[Session, Depends(session)]
+    # scope="function": the commit runs when the handler returns, before the response is
+    # sent. With FastAPI's default ("request") it runs after: a 202 could go out for a job
+    # whose commit then failed. A failed commit is a 503 here, and nothing is stored.
+    SessionDep = Annotated[Session, Depends(session, scope="function")]
 
     def read_session() -> Iterator[Session]:
         """A read-only request's session (deferred BEGIN on SQLite: no write lock)."""
         with read_factory() as s, s.begin():
             yield s
 
-    ReadSessionDep = Annotated[Session, Depends(read_session)]
+    ReadSessionDep = Annotated[Session, Depends(read_session, scope="function")]
 
     def client(credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(bearer)]) -> str | None:
         """The calling client's id (its API key), rate-limited; None when no key is configured."""
@@ -385,7 +388,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         database = migrated = False
         live = 0
         try:
-            with factory() as s:
+            with read_factory() as s:  # a probe takes no write lock
                 s.execute(text("SELECT 1"))
                 database = True
                 live = (
@@ -396,7 +399,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                     )
                     or 0
                 )
-            migrated = current_revision(engine) == head
+            migrated = current_revision(read_engine) == head
         except Exception:
             log.warning("readiness check failed", exc_info=True)
         ready = database and migrated and live > 0

@@ -8,6 +8,7 @@ makes concurrent claims safe: a plain ``BEGIN`` upgrades its lock late and fails
 
 from __future__ import annotations
 
+import time
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -19,6 +20,9 @@ from sqlalchemy.orm import Session, sessionmaker
 #: How long a statement waits for a lock (SQLite) or a connection (PostgreSQL) before
 #: it fails; the API then answers 503 and a worker waits and tries again.
 DEFAULT_TIMEOUT_SECONDS = 30.0
+
+#: PostgreSQL: pauses (s) between the attempts to open a connection, about 1 s in all.
+CONNECT_RETRY_DELAYS = (0.1, 0.3, 0.6)
 
 
 def is_sqlite(url: str) -> bool:
@@ -51,14 +55,27 @@ def make_engine(url: str, write: bool = True, timeout_seconds: float = DEFAULT_T
             connection.exec_driver_sql("BEGIN IMMEDIATE" if write else "BEGIN")
 
         return engine
-    return create_engine(
+    engine = create_engine(
         url,
-        pool_pre_ping=True,
+        pool_pre_ping=True,  # a connection the server dropped is replaced, not used
         pool_size=5,
         max_overflow=5,
         connect_args={"connect_timeout": max(1, int(timeout_seconds))},
         pool_timeout=timeout_seconds,
     )
+
+    @event.listens_for(engine, "do_connect")
+    def _connect_with_retries(dialect, _record, cargs, cparams):
+        # A server restarting refuses connections for a moment: try again before the
+        # error reaches a request (503) or a worker (which waits and goes on).
+        for delay in CONNECT_RETRY_DELAYS:
+            try:
+                return dialect.connect(*cargs, **cparams)
+            except dialect.loaded_dbapi.OperationalError:
+                time.sleep(delay)
+        return dialect.connect(*cargs, **cparams)
+
+    return engine
 
 
 def session_factory(engine: Engine) -> sessionmaker[Session]:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import logging
+
 from alembic import command
 from alembic.config import Config
 from alembic.runtime.migration import MigrationContext
@@ -46,5 +48,15 @@ def head_revision(settings: Settings) -> str | None:
 
 
 def current_revision(engine: Engine) -> str | None:
+    """The database's Alembic revision (None before the first migration)."""
     with engine.connect() as connection:
         return MigrationContext.configure(connection).get_current_revision()
+
+
+def _not_the_dialect_banner(record: logging.LogRecord) -> bool:
+    # MigrationContext announces its dialect at INFO on every call, and /readyz calls it
+    # on every probe: keep the log for what changes (the upgrades run).
+    return not record.getMessage().startswith(("Context impl", "Will assume"))
+
+
+logging.getLogger("alembic.runtime.migration").addFilter(_not_the_dialect_banner)

@@ -17,10 +17,13 @@ import os
 import socket
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import TypeVar
 
 from sqlalchemy import Engine
 from sqlalchemy.dialects import postgresql, sqlite
+from sqlalchemy.exc import DBAPIError
 
 from . import queue
 from .compute import ComputeDied, Computer, JobTimeout, Stopped
@@ -29,6 +32,17 @@ from .models import Worker
 from .settings import Settings
 
 log = logging.getLogger("dea.worker")
+T = TypeVar("T")
+
+#: How long a worker keeps trying to store a finished job's outcome while the database
+#: is unreachable or locked, before it leaves the job to be claimed again.
+STORE_RETRY_SECONDS = 60.0
+
+
+def _reason(exc: DBAPIError) -> str:
+    """One line for the log: the driver's error class and first line, not a traceback."""
+    original = exc.orig if exc.orig is not None else exc
+    return f"{type(original).__name__}: {str(original).strip().splitlines()[0] if str(original).strip() else ''}"
 
 
 @dataclass
@@ -76,7 +90,10 @@ class JobWorker:
             try:
                 if not self.run_once():
                     stop.wait(self.settings.poll_seconds)
-            except Exception:  # a database hiccup: log, wait, go on
+            except DBAPIError as exc:  # the database is away or locked: wait, go on
+                log.warning("worker %s: database unavailable (%s); waiting", self.id, _reason(exc))
+                stop.wait(1.0)
+            except Exception:
                 log.exception("worker %s: error outside a job", self.id)
                 stop.wait(1.0)
         self.computer.kill()
@@ -86,6 +103,8 @@ class JobWorker:
         while not stop.is_set():
             try:
                 heartbeat(self.engine, self.id, self.started)
+            except DBAPIError as exc:
+                log.warning("worker %s: heartbeat failed: database unavailable (%s)", self.id, _reason(exc))
             except Exception:
                 log.warning("worker %s: heartbeat failed", self.id, exc_info=True)
             stop.wait(self.settings.worker_heartbeat_seconds)
@@ -128,7 +147,7 @@ class JobWorker:
             lease.finished.set()
             keeper.join()
         if kind == "ok":
-            if queue.succeed(self.engine, claim, self.id, payload, frames):
+            if self._until_stored(claim, lambda: queue.succeed(self.engine, claim, self.id, payload, frames)):
                 log.info("job %s succeeded (%d frames)", claim.job_id, frames, extra=self._fields(claim, "succeeded"))
             else:
                 log.warning(
@@ -137,9 +156,11 @@ class JobWorker:
                     extra=self._fields(claim, "discarded"),
                 )
         elif kind == "bad_input":  # refused at the door normally; if not, retrying cannot help
-            queue.fail(self.engine, claim, self.id, f"bad input: {payload}", 0.0, retry=False)
+            bad = f"bad input: {payload}"
+            self._until_stored(claim, lambda: queue.fail(self.engine, claim, self.id, bad, 0.0, retry=False))
         else:
-            status = queue.fail(self.engine, claim, self.id, str(payload), self.settings.retry_backoff_seconds)
+            backoff = self.settings.retry_backoff_seconds
+            status = self._until_stored(claim, lambda: queue.fail(self.engine, claim, self.id, str(payload), backoff))
             log.error(
                 "job %s attempt %d failed (%s): now %s",
                 claim.job_id,
@@ -149,6 +170,29 @@ class JobWorker:
                 extra=self._fields(claim, status or "lost"),
             )
         return True
+
+    def _until_stored(self, claim: queue.Claim, write: Callable[[], T]) -> T:
+        """``write()``, tried again while the database is away, for up to
+        ``STORE_RETRY_SECONDS``: a finished computation is not thrown away for an outage.
+        Safe to repeat, as every write is fenced by owner and attempt. If the database
+        stays away, the error propagates, and the job is claimed again after its lease."""
+        deadline = time.monotonic() + STORE_RETRY_SECONDS
+        pause = 0.25
+        while True:
+            try:
+                return write()
+            except DBAPIError as exc:
+                if time.monotonic() + pause > deadline:
+                    raise
+                log.warning(
+                    "job %s: the database did not take the outcome (%s); trying again in %.2g s",
+                    claim.job_id,
+                    _reason(exc),
+                    pause,
+                    extra=self._fields(claim, "storing"),
+                )
+                time.sleep(pause)
+                pause = min(2 * pause, 4.0)
 
     def _fields(self, claim: queue.Claim, status: str) -> dict:
         return {"job_id": claim.job_id, "worker_id": self.id, "attempt": claim.attempt, "status": status}
@@ -162,5 +206,7 @@ class JobWorker:
                 if not queue.renew(self.engine, claim, self.id, self.settings.lease_seconds, done, total):
                     lease.lost = True
                     return
+            except DBAPIError as exc:
+                log.warning("job %s: lease renewal failed (%s); will retry", claim.job_id, _reason(exc))
             except Exception:
                 log.warning("job %s: lease renewal failed; will retry", claim.job_id, exc_info=True)

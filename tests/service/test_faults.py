@@ -1,5 +1,6 @@
 """Faults survived with real processes on SQLite and PostgreSQL: a worker killed with
-SIGKILL in the middle of a job, and the whole service killed and started again."""
+SIGKILL in the middle of a job, the whole service killed and started again, a job over
+its time or memory limit, and the PostgreSQL server going away and coming back."""
 
 import os
 import signal
@@ -11,8 +12,10 @@ from pathlib import Path
 import httpx
 import pytest
 from sqlalchemy import create_engine, text
+from sqlalchemy.engine import make_url
 
 from tests.service.conftest import POSTGRES_URL, reset_postgres, wait_ready
+from tests.service.tcp_proxy import TcpProxy
 from tests.service.test_end_to_end import free_port
 
 #: About 400,000 elements: a job of a second or two, long enough to be caught running.
@@ -180,3 +183,54 @@ def test_out_of_memory_fails_the_job_and_the_worker_goes_on(backend, tmp_path):
         assert _job(settings, small).status == "succeeded"
     finally:
         worker.computer.kill()
+
+
+def test_postgresql_going_away_gives_503s_and_everything_recovers_by_itself(tmp_path):
+    """The database server unreachable for a few seconds, while a job computes: requests
+    answer 503 problems and write nothing, the worker keeps its finished result and stores
+    it when the server is back, and every job then finishes once, with no restart."""
+    reset_postgres(POSTGRES_URL)
+    proxy = TcpProxy(make_url(POSTGRES_URL).port or 5432)
+    url = make_url(POSTGRES_URL).set(port=proxy.port).render_as_string(hide_password=False)
+    port = free_port()
+    base = f"http://127.0.0.1:{port}"
+    server = _start(url, port, tmp_path, lease=30.0)  # a lease that outlasts the outage
+    try:
+        slow = httpx.post(f"{base}/v1/jobs", json=SLOW, timeout=60).json()["id"]
+        quick = [httpx.post(f"{base}/v1/jobs", json=QUICK, timeout=60).json()["id"] for _ in range(5)]
+        _wait(base, slow, {"running"})
+        proxy.cut()
+        refused = [
+            httpx.get(f"{base}/v1/jobs/{slow}", timeout=60),
+            httpx.post(f"{base}/v1/jobs", json=QUICK, timeout=60),
+            httpx.get(f"{base}/v1/jobs", timeout=60),
+        ]
+        for response in refused:
+            assert response.status_code == 503, response.text
+            assert response.headers["content-type"] == "application/problem+json"
+            assert response.headers["retry-after"] == "2"
+            assert response.json()["title"] == "Database unavailable"
+        assert httpx.get(f"{base}/readyz", timeout=60).status_code == 503
+        time.sleep(4.0)  # longer than the slow job: it finishes while the database is away
+        proxy.restore()
+
+        jobs = [_wait(base, job_id, {"succeeded", "failed", "cancelled"}) for job_id in [slow, *quick]]
+        assert [j["status"] for j in jobs] == ["succeeded"] * 6
+        assert jobs[0]["attempts"] == 1  # computed once: the result waited for the database
+        listed = httpx.get(f"{base}/v1/jobs", params={"limit": 100}, timeout=60).json()
+        assert len(listed["items"]) == 6  # the POST refused during the outage wrote nothing
+        result = httpx.get(f"{base}/v1/jobs/{slow}/result", timeout=60).json()
+        assert len(result["cases"][0]["pressure_mpa"]) == result["geometry"]["elements"] > 300_000
+        assert result["cases"][0]["force_balance_error_n"] < 1e-6 * 2000
+        log = (tmp_path / "serve.log").read_text()
+        assert "did not take the outcome (OperationalError" in log
+        assert "died" not in log  # no process had to be restarted
+        for _ in range(50):
+            if httpx.get(f"{base}/readyz", timeout=10).status_code == 200:
+                break
+            time.sleep(0.1)
+        assert httpx.get(f"{base}/readyz", timeout=10).json()["live_workers"] == 2
+    finally:
+        os.killpg(server.pid, signal.SIGTERM)
+        server.wait(30)
+        proxy.close()

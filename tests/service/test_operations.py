@@ -5,7 +5,8 @@ import sys
 import time
 
 from fastapi.testclient import TestClient
-from sqlalchemy import update
+from sqlalchemy import event, update
+from sqlalchemy.exc import OperationalError
 
 from service.app import create_app
 from service.db import make_engine
@@ -31,6 +32,28 @@ def test_unreachable_database_is_a_503_problem_not_a_traceback():
         assert client.get("/v1/jobs/abc").status_code == 503
         assert client.get("/healthz").status_code == 200  # the process itself is alive
         assert client.get("/readyz").status_code == 503
+
+
+def test_a_job_is_accepted_only_once_it_is_committed(settings):
+    """202 means stored: when the commit fails (the server went away at that instant), the
+    answer is a 503 problem, and no job exists. A commit after the response was sent would
+    tell the client its job was taken and then lose it."""
+
+    def connection_lost(_connection):
+        raise OperationalError("COMMIT", {}, ConnectionError("server closed the connection unexpectedly"))
+
+    with TestClient(create_app(settings), raise_server_exceptions=False) as client:
+        event.listen(client.app.state.engine, "commit", connection_lost)
+        try:
+            refused = client.post("/v1/jobs", json=SMALL)
+        finally:
+            event.remove(client.app.state.engine, "commit", connection_lost)
+        assert refused.status_code == 503, refused.text
+        assert refused.headers["content-type"] == "application/problem+json"
+        assert client.get("/v1/jobs").json()["items"] == []
+        accepted = client.post("/v1/jobs", json=SMALL)  # and the next one is stored
+        assert accepted.status_code == 202
+        assert [j["id"] for j in client.get("/v1/jobs").json()["items"]] == [accepted.json()["id"]]
 
 
 def test_metrics_in_prometheus_format(settings):
