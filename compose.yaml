@@ -1,6 +1,10 @@
-# The service on PostgreSQL, its workers in their own containers: `docker compose up --scale worker=3`.
-# Not run here (no Docker engine on the development machines); the same layout runs in the
-# suite on the local PostgreSQL (tests/service/test_end_to_end.py, test_scale.py).
+# The service on PostgreSQL, its workers in their own containers. First a key (the API
+# binds 0.0.0.0 and refuses to start without one; the key is printed once):
+#   docker compose run --rm api dea keys create planner
+#   docker compose up -d --scale worker=3
+# Not run here (no Docker engine on the development machines). The suite replays this
+# file's commands and environments, over the image's ENV, as processes on the local
+# PostgreSQL (tests/service/test_compose.py).
 services:
   db:
     image: postgres:15

@@ -75,8 +75,8 @@ def start_serve(url: str, folder: str, workers: int = 2) -> tuple[subprocess.Pop
         [sys.executable, "-m", "dea_engine.cli", "serve"],
         env=env,
         cwd=folder,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
+        stdout=open(Path(folder) / "serve.log", "ab"),
+        stderr=subprocess.STDOUT,
     )
     base = f"http://127.0.0.1:{port}"
     for _ in range(600):

@@ -10,8 +10,10 @@ import gzip
 import logging
 import time
 from collections.abc import Iterator
+from contextlib import asynccontextmanager, contextmanager
 from typing import Annotated
 
+import anyio
 from fastapi import Depends, FastAPI, Header, Query, Request, Response
 from fastapi.exceptions import RequestValidationError
 from fastapi.middleware.cors import CORSMiddleware
@@ -22,6 +24,7 @@ from sqlalchemy import func, select, text
 from sqlalchemy.exc import DBAPIError
 from sqlalchemy.orm import Session
 from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.routing import Match
 
 from dea_engine import InputError, __version__
 from dea_engine.errors import json_path
@@ -125,6 +128,16 @@ class _TooLarge(Exception):
     pass
 
 
+def _methods_of_path(app: FastAPI, request: Request) -> list[str]:
+    """Every method that some route serves at the request's path (for ``Allow``)."""
+    methods: set[str] = set()
+    for route in app.router.routes:
+        match, _ = route.matches(request.scope)
+        if match != Match.NONE:
+            methods |= getattr(route, "methods", None) or set()
+    return sorted(methods)
+
+
 def create_app(settings: Settings | None = None) -> FastAPI:
     settings = settings or get_settings()
     engine = make_engine(settings.database_url, timeout_seconds=settings.database_timeout_seconds)
@@ -135,7 +148,18 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         else engine
     )
     read_factory = session_factory(read_engine)
+
+    @asynccontextmanager
+    async def lifespan(_app: FastAPI):
+        # Starlette runs each sync handler in anyio's thread pool, 40 threads by default.
+        # Measured under 20 submitting clients and 4 readers (benchmarks/load_test.py):
+        # 40 threads let the API's RSS climb by half with malloc arenas, and queue the
+        # thread holding SQLite's write connection behind the others for the GIL.
+        anyio.to_thread.current_default_thread_limiter().total_tokens = settings.api_threads
+        yield
+
     app = FastAPI(
+        lifespan=lifespan,
         title="DEA contact pressure service",
         version=__version__,
         description="Joint contact pressure by Discrete Element Analysis. Submit a request of the contract "
@@ -158,22 +182,24 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     authenticator = Authenticator()
     bearer = HTTPBearer(auto_error=False, description="an API key from `dea keys create`")
 
-    def session() -> Iterator[Session]:
-        """One session per request: committed when the handler returns, rolled back if it raises."""
+    # Each handler opens its own transaction, in a `with` block, and leaves it before it
+    # returns. Not a `yield` dependency, for two reasons found under load:
+    # * FastAPI closes a request-scoped dependency after the response has gone out, so a
+    #   202 could be sent for a job whose commit then failed;
+    # * between the handler's return and the dependency's exit, FastAPI validates the
+    #   response in a thread of the pool. With every thread waiting for the write lock, the
+    #   handler that held it could not get one: a deadlock until the lock timed out.
+    @contextmanager
+    def writing() -> Iterator[Session]:
+        """A transaction that commits when the block ends (a failed commit raises: 503)."""
         with factory() as s, s.begin():
             yield s
 
-    # scope="function": the commit runs when the handler returns, before the response is
-    # sent. With FastAPI's default ("request") it runs after: a 202 could go out for a job
-    # whose commit then failed. A failed commit is a 503 here, and nothing is stored.
-    SessionDep = Annotated[Session, Depends(session, scope="function")]
-
-    def read_session() -> Iterator[Session]:
-        """A read-only request's session (deferred BEGIN on SQLite: no write lock)."""
+    @contextmanager
+    def reading() -> Iterator[Session]:
+        """A read-only transaction (deferred BEGIN on SQLite: no write lock)."""
         with read_factory() as s, s.begin():
             yield s
-
-    ReadSessionDep = Annotated[Session, Depends(read_session, scope="function")]
 
     def client(credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(bearer)]) -> str | None:
         """The calling client's id (its API key), rate-limited; None when no key is configured."""
@@ -227,8 +253,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         )
 
     @app.exception_handler(StarletteHTTPException)
-    async def _http(_request: Request, exc: StarletteHTTPException):
-        return problem(exc.status_code, str(exc.detail), headers=getattr(exc, "headers", None))
+    async def _http(request: Request, exc: StarletteHTTPException):
+        headers = getattr(exc, "headers", None)
+        if exc.status_code == 405:  # Starlette's Allow names one route's methods, not the path's
+            headers = {"Allow": ", ".join(_methods_of_path(app, request))}
+        return problem(exc.status_code, str(exc.detail), headers=headers)
 
     @app.exception_handler(Exception)
     async def _unexpected(_request: Request, exc: Exception):
@@ -250,7 +279,6 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     def submit(
         body: ContractRequest,
         response: Response,
-        s: SessionDep,
         client_id: ClientDep,
         idempotency_key: Annotated[str | None, Header(max_length=200)] = None,
         patient_ref: Annotated[
@@ -259,14 +287,14 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     ) -> JobOut:
         """Queue a contract request. Bad input is refused here (422) and nothing is stored."""
         request = body.model_dump(mode="json", exclude_unset=True)
-        job = jobs.create(s, request, settings, idempotency_key, client_id, patient_ref)
-        s.flush()
-        response.headers["Location"] = f"/v1/jobs/{job.id}"
+        with writing() as s:
+            job = jobs.create(s, request, settings, idempotency_key, client_id, patient_ref)
+            s.flush()
+        response.headers["Location"] = f"/v1/jobs/{job.id}"  # committed: the job is stored
         return jobs.job_out(job)
 
     @app.get("/v1/jobs", tags=["jobs"], response_model=JobList, responses=ERRORS)
     def list_jobs(
-        s: ReadSessionDep,
         client_id: ClientDep,
         status: JobStatus | None = None,
         limit: Annotated[int, Query(ge=1, le=500)] = 50,
@@ -275,24 +303,27 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     ) -> JobList:
         """This client's jobs, newest first, a page at a time (``next_cursor``)."""
         try:
-            rows, next_cursor = jobs.listing(s, status, limit, cursor, client_id, patient_ref)
+            with reading() as s:
+                rows, next_cursor = jobs.listing(s, status, limit, cursor, client_id, patient_ref)
         except ValueError as exc:
             raise InputError.at("cursor", str(exc)) from None
         return JobList(items=[jobs.job_out(j) for j in rows], next_cursor=next_cursor)
 
     @app.get("/v1/jobs/{job_id}", tags=["jobs"], response_model=JobOut, responses=ERRORS)
-    def get_job(job_id: str, s: ReadSessionDep, client_id: ClientDep) -> JobOut:
+    def get_job(job_id: str, client_id: ClientDep) -> JobOut:
         """A job's status, progress, timestamps, attempts and error."""
-        return jobs.job_out(jobs.get(s, job_id, client_id))
+        with reading() as s:
+            return jobs.job_out(jobs.get(s, job_id, client_id))
 
     @app.delete(
         "/v1/jobs/{job_id}",
         tags=["jobs"],
         responses=ERRORS | {200: {"model": JobOut, "description": "cancelled"}, 204: {"description": "deleted"}},
     )
-    def delete_job(job_id: str, s: SessionDep, client_id: ClientDep):
+    def delete_job(job_id: str, client_id: ClientDep):
         """Cancel a queued or running job (200, the job), or delete a finished one (204)."""
-        job = jobs.cancel_or_delete(s, job_id, client_id)
+        with writing() as s:
+            job = jobs.cancel_or_delete(s, job_id, client_id)
         if job is None:
             return Response(status_code=204)
         return JSONResponse(jobs.job_out(job).model_dump())
@@ -306,9 +337,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             409: NOT_READY,
         },
     )
-    def get_result(job_id: str, request: Request, s: ReadSessionDep, client_id: ClientDep) -> Response:
+    def get_result(job_id: str, request: Request, client_id: ClientDep) -> Response:
         """The contract result, gzip-encoded when the client accepts it."""
-        blob = jobs.result_blob(s, job_id, client_id)
+        with reading() as s:
+            blob = jobs.result_blob(s, job_id, client_id)
         if "gzip" in request.headers.get("accept-encoding", ""):
             return Response(blob, media_type="application/json", headers={"Content-Encoding": "gzip"})
         return Response(gzip.decompress(blob), media_type="application/json")
@@ -322,11 +354,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             409: NOT_READY,
         },
     )
-    def get_result_png(job_id: str, s: ReadSessionDep, client_id: ClientDep, case: str | None = None) -> Response:
+    def get_result_png(job_id: str, client_id: ClientDep, case: str | None = None) -> Response:
         """A hip case's pressure map (the peak case unless ``case`` names one)."""
         from dea_engine.hip.pictures import pressure_map_png
 
-        result = _hip_result(s, job_id, client_id)
+        result = _hip_result(job_id, client_id)
         return Response(pressure_map_png(result, case), media_type="image/png")
 
     @app.get(
@@ -338,11 +370,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             409: NOT_READY,
         },
     )
-    def get_result_glb(job_id: str, s: ReadSessionDep, client_id: ClientDep, case: str | None = None) -> Response:
+    def get_result_glb(job_id: str, client_id: ClientDep, case: str | None = None) -> Response:
         """The acetabulum with a case's pressure as vertex colours (binary glTF)."""
         from dea_engine.hip.pictures import pressure_glb
 
-        return Response(pressure_glb(_hip_result(s, job_id, client_id), case), media_type="model/gltf-binary")
+        return Response(pressure_glb(_hip_result(job_id, client_id), case), media_type="model/gltf-binary")
 
     @app.get("/v1/activities", tags=["activities"], responses=ERRORS)
     def list_activities(_client: ClientDep) -> list[dict]:
@@ -373,9 +405,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         response_class=Response,
         responses={200: {"content": {"text/plain": {}}, "description": "Prometheus text format"}},
     )
-    def metrics(s: ReadSessionDep) -> Response:
+    def metrics() -> Response:
         """Queue depth, jobs by status, job durations (histogram), live workers (Prometheus)."""
-        return Response(metrics_text(s, settings), media_type="text/plain; version=0.0.4")
+        with reading() as s:
+            text_ = metrics_text(s, settings)
+        return Response(text_, media_type="text/plain; version=0.0.4")
 
     @app.get("/healthz", tags=["health"], response_model=Health)
     def healthz() -> Health:
@@ -408,8 +442,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         )
         return JSONResponse(body.model_dump(), status_code=200 if ready else 503)
 
-    def _hip_result(s: Session, job_id: str, client_id: str | None) -> dict:
-        result = unpack(jobs.result_blob(s, job_id, client_id))
+    def _hip_result(job_id: str, client_id: str | None) -> dict:
+        """The stored hip result, read in a transaction of its own (drawing it takes none)."""
+        with reading() as s:
+            blob = jobs.result_blob(s, job_id, client_id)
+        result = unpack(blob)
         if result.get("analysis") != "hip_contact":
             raise jobs.Conflict("pictures are drawn for hip_contact results only")
         return result

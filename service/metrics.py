@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import time
 
-from sqlalchemy import func, select
+from sqlalchemy import case, func, select
 from sqlalchemy.orm import Session
 
 from .models import JOB_STATUSES, Job, Worker
@@ -25,14 +25,18 @@ def metrics_text(session: Session, settings: Settings) -> str:
         )
         or 0
     )
-    durations = [
-        d
-        for (d,) in session.execute(
-            select(Job.finished_at - Job.started_at).where(
-                Job.status == "succeeded", Job.started_at.is_not(None), Job.finished_at.is_not(None)
-            )
-        )
-    ]
+    # The histogram is counted by the database, one pass over the succeeded rows, not
+    # by loading every duration into this process.
+    duration = Job.finished_at - Job.started_at
+    succeeded = (Job.status == "succeeded", Job.started_at.is_not(None), Job.finished_at.is_not(None))
+    row = session.execute(
+        select(
+            func.count(),
+            func.coalesce(func.sum(duration), 0.0),
+            *[func.coalesce(func.sum(case((duration <= bound, 1), else_=0)), 0) for bound in DURATION_BUCKETS],
+        ).where(*succeeded)
+    ).one()
+    count, total, buckets = int(row[0]), float(row[1]), [int(n) for n in row[2:]]
     lines = [
         "# HELP dea_queue_depth Jobs waiting for a worker.",
         "# TYPE dea_queue_depth gauge",
@@ -46,11 +50,11 @@ def metrics_text(session: Session, settings: Settings) -> str:
         "# HELP dea_job_duration_seconds Claim-to-finish time of the succeeded jobs kept in the database.",
         "# TYPE dea_job_duration_seconds histogram",
     ]
-    for bound in DURATION_BUCKETS:
-        lines.append(f'dea_job_duration_seconds_bucket{{le="{bound:g}"}} {sum(d <= bound for d in durations)}')
+    for bound, n in zip(DURATION_BUCKETS, buckets, strict=True):
+        lines.append(f'dea_job_duration_seconds_bucket{{le="{bound:g}"}} {n}')
     lines += [
-        f'dea_job_duration_seconds_bucket{{le="+Inf"}} {len(durations)}',
-        f"dea_job_duration_seconds_sum {sum(durations):.6f}",
-        f"dea_job_duration_seconds_count {len(durations)}",
+        f'dea_job_duration_seconds_bucket{{le="+Inf"}} {count}',
+        f"dea_job_duration_seconds_sum {total:.6f}",
+        f"dea_job_duration_seconds_count {count}",
     ]
     return "\n".join(lines) + "\n"

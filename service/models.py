@@ -34,7 +34,9 @@ class Job(Base):
     id: Mapped[str] = mapped_column(String(32), primary_key=True)
     status: Mapped[str] = mapped_column(String(16), nullable=False)
     analysis: Mapped[str] = mapped_column(String(32), nullable=False)
-    request_gz: Mapped[bytes] = mapped_column(LargeBinary, nullable=False)
+    # The blobs are deferred: a status or a listing does not read them (500 results a page
+    # were ~20 MB read and thrown away). Accessing the attribute loads it.
+    request_gz: Mapped[bytes] = mapped_column(LargeBinary, nullable=False, deferred=True)
     idempotency_key: Mapped[str | None] = mapped_column(String(200), nullable=True, unique=True)
     created_at: Mapped[float] = mapped_column(Float, nullable=False)
     started_at: Mapped[float | None] = mapped_column(Float, nullable=True)
@@ -47,7 +49,7 @@ class Job(Base):
     progress_done: Mapped[int] = mapped_column(Integer, nullable=False, default=0)
     progress_total: Mapped[int] = mapped_column(Integer, nullable=False, default=0)
     error: Mapped[str | None] = mapped_column(Text, nullable=True)
-    result_gz: Mapped[bytes | None] = mapped_column(LargeBinary, nullable=True)
+    result_gz: Mapped[bytes | None] = mapped_column(LargeBinary, nullable=True, deferred=True)
     client_id: Mapped[str | None] = mapped_column(String(32), nullable=True, index=True)  # the API key's id
     patient_ref: Mapped[str | None] = mapped_column(String(64), nullable=True)
 

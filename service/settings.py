@@ -47,6 +47,13 @@ class Settings(BaseSettings):
         description="a statement waits this long for a lock or "
         "a connection; then the API answers 503 and workers retry",
     )
+    api_threads: int = Field(
+        8,
+        ge=1,
+        le=256,
+        description="requests the API process works on at once; the rest wait their turn (each thread "
+        "contends for one interpreter lock, and each grows its own malloc arena)",
+    )
     log_format: Literal["text", "json"] = Field("text", description="json: one JSON object a line, with job ids")
     rate_limit_per_minute: int = Field(
         6000,

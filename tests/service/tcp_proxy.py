@@ -4,6 +4,8 @@ the processes that reach it through the proxy, while it goes on serving the othe
 from __future__ import annotations
 
 import socket
+import subprocess
+import sys
 import threading
 
 
@@ -80,3 +82,52 @@ class TcpProxy:
     def close(self) -> None:
         if self._listener is not None:
             self.cut()
+
+
+class ProxyProcess:
+    """A ``TcpProxy`` in a process of its own, driven over its stdin: the test process
+    may hold the GIL for seconds (parsing a large result) without stalling the traffic
+    that passes through the proxy."""
+
+    def __init__(self, target_port: int):
+        self._process = subprocess.Popen(
+            [sys.executable, __file__, str(target_port)],
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            text=True,
+        )
+        self.port = int(self._read())
+
+    def _read(self) -> str:
+        line = self._process.stdout.readline()
+        if not line:
+            raise RuntimeError("the proxy process stopped")
+        return line.strip()
+
+    def _command(self, word: str) -> None:
+        self._process.stdin.write(word + "\n")
+        self._process.stdin.flush()
+        assert self._read() == "ok"
+
+    def cut(self) -> None:
+        self._command("cut")
+
+    def restore(self) -> None:
+        self._command("restore")
+
+    def close(self) -> None:
+        if self._process.poll() is None:
+            self._process.kill()
+        self._process.wait(10)
+
+
+def _serve(target_port: int) -> None:
+    proxy = TcpProxy(target_port)
+    print(proxy.port, flush=True)
+    for line in sys.stdin:
+        {"cut": proxy.cut, "restore": proxy.restore}[line.strip()]()
+        print("ok", flush=True)
+
+
+if __name__ == "__main__":
+    _serve(int(sys.argv[1]))

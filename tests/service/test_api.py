@@ -87,6 +87,14 @@ def test_unknown_job_is_404_and_bad_json_is_422(client):
     assert response.status_code == 422
 
 
+def test_a_method_a_path_does_not_have_is_405_with_every_method_it_has(client):
+    response = client.put("/v1/jobs/abc")  # GET and DELETE are two routes on this path
+    assert response.status_code == 405
+    assert response.headers["content-type"] == "application/problem+json"
+    assert response.headers["allow"] == "DELETE, GET"
+    assert client.request("OPTIONS", "/v1/jobs").headers["allow"] == "GET, POST"
+
+
 def test_body_over_the_limit_is_413(tmp_path, backend):
     from tests.service.conftest import fresh_settings
 

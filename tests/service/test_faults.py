@@ -15,7 +15,7 @@ from sqlalchemy import create_engine, text
 from sqlalchemy.engine import make_url
 
 from tests.service.conftest import POSTGRES_URL, reset_postgres, wait_ready
-from tests.service.tcp_proxy import TcpProxy
+from tests.service.tcp_proxy import ProxyProcess
 from tests.service.test_end_to_end import free_port
 
 #: About 400,000 elements: a job of a second or two, long enough to be caught running.
@@ -190,7 +190,7 @@ def test_postgresql_going_away_gives_503s_and_everything_recovers_by_itself(tmp_
     answer 503 problems and write nothing, the worker keeps its finished result and stores
     it when the server is back, and every job then finishes once, with no restart."""
     reset_postgres(POSTGRES_URL)
-    proxy = TcpProxy(make_url(POSTGRES_URL).port or 5432)
+    proxy = ProxyProcess(make_url(POSTGRES_URL).port or 5432)
     url = make_url(POSTGRES_URL).set(port=proxy.port).render_as_string(hide_password=False)
     port = free_port()
     base = f"http://127.0.0.1:{port}"
@@ -225,11 +225,12 @@ def test_postgresql_going_away_gives_503s_and_everything_recovers_by_itself(tmp_
         log = (tmp_path / "serve.log").read_text()
         assert "did not take the outcome (OperationalError" in log
         assert "died" not in log  # no process had to be restarted
-        for _ in range(50):
-            if httpx.get(f"{base}/readyz", timeout=10).status_code == 200:
+        for _ in range(100):  # both workers' heartbeats are back
+            ready = httpx.get(f"{base}/readyz", timeout=10).json()
+            if ready["live_workers"] == 2:
                 break
             time.sleep(0.1)
-        assert httpx.get(f"{base}/readyz", timeout=10).json()["live_workers"] == 2
+        assert ready == {"status": "ready", "database": True, "migrations_at_head": True, "live_workers": 2}
     finally:
         os.killpg(server.pid, signal.SIGTERM)
         server.wait(30)

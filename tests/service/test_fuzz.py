@@ -1,15 +1,11 @@
 """schemathesis against a live `dea serve` (with an API key) and the committed OpenAPI:
-every check but two, a fixed seed, a bounded number of examples.
+all checks but one, a fixed seed, a bounded number of examples. Its settings, and why a
+schema-valid body may still get a 422, are in ``schemathesis.toml`` beside this file.
 
-Excluded, by design:
-* ``positive_data_acceptance``: a schema-valid request may still be refused with 422.
-  The engine checks what a schema cannot say: lengths that agree, a rim that closes,
-  a cursor that this service gave out.
-* ``allow_header_conformance``: Starlette answers a method a path does not have with
-  405, and its ``Allow`` lists only the methods of the route it matched, not of every
-  route on that path.
-* ``use_after_free``: DELETE of a queued or running job cancels it, and the job stays
-  readable, ``cancelled``. Only a finished job is deleted. That is the API's contract.
+Excluded, by design: ``use_after_free``. DELETE of a queued or running job cancels it,
+and the job stays readable as ``cancelled`` (the REST-service issue's contract: a
+front-end shows what was cancelled). Only a finished job is deleted, and that one is
+404 afterwards (tests/service/test_api.py::test_cancel_then_delete).
 """
 
 import os
@@ -56,6 +52,8 @@ def test_schemathesis_finds_no_server_error_and_no_spec_mismatch(tmp_path):
         done = subprocess.run(
             [
                 schemathesis,
+                "--config-file",
+                str(Path(__file__).with_name("schemathesis.toml")),
                 "run",
                 str(ROOT / "openapi" / "openapi.json"),
                 "--url",
@@ -63,7 +61,7 @@ def test_schemathesis_finds_no_server_error_and_no_spec_mismatch(tmp_path):
                 "--checks",
                 "all",
                 "--exclude-checks",
-                "positive_data_acceptance,allow_header_conformance,use_after_free",
+                "use_after_free",
                 "--max-examples",
                 "25",
                 "--seed",

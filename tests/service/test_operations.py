@@ -67,6 +67,37 @@ def test_metrics_in_prometheus_format(settings):
     assert "# TYPE dea_job_duration_seconds histogram" in text
 
 
+def test_metrics_histogram_counts_each_duration_in_its_buckets(settings):
+    """Durations set by hand (0.07, 0.3, 0.3, 4 and 400 s): cumulative buckets, sum and count."""
+    with TestClient(create_app(settings)) as client:
+        ids = [client.post("/v1/jobs", json=SMALL).json()["id"] for _ in range(6)]
+        engine = make_engine(settings.database_url)
+        with engine.begin() as connection:
+            for job_id, seconds in zip(ids, [0.07, 0.3, 0.3, 4.0, 400.0], strict=False):
+                connection.execute(
+                    update(Job)
+                    .where(Job.id == job_id)
+                    .values(status="succeeded", started_at=1000.0, finished_at=1000.0 + seconds)
+                )
+        engine.dispose()
+        text = client.get("/metrics").text
+    buckets = {
+        line.split('le="')[1].split('"')[0]: int(line.split()[-1])
+        for line in text.splitlines()
+        if line.startswith("dea_job_duration_seconds_bucket")
+    }
+    assert buckets == {
+        "0.05": 0, "0.1": 1, "0.25": 1, "0.5": 3, "1": 3, "2.5": 3, "5": 4,
+        "10": 4, "30": 4, "60": 4, "300": 4, "+Inf": 5,
+    }  # fmt: skip
+    assert "dea_job_duration_seconds_count 5" in text
+    total = float(
+        next(line for line in text.splitlines() if line.startswith("dea_job_duration_seconds_sum")).split()[1]
+    )
+    assert abs(total - 404.67) < 1e-6
+    assert "dea_queue_depth 1" in text
+
+
 def test_prune_deletes_only_old_finished_jobs(settings):
     with TestClient(create_app(settings)) as client:
         ids = [client.post("/v1/jobs", json=SMALL).json()["id"] for _ in range(3)]
