@@ -7,6 +7,7 @@ import time
 import uuid
 
 from sqlalchemy import select
+from sqlalchemy.orm import undefer
 
 from service import queue
 from service.db import make_engine, session_factory, transaction
@@ -34,8 +35,9 @@ def _enqueue(settings, count: int, request=SMALL) -> list[str]:
 
 
 def _job(settings, job_id) -> Job:
+    """The job's row with its blobs loaded (they are deferred), detached from its session."""
     with session_factory(make_engine(settings.database_url))() as session:
-        return session.scalar(select(Job).where(Job.id == job_id))
+        return session.scalar(select(Job).where(Job.id == job_id).options(undefer("*")))
 
 
 def _claim_all(url: str, name: str, out, start) -> None:
