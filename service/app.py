@@ -152,9 +152,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     @asynccontextmanager
     async def lifespan(_app: FastAPI):
         # Starlette runs each sync handler in anyio's thread pool, 40 threads by default.
-        # Measured under 20 submitting clients and 4 readers (benchmarks/load_test.py):
-        # 40 threads let the API's RSS climb by half with malloc arenas, and queue the
-        # thread holding SQLite's write connection behind the others for the GIL.
+        # More threads than cores only contend for the interpreter lock (and each grows a
+        # malloc arena). Under 20 submitters and 4 readers (benchmarks/load_test.py,
+        # SQLite) 4, 8 and 16 threads gave 34.6, 40.0 and 31.1 jobs/s.
         anyio.to_thread.current_default_thread_limiter().total_tokens = settings.api_threads
         yield
 

@@ -148,6 +148,35 @@ def _job(settings, job_id):
         return session.get(Job, job_id)
 
 
+def test_a_computation_that_raises_fails_after_its_retries_and_the_worker_goes_on(backend, tmp_path):
+    """A stored request the compute process cannot read (corrupted at rest): the
+    computation raises, each attempt fails, the job ends failed with the reason, and the
+    next job succeeds on the same worker."""
+    from sqlalchemy import update
+
+    from service.db import make_engine
+    from service.models import Job
+    from service.worker import JobWorker
+    from tests.service.conftest import fresh_settings
+
+    settings = fresh_settings(backend, tmp_path, retry_backoff_seconds=0.0)
+    broken, quick = _enqueue(settings, QUICK), _enqueue(settings, QUICK)
+    engine = make_engine(settings.database_url)
+    with engine.begin() as connection:
+        connection.execute(update(Job).where(Job.id == broken).values(request_gz=b"not gzip at all"))
+    engine.dispose()
+    worker = JobWorker(settings, "w")
+    try:
+        while worker.run_once():
+            pass
+        job = _job(settings, broken)
+        assert job.status == "failed" and job.attempts == settings.max_attempts == 3
+        assert job.error.startswith("BadGzipFile"), job.error
+        assert _job(settings, quick).status == "succeeded"
+    finally:
+        worker.computer.kill()
+
+
 def test_time_limit_fails_the_job_after_its_retries_and_the_worker_goes_on(backend, tmp_path):
     from service.worker import JobWorker
     from tests.service.conftest import fresh_settings
@@ -211,7 +240,13 @@ def test_postgresql_going_away_gives_503s_and_everything_recovers_by_itself(tmp_
             assert response.headers["retry-after"] == "2"
             assert response.json()["title"] == "Database unavailable"
         assert httpx.get(f"{base}/readyz", timeout=60).status_code == 503
-        time.sleep(4.0)  # longer than the slow job: it finishes while the database is away
+        # The outage lasts until the slow job has finished computing and its worker has
+        # found the database away (however long the job takes on this machine).
+        waiting = f"job {slow}: the database did not take the outcome (OperationalError"
+        deadline = time.monotonic() + 120
+        while waiting not in (tmp_path / "serve.log").read_text() and time.monotonic() < deadline:
+            time.sleep(0.2)
+        time.sleep(1.0)  # and it tries again at least once more while the database is away
         proxy.restore()
 
         jobs = [_wait(base, job_id, {"succeeded", "failed", "cancelled"}) for job_id in [slow, *quick]]
@@ -223,7 +258,7 @@ def test_postgresql_going_away_gives_503s_and_everything_recovers_by_itself(tmp_
         assert len(result["cases"][0]["pressure_mpa"]) == result["geometry"]["elements"] > 300_000
         assert result["cases"][0]["force_balance_error_n"] < 1e-6 * 2000
         log = (tmp_path / "serve.log").read_text()
-        assert "did not take the outcome (OperationalError" in log
+        assert waiting in log
         assert "died" not in log  # no process had to be restarted
         for _ in range(100):  # both workers' heartbeats are back
             ready = httpx.get(f"{base}/readyz", timeout=10).json()
