@@ -1,6 +1,6 @@
 """Logging: plain text by default, or one JSON object a line (``DEA_LOG_FORMAT=json``)
 with the job and worker ids as fields. Request bodies are never logged: a job is
-named by its id, never by its contents."""
+named by its id, never by its contents; access lines leave out query strings."""
 
 from __future__ import annotations
 
@@ -25,6 +25,16 @@ class JsonFormatter(logging.Formatter):
         return json.dumps(entry)
 
 
+def _without_query(record: logging.LogRecord) -> bool:
+    """uvicorn's access line names the path only: a query string may hold a patient
+    reference (``GET /v1/jobs?patient_ref=…``), and the logs hold no patient data."""
+    if isinstance(record.args, tuple) and len(record.args) == 5 and isinstance(record.args[2], str):
+        client, method, path, version, status = record.args
+        if "?" in path:
+            record.args = (client, method, path.split("?", 1)[0] + "?…", version, status)
+    return True
+
+
 def configure(log_format: str = "text", level: int = logging.INFO) -> None:
     handler = logging.StreamHandler()
     if log_format == "json":
@@ -34,3 +44,6 @@ def configure(log_format: str = "text", level: int = logging.INFO) -> None:
     root = logging.getLogger()
     root.handlers[:] = [handler]
     root.setLevel(level)
+    access = logging.getLogger("uvicorn.access")
+    if _without_query not in access.filters:
+        access.addFilter(_without_query)

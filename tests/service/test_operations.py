@@ -181,6 +181,7 @@ def test_json_logs_carry_job_ids_and_never_request_bodies(tmp_path):
             if httpx.get(f"{base}/v1/jobs/{job_id}").json()["status"] == "succeeded":
                 break
             time.sleep(0.02)
+        assert httpx.get(f"{base}/v1/jobs", params={"patient_ref": "P-7"}).json()["items"][0]["id"] == job_id
         time.sleep(0.3)
     finally:
         server.terminate()
@@ -191,6 +192,7 @@ def test_json_logs_carry_job_ids_and_never_request_bodies(tmp_path):
     assert {e["status"] for e in mine} >= {"running", "succeeded"} and all(e.get("worker_id") for e in mine)
     text = log_file.read_text()
     assert "PatientSmithLeftHip" not in text and "spherical_cap" not in text  # no request bodies
+    assert "P-7" not in text and "GET /v1/jobs?\\u2026 HTTP/1.1" in text  # nor patient refs in queries
 
 
 def test_a_briefly_locked_database_gives_503_then_recovers_by_itself(tmp_path):
