@@ -128,6 +128,30 @@ class _TooLarge(Exception):
     pass
 
 
+class PrivateResponses:
+    """Every response carries patient planning data or could: no cache may keep it
+    (``Cache-Control: no-store``), and no browser may guess its type
+    (``X-Content-Type-Options: nosniff``)."""
+
+    HEADERS = ((b"cache-control", b"no-store"), (b"x-content-type-options", b"nosniff"))
+
+    def __init__(self, app):
+        self.app = app
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] != "http":
+            return await self.app(scope, receive, send)
+
+        async def send_private(message):
+            if message["type"] == "http.response.start":
+                names = {name.lower() for name, _ in message.get("headers", [])}
+                extra = [(n, v) for n, v in self.HEADERS if n not in names]
+                message = {**message, "headers": [*message.get("headers", []), *extra]}
+            await send(message)
+
+        await self.app(scope, receive, send_private)
+
+
 def _methods_of_path(app: FastAPI, request: Request) -> list[str]:
     """Every method that some route serves at the request's path (for ``Allow``)."""
     methods: set[str] = set()
@@ -170,6 +194,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     head = head_revision(settings)  # the migrations' head cannot change while the process runs
     app.state.settings = settings
     app.add_middleware(BodyLimit, limit=settings.max_body_bytes)
+    app.add_middleware(PrivateResponses)  # outermost: the 413s and CORS answers too
     if settings.cors_origins:
         app.add_middleware(
             CORSMiddleware,

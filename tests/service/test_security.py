@@ -149,3 +149,16 @@ def test_keys_command_line(tmp_path):
     settings = Settings(database_url=url)
     with TestClient(create_app(settings)) as client:
         assert client.get("/v1/jobs", headers=_auth(created.stdout.strip())).status_code == 200  # none active
+
+
+def test_no_response_may_be_cached_or_sniffed(settings):
+    with TestClient(create_app(settings)) as client:
+        for response in (
+            client.post("/v1/jobs", json=SMALL),
+            client.get("/v1/jobs"),
+            client.get("/v1/jobs/unknown"),
+            client.post("/v1/jobs", content=b"x" * (settings.max_body_bytes + 1)),
+            client.get("/healthz"),
+        ):
+            assert response.headers["cache-control"] == "no-store", response.request.url
+            assert response.headers["x-content-type-options"] == "nosniff"
