@@ -174,8 +174,11 @@ class JobWorker:
     def _until_stored(self, claim: queue.Claim, write: Callable[[], T]) -> T:
         """``write()``, tried again while the database is away, for up to
         ``STORE_RETRY_SECONDS``: a finished computation is not thrown away for an outage.
-        Safe to repeat, as every write is fenced by owner and attempt. If the database
-        stays away, the error propagates, and the job is claimed again after its lease."""
+        Safe to repeat, as every write is fenced by owner and attempt: if a commit went
+        through but its answer was lost, the repeat finds the job no longer running and
+        changes nothing (it reports the lease lost, and the stored outcome stands). If
+        the database stays away, the error propagates, and the job is claimed again
+        after its lease."""
         deadline = time.monotonic() + STORE_RETRY_SECONDS
         pause = 0.25
         while True:
