@@ -45,25 +45,31 @@ def _port() -> int:
         return s.getsockname()[1]
 
 
-def _descendants(pid: int) -> list[int]:
+def _children(pid: int) -> list[int]:
     found = subprocess.run(["pgrep", "-P", str(pid)], capture_output=True, text=True).stdout.split()
-    children = [int(p) for p in found]
+    return [int(p) for p in found]
+
+
+def _descendants(pid: int) -> list[int]:
+    children = _children(pid)
     return children + [d for c in children for d in _descendants(c)]
+
+
+def process_rss_mb(pid: int, field: str = "VmRSS") -> float | None:
+    """One process's ``field`` from /proc (VmRSS current, VmHWM peak) in MB; None once it has gone."""
+    try:
+        for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+            if line.startswith(f"{field}:"):
+                return int(line.split()[1]) / 1024
+    except FileNotFoundError:
+        pass
+    return None
 
 
 def _rss_mb(pid: int, field: str = "VmHWM") -> float:
     """RSS of the server and all its descendants (workers and their compute processes):
     the peak (VmHWM) by default, the current one with ``field="VmRSS"``."""
-    pids = [pid, *_descendants(pid)]
-    total = 0
-    for p in pids:
-        try:
-            for line in Path(f"/proc/{p}/status").read_text().splitlines():
-                if line.startswith(f"{field}:"):
-                    total += int(line.split()[1])
-        except FileNotFoundError:
-            pass
-    return total / 1024
+    return sum(process_rss_mb(p, field) or 0.0 for p in [pid, *_descendants(pid)])
 
 
 def start_serve(url: str, folder: str, workers: int = 2) -> tuple[subprocess.Popen, str]:

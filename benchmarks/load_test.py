@@ -23,12 +23,11 @@ import tempfile
 import threading
 import time
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import httpx
 
 sys.path.insert(0, os.path.dirname(__file__))
-from bench_service import JOB, _descendants, start_serve
+from bench_service import JOB, _children, _descendants, process_rss_mb, start_serve
 
 #: Memory is "flat" when no process's RSS in the second half of the run exceeds its peak
 #: in the first half by more than this fraction plus FLAT_SLACK_MB (allocator noise).
@@ -39,16 +38,6 @@ FLAT_SLACK_MB = 15.0
 def percentile(values: list[float], q: float) -> float:
     ordered = sorted(values)
     return ordered[min(len(ordered) - 1, int(q * len(ordered)))] if ordered else float("nan")
-
-
-def _rss_mb(pid: int) -> float | None:
-    try:
-        for line in Path(f"/proc/{pid}/status").read_text().splitlines():
-            if line.startswith("VmRSS:"):
-                return int(line.split()[1]) / 1024
-    except FileNotFoundError:
-        pass
-    return None
 
 
 @dataclass
@@ -126,9 +115,9 @@ def run_load(
     def sample() -> None:
         while not stop.is_set():
             children = _descendants(server.pid)
-            workers = set(_direct_children(server.pid))
+            workers = set(_children(server.pid))
             for pid in [server.pid, *children]:
-                mb = _rss_mb(pid)
+                mb = process_rss_mb(pid)
                 if mb is not None:
                     report.roles.setdefault(
                         pid, "api" if pid == server.pid else "worker" if pid in workers else "compute"
@@ -193,13 +182,6 @@ def run_load(
         server.terminate()
         server.wait(30)
     return report
-
-
-def _direct_children(pid: int) -> list[int]:
-    try:
-        return [int(p) for p in Path(f"/proc/{pid}/task/{pid}/children").read_text().split()]
-    except FileNotFoundError:
-        return []
 
 
 def _succeeded_ids(client: httpx.Client, deadline: float) -> set[str]:

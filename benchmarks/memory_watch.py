@@ -17,14 +17,7 @@ from pathlib import Path
 import httpx
 
 sys.path.insert(0, os.path.dirname(__file__))
-from bench_service import JOB, _descendants, start_serve
-
-
-def _rss(pid: int) -> int:
-    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
-        if line.startswith("VmRSS:"):
-            return int(line.split()[1]) // 1024
-    return 0
+from bench_service import JOB, _descendants, process_rss_mb, start_serve
 
 
 def main() -> None:
@@ -46,7 +39,7 @@ def main() -> None:
                 pids = [server.pid, *_descendants(server.pid)]
                 print(
                     f"round {round_} ({args.jobs} jobs): "
-                    + ", ".join(f"pid {p} {_rss(p)} MB" for p in pids if Path(f"/proc/{p}").exists())
+                    + ", ".join(f"pid {p} {process_rss_mb(p) or 0:.0f} MB" for p in pids if Path(f"/proc/{p}").exists())
                 )
     finally:
         server.terminate()

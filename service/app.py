@@ -8,7 +8,6 @@ reaches a client.
 
 import gzip
 import logging
-import time
 from collections.abc import Iterator
 from contextlib import asynccontextmanager, contextmanager
 from typing import Annotated
@@ -20,7 +19,7 @@ from fastapi.middleware.cors import CORSMiddleware
 from fastapi.responses import JSONResponse
 from fastapi.routing import APIRoute
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
-from sqlalchemy import func, select, text
+from sqlalchemy import text
 from sqlalchemy.exc import DBAPIError
 from sqlalchemy.orm import Session
 from starlette.exceptions import HTTPException as StarletteHTTPException
@@ -36,9 +35,8 @@ from dea_engine.schemas import HipRequest, describe_error, field_path
 from . import jobs
 from .auth import Authenticator, RateLimited, RateLimiter, Unauthorized
 from .db import is_sqlite, make_engine, session_factory
-from .metrics import metrics_text
+from .metrics import live_workers, metrics_text
 from .migrate import current_revision, head_revision
-from .models import Worker
 from .schemas import (
     EXAMPLE_REQUEST,
     ContractRequest,
@@ -450,14 +448,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             with read_factory() as s:  # a probe takes no write lock
                 s.execute(text("SELECT 1"))
                 database = True
-                live = (
-                    s.scalar(
-                        select(func.count())
-                        .select_from(Worker)
-                        .where(Worker.last_seen > time.time() - 3 * settings.worker_heartbeat_seconds)
-                    )
-                    or 0
-                )
+                live = live_workers(s, settings)
             migrated = current_revision(read_engine) == head
         except Exception:
             log.warning("readiness check failed", exc_info=True)

@@ -15,16 +15,15 @@ from .settings import Settings
 DURATION_BUCKETS = (0.05, 0.1, 0.25, 0.5, 1.0, 2.5, 5.0, 10.0, 30.0, 60.0, 300.0)
 
 
+def live_workers(session: Session, settings: Settings) -> int:
+    """Workers, on any machine, whose heartbeat is younger than three heartbeat periods."""
+    cutoff = time.time() - 3 * settings.worker_heartbeat_seconds
+    return session.scalar(select(func.count()).select_from(Worker).where(Worker.last_seen > cutoff)) or 0
+
+
 def metrics_text(session: Session, settings: Settings) -> str:
     counts = dict(session.execute(select(Job.status, func.count()).group_by(Job.status)).all())
-    live = (
-        session.scalar(
-            select(func.count())
-            .select_from(Worker)
-            .where(Worker.last_seen > time.time() - 3 * settings.worker_heartbeat_seconds)
-        )
-        or 0
-    )
+    live = live_workers(session, settings)
     # The histogram is counted by the database, one pass over the succeeded rows, not
     # by loading every duration into this process.
     duration = Job.finished_at - Job.started_at

@@ -79,10 +79,6 @@ class TcpProxy:
     def restore(self) -> None:
         self._listen(self.port)
 
-    def close(self) -> None:
-        if self._listener is not None:
-            self.cut()
-
 
 class ProxyProcess:
     """A ``TcpProxy`` in a process of its own, driven over its stdin: the test process
