@@ -33,6 +33,19 @@ def run(request: dict, progress: Progress | None = None) -> dict:
     return ANALYSES[_analysis(request)][0](request, progress)
 
 
+def size(request: dict) -> tuple[int, int]:
+    """(elements, frames) a request will make, from its numbers, before any meshing: the
+    result holds elements x frames values. An upper bound for a radiograph (see
+    ``hip.analysis.size``); exact for a cap up to the mesher's rounding, a mesh and rbsm.
+    Raises ``InputError`` on a request that does not parse."""
+    name = _analysis(request)
+    if name == "hip_contact":
+        return hip.size(request)
+    springs = rbsm.count_springs(request)
+    cases = request.get("loads", {}).get("cases") if isinstance(request.get("loads"), dict) else None
+    return springs, len(cases) if isinstance(cases, list) else 0
+
+
 def validate(request: dict) -> dict:
     """Check a request without solving it; returns a short description of what it holds."""
     name = _analysis(request)

@@ -236,6 +236,12 @@ def _parser() -> argparse.ArgumentParser:
     keys = commands.add_parser("keys", help="manage the service's API keys")
     keys.add_argument("action", choices=["create", "list", "revoke"])
     keys.add_argument("name", nargs="?", help="the client's name (create, revoke)")
+    keys.add_argument(
+        "--scope",
+        choices=["jobs", "metrics"],
+        default="jobs",
+        help="create: jobs (the /v1 API, the default) or metrics (GET /metrics only, for a scraper)",
+    )
     keys.add_argument("--database-url", help="SQLAlchemy URL (default DEA_DATABASE_URL)")
     prune = commands.add_parser("prune", help="delete finished jobs older than an age (retention)")
     prune.add_argument("--older-than", required=True, metavar="AGE", help="e.g. 30d, 12h, 90m, 3600s")
@@ -255,14 +261,14 @@ def _keys_command(args: argparse.Namespace, settings) -> int:
         if args.action == "list":
             for key in auth.list_keys(session):
                 state = "revoked" if key.revoked_at else "active"
-                print(f"{key.name}\t{key.id}\t{state}")
+                print(f"{key.name}\t{key.id}\t{key.scope}\t{state}")
             return 0
         if not args.name:
             raise InputError.at("name", f"`dea keys {args.action}` needs the client's name")
         if args.action == "create":
             if any(k.name == args.name for k in auth.list_keys(session)):
                 raise InputError.at("name", f"a key named {args.name!r} exists; revoke it or choose another name")
-            _record, key = auth.create_key(session, args.name)
+            _record, key = auth.create_key(session, args.name, args.scope)
             print(key)
             print("(shown once: only its hash is stored)", file=sys.stderr)
             return 0
@@ -286,11 +292,12 @@ def parse_age(text: str) -> float:
 
 
 def openapi_document() -> dict:
-    """The service's OpenAPI document (what ``openapi/openapi.json`` holds)."""
+    """The service's OpenAPI document (what ``openapi/openapi.json`` holds): the default,
+    keyed service's (a keyless one serves the same without its security scheme)."""
     from service.app import create_app
     from service.settings import Settings
 
-    return create_app(Settings(database_url="sqlite://")).openapi()
+    return create_app(Settings(database_url="sqlite://", auth_mode="keys")).openapi()
 
 
 def _service_command(args: argparse.Namespace) -> int:

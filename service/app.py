@@ -6,8 +6,8 @@ is ``application/problem+json`` (RFC 9457): a 422 names each bad field by its JS
 reaches a client.
 """
 
-import gzip
 import logging
+import zlib
 from collections.abc import Iterator
 from contextlib import asynccontextmanager, contextmanager
 from typing import Annotated
@@ -16,27 +16,28 @@ import anyio
 from fastapi import Depends, FastAPI, Header, Query, Request, Response
 from fastapi.exceptions import RequestValidationError
 from fastapi.middleware.cors import CORSMiddleware
-from fastapi.responses import JSONResponse
+from fastapi.responses import JSONResponse, StreamingResponse
 from fastapi.routing import APIRoute
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 from sqlalchemy import text
-from sqlalchemy.exc import DBAPIError
+from sqlalchemy.exc import DBAPIError, IntegrityError
 from sqlalchemy.orm import Session
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.routing import Match
 
 from dea_engine import InputError, __version__
 from dea_engine.errors import json_path
-from dea_engine.hip.analysis import articulation_for
-from dea_engine.hip.geometry import REGIONS
+from dea_engine.hip.analysis import estimate_elements, preview
 from dea_engine.hip.loads import describe_activities
-from dea_engine.schemas import HipRequest, describe_error, field_path
+from dea_engine.schemas import describe_error, field_path
 
 from . import jobs
-from .auth import Authenticator, RateLimited, RateLimiter, Unauthorized
+from .auth import Authenticator, Forbidden, Gate, RateLimited, RateLimiter, Unauthorized
 from .db import is_sqlite, make_engine, session_factory
 from .metrics import live_workers, metrics_text
+from .middleware import BodyGuard, Failsafe, HeavyWork, PrivateResponses, send_response
 from .migrate import current_revision, head_revision
+from .problems import documented, problem
 from .schemas import (
     EXAMPLE_REQUEST,
     ContractRequest,
@@ -46,108 +47,62 @@ from .schemas import (
     JobStatus,
     Preview,
     PreviewRequest,
-    Problem,
     Readiness,
 )
 from .settings import Settings, get_settings
 from .store import unpack
 
 log = logging.getLogger("dea.api")
-PROBLEM = "application/problem+json"
-
-
-def _problem_response(description: str) -> dict:
-    return {
-        "model": Problem,
-        "description": description,
-        "content": {PROBLEM: {"schema": {"$ref": "#/components/schemas/Problem"}}},
-    }
-
 
 #: Every route's documented errors (problem+json).
 ERRORS = {
-    400: _problem_response("the body is not JSON"),
-    401: _problem_response("an API key is needed (once keys are configured), or it is not valid"),
-    404: _problem_response("no such job (or not this client's)"),
-    413: _problem_response("the request body is over DEA_MAX_BODY_BYTES"),
-    422: _problem_response("bad input: each bad field named by its JSON path"),
-    429: _problem_response("this key's rate limit; see Retry-After"),
-    503: _problem_response("the database did not answer; see Retry-After"),
+    400: documented("the body is not JSON"),
+    401: documented("an API key is needed, or it is not valid"),
+    403: documented("this API key's scope does not cover this path"),
+    404: documented("no such job (or not this client's)"),
+    408: documented("the request body did not come in within DEA_BODY_TIMEOUT_SECONDS"),
+    413: documented("the request body is over DEA_MAX_BODY_BYTES"),
+    422: documented("bad input: each bad field named by its JSON path"),
+    429: documented("this key's rate limit, or too many failed keys from this address; see Retry-After"),
+    503: documented("the database did not answer, or the service is busy; see Retry-After"),
 }
-NOT_READY = _problem_response("the job has not succeeded: not finished, failed or cancelled")
+NOT_READY = documented("the job has not succeeded: not finished, failed or cancelled")
+NOT_DRAWN = documented(
+    "the job has not succeeded, is not a hip_contact result, or has more elements than DEA_MAX_PICTURE_ELEMENTS"
+)
+#: Paths whose work is heavy whatever their body (``HeavyWork``).
+HEAVY_SUFFIXES = ("/v1/geometry/preview", "/result.png", "/result.glb")
+#: Printable ASCII, no space: what an Idempotency-Key or a Patient-Ref may hold (no NUL,
+#: nothing the database cannot store).
+IDEMPOTENCY_KEY = r"^[!-~]{1,128}$"
+PATIENT_REF = r"^[A-Za-z0-9._-]{1,64}$"
 
 
-def problem(
-    status: int, title: str, detail: str | None = None, errors: list[dict] | None = None, headers: dict | None = None
-) -> JSONResponse:
-    body = Problem(title=title, status=status, detail=detail, errors=errors or []).model_dump()
-    return JSONResponse(body, status_code=status, media_type=PROBLEM, headers=headers)
+def _binary(media_type: str, description: str) -> dict:
+    return {"content": {media_type: {"schema": {"type": "string", "format": "binary"}}}, "description": description}
 
 
 def _operation_id(route: APIRoute) -> str:
     return f"{route.tags[0]}-{route.name}" if route.tags else route.name
 
 
-class BodyLimit:
-    """Refuse request bodies over ``limit`` bytes with 413, by Content-Length or as they stream."""
-
-    def __init__(self, app, limit: int):
-        self.app, self.limit = app, limit
-
-    async def __call__(self, scope, receive, send):
-        if scope["type"] != "http":
-            return await self.app(scope, receive, send)
-        declared = dict(scope.get("headers") or []).get(b"content-length")
-        if declared is not None and declared.isdigit() and int(declared) > self.limit:
-            return await self._refuse(send)
-        seen = 0
-
-        async def counting_receive():
-            nonlocal seen
-            message = await receive()
-            if message["type"] == "http.request":
-                seen += len(message.get("body", b""))
-                if seen > self.limit:
-                    raise _TooLarge
-            return message
-
-        try:
-            await self.app(scope, counting_receive, send)
-        except _TooLarge:
-            await self._refuse(send)
-
-    async def _refuse(self, send):
-        response = problem(413, "Request body too large", f"the limit is {self.limit} bytes (DEA_MAX_BODY_BYTES)")
-        await send({"type": "http.response.start", "status": 413, "headers": response.raw_headers})
-        await send({"type": "http.response.body", "body": response.body})
+def _refusal(exc: Exception) -> JSONResponse:
+    """The problem+json answer to a refused caller or an unreachable database."""
+    if isinstance(exc, Unauthorized):
+        return problem(401, "Unauthorized", str(exc), headers={"WWW-Authenticate": "Bearer"})
+    if isinstance(exc, Forbidden):
+        return problem(403, "Forbidden", str(exc))
+    if isinstance(exc, RateLimited):
+        return problem(429, "Too many requests", str(exc), headers={"Retry-After": str(exc.retry_after)})
+    # Locked past the busy timeout, or unreachable: the client should come back shortly.
+    log.warning("database unavailable: %s", type(getattr(exc, "orig", None) or exc).__name__)
+    return problem(
+        503, "Database unavailable", "the database did not answer in time; retry shortly", headers={"Retry-After": "2"}
+    )
 
 
-class _TooLarge(Exception):
-    pass
-
-
-class PrivateResponses:
-    """Every response carries patient planning data or could: no cache may keep it
-    (``Cache-Control: no-store``), and no browser may guess its type
-    (``X-Content-Type-Options: nosniff``)."""
-
-    HEADERS = ((b"cache-control", b"no-store"), (b"x-content-type-options", b"nosniff"))
-
-    def __init__(self, app):
-        self.app = app
-
-    async def __call__(self, scope, receive, send):
-        if scope["type"] != "http":
-            return await self.app(scope, receive, send)
-
-        async def send_private(message):
-            if message["type"] == "http.response.start":
-                names = {name.lower() for name, _ in message.get("headers", [])}
-                extra = [(n, v) for n, v in self.HEADERS if n not in names]
-                message = {**message, "headers": [*message.get("headers", []), *extra]}
-            await send(message)
-
-        await self.app(scope, receive, send_private)
+async def _send_refusal(_scope, _receive, send, exc: Exception) -> None:
+    await send_response(send, _refusal(exc))
 
 
 def _methods_of_path(app: FastAPI, request: Request) -> list[str]:
@@ -191,8 +146,19 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.engine = engine
     head = head_revision(settings)  # the migrations' head cannot change while the process runs
     app.state.settings = settings
-    app.add_middleware(BodyLimit, limit=settings.max_body_bytes)
-    app.add_middleware(PrivateResponses)  # outermost: the 413s and CORS answers too
+    authenticator = Authenticator(settings.auth_mode, read_factory)
+    app.state.authenticator = authenticator
+    # Added innermost first: the request meets them in the reverse order (service.middleware).
+    app.add_middleware(Failsafe)
+    app.add_middleware(HeavyWork, slots=settings.heavy_requests, suffixes=HEAVY_SUFFIXES)
+    app.add_middleware(BodyGuard, limit=settings.max_body_bytes, timeout_seconds=settings.body_timeout_seconds)
+    app.add_middleware(
+        Gate,
+        authenticator=authenticator,
+        per_key=RateLimiter(settings.rate_limit_per_minute),
+        failures=RateLimiter(settings.auth_failures_per_minute, "too many requests without a valid key"),
+        respond=_send_refusal,
+    )
     if settings.cors_origins:
         app.add_middleware(
             CORSMiddleware,
@@ -201,8 +167,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             allow_headers=["Authorization", "Content-Type", "Idempotency-Key", "Patient-Ref"],
             expose_headers=["Location", "Retry-After"],
         )
-    limiter = RateLimiter(settings.rate_limit_per_minute)
-    authenticator = Authenticator()
+    app.add_middleware(PrivateResponses)  # outermost: the 413s, refusals and CORS answers too
     bearer = HTTPBearer(auto_error=False, description="an API key from `dea keys create`")
 
     # Each handler opens its own transaction, in a `with` block, and leaves it before it
@@ -224,14 +189,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         with read_factory() as s, s.begin():
             yield s
 
-    def client(credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(bearer)]) -> str | None:
-        """The calling client's id (its API key), rate-limited; None when no key is configured."""
-        authorization = f"Bearer {credentials.credentials}" if credentials else None
-        with read_factory() as s:
-            client_id = authenticator.client_id(s, authorization)
-        if client_id is not None:  # the limit is per key; keyless mode serves loopback only
-            limiter.check(client_id)
-        return client_id
+    def client(
+        request: Request, _credentials: Annotated[HTTPAuthorizationCredentials | None, Depends(bearer)]
+    ) -> str | None:
+        """The calling client's id (its API key's), as ``auth.Gate`` found it from the
+        headers; None in keyless mode. (``bearer`` is here for the OpenAPI document.)"""
+        return request.scope["dea.caller"].client_id
 
     ClientDep = Annotated[str | None, Depends(client)]
 
@@ -239,6 +202,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     async def _invalid(_request: Request, exc: RequestValidationError):
         fields = []
         for item in exc.errors():
+            if item.get("type") == "json_invalid":
+                return problem(400, "Bad request", f"the body is not JSON: {item.get('msg', '')}")
             loc = tuple(item["loc"])
             where = field_path(loc[1:]) if loc and loc[0] == "body" else json_path(loc[1:] or loc)
             fields.append(describe_error(item, where).__dict__)
@@ -247,14 +212,6 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     @app.exception_handler(InputError)
     async def _bad_input(_request: Request, exc: InputError):
         return problem(422, "Invalid request", str(exc), exc.as_dicts())
-
-    @app.exception_handler(Unauthorized)
-    async def _unauthorized(_request: Request, exc: Unauthorized):
-        return problem(401, "Unauthorized", str(exc), headers={"WWW-Authenticate": "Bearer"})
-
-    @app.exception_handler(RateLimited)
-    async def _rate_limited(_request: Request, exc: RateLimited):
-        return problem(429, "Too many requests", str(exc), headers={"Retry-After": str(exc.retry_after)})
 
     @app.exception_handler(jobs.NotFound)
     async def _not_found(_request: Request, exc: jobs.NotFound):
@@ -266,14 +223,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     @app.exception_handler(DBAPIError)
     async def _database_down(_request: Request, exc: DBAPIError):
-        # Locked past the busy timeout, or unreachable: the client should come back shortly.
-        log.warning("database unavailable: %s", type(exc.orig).__name__ if exc.orig else exc)
-        return problem(
-            503,
-            "Database unavailable",
-            "the database did not answer in time; retry shortly",
-            headers={"Retry-After": "2"},
-        )
+        return _refusal(exc)
 
     @app.exception_handler(StarletteHTTPException)
     async def _http(request: Request, exc: StarletteHTTPException):
@@ -282,37 +232,33 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             headers = {"Allow": ", ".join(_methods_of_path(app, request))}
         return problem(exc.status_code, str(exc.detail), headers=headers)
 
-    @app.exception_handler(Exception)
-    async def _unexpected(_request: Request, exc: Exception):
-        log.exception("unhandled error")
-        return problem(500, "Internal error", "the service failed; the error is in its log")
-
     @app.post(
         "/v1/jobs",
         status_code=202,
         tags=["jobs"],
         response_model=JobOut,
-        responses=ERRORS
-        | {
-            409: _problem_response("Idempotency-Key reused for another request"),
-            413: _problem_response("body over the limit"),
-        },
+        responses=ERRORS | {409: documented("Idempotency-Key reused for another request")},
         openapi_extra={"requestBody": {"content": {"application/json": {"example": EXAMPLE_REQUEST}}}},
     )
     def submit(
         body: ContractRequest,
         response: Response,
         client_id: ClientDep,
-        idempotency_key: Annotated[str | None, Header(max_length=200)] = None,
-        patient_ref: Annotated[
-            str | None, Header(alias="Patient-Ref", max_length=64, pattern=r"^[A-Za-z0-9._-]+$")
-        ] = None,
+        idempotency_key: Annotated[str | None, Header(pattern=IDEMPOTENCY_KEY)] = None,
+        patient_ref: Annotated[str | None, Header(alias="Patient-Ref", pattern=PATIENT_REF)] = None,
     ) -> JobOut:
-        """Queue a contract request. Bad input is refused here (422) and nothing is stored."""
+        """Queue a contract request. Bad input, or a request over the service's limits
+        (elements, elements x frames), is refused here (422) and nothing is stored."""
         request = body.model_dump(mode="json", exclude_unset=True)
-        with writing() as s:
-            job = jobs.create(s, request, settings, idempotency_key, client_id, patient_ref)
-            s.flush()
+        frames = jobs.check(request, settings)
+        try:
+            with writing() as s:
+                job = jobs.create(s, request, settings, idempotency_key, client_id, patient_ref, frames=frames)
+                s.flush()
+        except IntegrityError:
+            # Another request with the same Idempotency-Key committed first: its job is the answer.
+            with reading() as s:
+                job = jobs.repeated(s, request, idempotency_key, client_id)
         response.headers["Location"] = f"/v1/jobs/{job.id}"  # committed: the job is stored
         return jobs.job_out(job)
 
@@ -322,7 +268,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         status: JobStatus | None = None,
         limit: Annotated[int, Query(ge=1, le=500)] = 50,
         cursor: Annotated[str | None, Query(min_length=4, max_length=200, pattern=r"^[A-Za-z0-9_=-]+$")] = None,
-        patient_ref: Annotated[str | None, Query(max_length=64)] = None,
+        patient_ref: Annotated[str | None, Query(pattern=PATIENT_REF)] = None,
     ) -> JobList:
         """This client's jobs, newest first, a page at a time (``next_cursor``)."""
         try:
@@ -364,40 +310,37 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         """The contract result, gzip-encoded when the client accepts it."""
         with reading() as s:
             blob = jobs.result_blob(s, job_id, client_id)
-        if "gzip" in request.headers.get("accept-encoding", ""):
-            return Response(blob, media_type="application/json", headers={"Content-Encoding": "gzip"})
-        return Response(gzip.decompress(blob), media_type="application/json")
+        if accepts_gzip(request.headers.get("accept-encoding", "")):
+            return Response(
+                blob, media_type="application/json", headers={"Content-Encoding": "gzip", "Vary": "Accept-Encoding"}
+            )
+        # Decompressed as it is sent: a large result is never whole in memory here.
+        return StreamingResponse(gunzip_chunks(blob), media_type="application/json", headers={"Vary": "Accept-Encoding"})
 
     @app.get(
         "/v1/jobs/{job_id}/result.png",
         tags=["jobs"],
-        responses=ERRORS
-        | {
-            200: {"content": {"image/png": {}}, "description": "pressure map"},
-            409: NOT_READY,
-        },
+        response_class=Response,
+        responses=ERRORS | {200: _binary("image/png", "pressure map"), 409: NOT_DRAWN},
     )
     def get_result_png(job_id: str, client_id: ClientDep, case: str | None = None) -> Response:
         """A hip case's pressure map (the peak case unless ``case`` names one)."""
         from dea_engine.hip.pictures import pressure_map_png
 
-        result = _hip_result(job_id, client_id)
+        result = _drawable_result(job_id, client_id)
         return Response(pressure_map_png(result, case), media_type="image/png")
 
     @app.get(
         "/v1/jobs/{job_id}/result.glb",
         tags=["jobs"],
-        responses=ERRORS
-        | {
-            200: {"content": {"model/gltf-binary": {}}, "description": "3D model"},
-            409: NOT_READY,
-        },
+        response_class=Response,
+        responses=ERRORS | {200: _binary("model/gltf-binary", "3D model"), 409: NOT_DRAWN},
     )
     def get_result_glb(job_id: str, client_id: ClientDep, case: str | None = None) -> Response:
         """The acetabulum with a case's pressure as vertex colours (binary glTF)."""
         from dea_engine.hip.pictures import pressure_glb
 
-        return Response(pressure_glb(_hip_result(job_id, client_id), case), media_type="model/gltf-binary")
+        return Response(pressure_glb(_drawable_result(job_id, client_id), case), media_type="model/gltf-binary")
 
     @app.get("/v1/activities", tags=["activities"], responses=ERRORS)
     def list_activities(_client: ClientDep) -> list[dict]:
@@ -406,30 +349,25 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     @app.post("/v1/geometry/preview", tags=["geometry"], response_model=Preview, responses=ERRORS)
     def preview_geometry(body: PreviewRequest, _client: ClientDep) -> Preview:
-        """Build the articular surface without solving (for a front-end while a clinician digitises)."""
-        request = HipRequest.model_construct(geometry=body.geometry, mesh=body.mesh)
-        a = articulation_for(request)
-        areas = dict(zip(REGIONS, [float(a.areas_mm2[a.regions == k].sum()) for k in range(len(REGIONS))], strict=True))
-        return Preview(
-            side=a.side,
-            head_center_mm=a.head_center_mm.tolist(),
-            head_radius_mm=a.radius_mm,
-            fit_rms_mm=a.fit_rms_mm,
-            ce_angle_deg=a.ce_angle_deg,
-            articular_area_mm2=a.articular_area_mm2,
-            elements=len(a.areas_mm2),
-            region_areas_mm2=areas,
-            warnings=list(a.warnings),
-        )
+        """Build the articular surface without solving (for a front-end while a clinician
+        digitises). Refused (422) above DEA_MAX_ELEMENTS, estimated before meshing."""
+        elements = estimate_elements(body.geometry, body.mesh.element_area_mm2)
+        jobs.check_elements(elements, body.geometry.kind, settings)
+        return Preview(**preview(body.geometry, body.mesh.element_area_mm2))
 
     @app.get(
         "/metrics",
         tags=["health"],
         response_class=Response,
-        responses={200: {"content": {"text/plain": {}}, "description": "Prometheus text format"}},
+        responses={
+            200: {"content": {"text/plain": {}}, "description": "Prometheus text format"},
+            401: ERRORS[401],
+            403: ERRORS[403],
+        },
     )
-    def metrics() -> Response:
-        """Queue depth, jobs by status, job durations (histogram), live workers (Prometheus)."""
+    def metrics(_client: ClientDep) -> Response:
+        """Queue depth, jobs by status, job durations (histogram), live workers (Prometheus).
+        Needs a key with the ``metrics`` scope (keyless mode: loopback, no key)."""
         with reading() as s:
             text_ = metrics_text(s, settings)
         return Response(text_, media_type="text/plain; version=0.0.4")
@@ -441,7 +379,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     @app.get("/readyz", tags=["health"], response_model=Readiness, responses={503: {"model": Readiness}})
     def readyz():
-        """Ready: the database answers, its schema is at the migrations' head, and a worker is alive."""
+        """Ready: the database answers, its schema is at the migrations' head, and a worker
+        is alive. ``auth`` says whether keys are needed (``keys``) or not (``keyless``)."""
         database = migrated = False
         live = 0
         try:
@@ -450,21 +389,77 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                 database = True
                 live = live_workers(s, settings)
             migrated = current_revision(read_engine) == head
+            if authenticator.stale():
+                authenticator.refresh()
         except Exception:
             log.warning("readiness check failed", exc_info=True)
         ready = database and migrated and live > 0
         body = Readiness(
-            status="ready" if ready else "not_ready", database=database, migrations_at_head=migrated, live_workers=live
+            status="ready" if ready else "not_ready",
+            database=database,
+            migrations_at_head=migrated,
+            live_workers=live,
+            auth="keyless" if authenticator.keyless else "keys",
         )
         return JSONResponse(body.model_dump(), status_code=200 if ready else 503)
 
-    def _hip_result(job_id: str, client_id: str | None) -> dict:
-        """The stored hip result, read in a transaction of its own (drawing it takes none)."""
+    def _drawable_result(job_id: str, client_id: str | None) -> dict:
+        """The stored hip result, if it is small enough to draw here, read in a transaction
+        of its own (drawing it takes none)."""
         with reading() as s:
             blob = jobs.result_blob(s, job_id, client_id)
         result = unpack(blob)
         if result.get("analysis") != "hip_contact":
             raise jobs.Conflict("pictures are drawn for hip_contact results only")
+        elements = len(result["mesh"]["faces"])
+        if elements > settings.max_picture_elements:
+            raise jobs.Conflict(
+                f"this result has {elements} elements; the service draws at most {settings.max_picture_elements} "
+                "(DEA_MAX_PICTURE_ELEMENTS): fetch the result and draw it with `dea solve --png`"
+            )
         return result
 
+    if settings.auth_mode == "keyless":
+        _document_keyless(app)
     return app
+
+
+def accepts_gzip(accept_encoding: str) -> bool:
+    """Whether an Accept-Encoding header accepts gzip (``gzip;q=0`` refuses it; RFC 9110)."""
+    for part in accept_encoding.lower().split(","):
+        name, _, params = part.strip().partition(";")
+        if name.strip() in ("gzip", "*"):
+            q = params.strip().removeprefix("q=") if params.strip().startswith("q=") else "1"
+            try:
+                return float(q) > 0
+            except ValueError:
+                return False
+    return False
+
+
+def gunzip_chunks(blob: bytes, chunk: int = 256 * 1024) -> Iterator[bytes]:
+    """The decompressed bytes of a gzip blob, a piece at a time."""
+    inflater = zlib.decompressobj(wbits=31)
+    for start in range(0, len(blob), chunk):
+        piece = inflater.decompress(blob[start : start + chunk])
+        if piece:
+            yield piece
+    tail = inflater.flush()
+    if tail:
+        yield tail
+
+
+def _document_keyless(app: FastAPI) -> None:
+    """In keyless mode the served document declares no security scheme: none is enforced."""
+
+    def openapi() -> dict:
+        if app.openapi_schema is None:
+            document = FastAPI.openapi(app)
+            document.get("components", {}).pop("securitySchemes", None)
+            for operations in document.get("paths", {}).values():
+                for operation in operations.values():
+                    operation.pop("security", None)
+            app.openapi_schema = document
+        return app.openapi_schema
+
+    app.openapi = openapi  # type: ignore[method-assign]

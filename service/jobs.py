@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import base64
+import re
 import time
 import uuid
 from datetime import UTC, datetime
@@ -10,7 +11,8 @@ from datetime import UTC, datetime
 from sqlalchemy import and_, delete, or_, select, update
 from sqlalchemy.orm import Session
 
-from dea_engine import validate
+from dea_engine import InputError, validate
+from dea_engine.api import size
 
 from .models import FINISHED, Job
 from .schemas import JobLinks, JobOut, Progress
@@ -48,6 +50,59 @@ def job_out(job: Job) -> JobOut:
     )
 
 
+#: A job id as this service makes them (uuid4 hex); anything else names no job, and is
+#: never sent to the database (a NUL byte in a path was a 503 on PostgreSQL).
+JOB_ID = re.compile(r"[0-9a-f]{32}")
+
+
+def check_elements(elements: int, kind: str, settings: Settings) -> None:
+    """``InputError`` when a request's estimated elements exceed ``DEA_MAX_ELEMENTS``,
+    naming the field that sets them."""
+    if elements <= settings.max_elements:
+        return
+    field = {"mesh": "geometry.faces", "rbsm": "interfaces"}.get(kind, "mesh.element_area_mm2")
+    raise InputError.at(
+        field,
+        f"about {elements} elements; this service takes at most {settings.max_elements} (DEA_MAX_ELEMENTS)"
+        + ("" if field != "mesh.element_area_mm2" else ": choose larger elements"),
+    )
+
+
+def check(request: dict, settings: Settings) -> int:
+    """Check a request as the engine will, and against the service's limits, before
+    anything is stored; its frame count. The elements are estimated from the request's
+    numbers and bounded before it is meshed, then the mesh's elements x frames (the
+    result's size) is bounded by ``DEA_MAX_RESULT_VALUES``. ``InputError`` on either."""
+    elements, frames = size(request)
+    check_elements(elements, request["geometry"]["kind"] if request["analysis"] == "hip_contact" else "rbsm", settings)
+    described = validate(request)
+    elements = described.get("elements", described.get("springs", elements))
+    if elements * frames > settings.max_result_values:
+        raise InputError.at(
+            "loads" if request["analysis"] == "hip_contact" else "loads.cases",
+            f"{elements} elements x {frames} frames = {elements * frames} values; this service takes at most "
+            f"{settings.max_result_values} (DEA_MAX_RESULT_VALUES): fewer frames or larger elements",
+        )
+    return frames
+
+
+def _scoped(idempotency_key: str, client_id: str | None) -> str:
+    return f"{client_id or '-'}:{idempotency_key}"  # keys are each client's own
+
+
+def repeated(session: Session, request: dict, idempotency_key: str | None, client_id: str | None) -> Job:
+    """The job that an earlier request with this Idempotency-Key made (``Conflict`` if
+    that request was another one)."""
+    existing = None
+    if idempotency_key is not None:
+        existing = session.scalar(select(Job).where(Job.idempotency_key == _scoped(idempotency_key, client_id)))
+    if existing is None:
+        raise Conflict("this request clashed with another one; send it again")
+    if unpack(existing.request_gz) != request:
+        raise Conflict("this Idempotency-Key was used for a different request")
+    return existing
+
+
 def create(
     session: Session,
     request: dict,
@@ -55,19 +110,23 @@ def create(
     idempotency_key: str | None,
     client_id: str | None = None,
     patient_ref: str | None = None,
+    *,
+    frames: int | None = None,
 ) -> Job:
-    """Check the request as the engine will (``InputError`` on bad input: nothing is
-    stored), then store it queued for ``client_id``. A repeated Idempotency-Key (per
-    client) returns the first job, and a key reused for another request is a ``Conflict``."""
-    validate(request)
+    """Store a request queued for ``client_id``, its ``frames`` the progress total. A
+    request not yet checked (``frames`` None) is checked here (``check``): the API checks
+    before its transaction, so that no lock is held while a request is meshed. A repeated Idempotency-Key (per client) returns the first job,
+    and a key reused for another request is a ``Conflict``. Two requests with the same
+    new key racing: one commits, the other's commit is an ``IntegrityError`` (its caller
+    then answers with ``repeated``)."""
+    if frames is None:
+        frames = check(request, settings)
     packed = pack(request)
     if idempotency_key is not None:
-        idempotency_key = f"{client_id or '-'}:{idempotency_key}"  # keys are each client's own
-        existing = session.scalar(select(Job).where(Job.idempotency_key == idempotency_key))
+        existing = session.scalar(select(Job).where(Job.idempotency_key == _scoped(idempotency_key, client_id)))
         if existing is not None:
-            if unpack(existing.request_gz) != unpack(packed):
-                raise Conflict("this Idempotency-Key was used for a different request")
-            return existing
+            return repeated(session, request, idempotency_key, client_id)
+        idempotency_key = _scoped(idempotency_key, client_id)
     now = time.time()
     job = Job(
         id=uuid.uuid4().hex,
@@ -80,7 +139,7 @@ def create(
         attempts=0,
         max_attempts=settings.max_attempts,
         progress_done=0,
-        progress_total=0,
+        progress_total=frames,
         client_id=client_id,
         patient_ref=patient_ref,
     )
@@ -90,7 +149,7 @@ def create(
 
 def get(session: Session, job_id: str, client_id: str | None = None) -> Job:
     """The job, if it is this client's (another client's job is "not found", not "forbidden")."""
-    job = session.get(Job, job_id)
+    job = session.get(Job, job_id) if JOB_ID.fullmatch(job_id) else None
     if job is None or job.client_id != client_id:
         raise NotFound(f"no job {job_id!r}")
     return job

@@ -35,6 +35,34 @@ def _without_query(record: logging.LogRecord) -> bool:
     return True
 
 
+class OncePerInterval(logging.Filter):
+    """Lets a repeated message through once per ``interval`` seconds, saying how many were
+    held back. asyncio logs a traceback for every ``accept()`` refused for lack of file
+    descriptors: a flood of half-open connections made 160 MB of log in 35 s."""
+
+    def __init__(self, prefix: str, interval: float = 10.0):
+        super().__init__()
+        self.prefix, self.interval = prefix, interval
+        self._last = -float("inf")
+        self._held = 0
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        if not record.getMessage().startswith(self.prefix):
+            return True
+        now = time.monotonic()
+        if now - self._last < self.interval:
+            self._held += 1
+            return False
+        held, self._held, self._last = self._held, 0, now
+        record.msg = f"{record.getMessage()} ({held} more like it in the last {self.interval:g} s not logged)"
+        record.args = ()
+        record.exc_info = None  # the reason is in the message; the traceback says nothing more
+        return True
+
+
+ACCEPT_FAILURES = "socket.accept() out of system resource"
+
+
 def configure(log_format: str = "text", level: int = logging.INFO) -> None:
     handler = logging.StreamHandler()
     if log_format == "json":
@@ -44,6 +72,9 @@ def configure(log_format: str = "text", level: int = logging.INFO) -> None:
     root = logging.getLogger()
     root.handlers[:] = [handler]
     root.setLevel(level)
+    accepting = logging.getLogger("asyncio")
+    if not any(isinstance(f, OncePerInterval) for f in accepting.filters):
+        accepting.addFilter(OncePerInterval(ACCEPT_FAILURES))
     access = logging.getLogger("uvicorn.access")
     if _without_query not in access.filters:
         access.addFilter(_without_query)

@@ -71,8 +71,13 @@ class Worker(Base):
     last_seen: Mapped[float] = mapped_column(Float, nullable=False)
 
 
+KEY_SCOPES = ("jobs", "metrics")
+
+
 class ApiKey(Base):
-    """A client's API key, stored as its SHA-256 (the key itself is shown once, at creation)."""
+    """A client's API key, stored as its SHA-256 (the key itself is shown once, at creation).
+    A revoked key stays as a row: that any key was ever made is what keeps a database
+    out of keyless mode."""
 
     __tablename__ = "api_keys"
 
@@ -81,3 +86,5 @@ class ApiKey(Base):
     key_sha256: Mapped[str] = mapped_column(String(64), nullable=False, unique=True)
     created_at: Mapped[float] = mapped_column(Float, nullable=False)
     revoked_at: Mapped[float | None] = mapped_column(Float, nullable=True)
+    #: ``jobs`` (the /v1 API) or ``metrics`` (``GET /metrics`` only, for a scraper).
+    scope: Mapped[str] = mapped_column(String(16), nullable=False, server_default="jobs")

@@ -68,12 +68,12 @@ def _held(job_id: str, worker_id: str, attempt: int):
 
 
 def renew(engine: Engine, claim_: Claim, worker_id: str, lease_seconds: float, done: int, total: int) -> bool:
-    """Extend the lease and record progress; False when the lease is lost or the job cancelled."""
-    statement = (
-        update(JOBS)
-        .where(_held(claim_.job_id, worker_id, claim_.attempt))
-        .values(lease_expires_at=time.time() + lease_seconds, progress_done=done, progress_total=total)
-    )
+    """Extend the lease and record progress; False when the lease is lost or the job cancelled.
+    The total was stored with the job; a computation that has not reported yet (0) keeps it."""
+    values = {"lease_expires_at": time.time() + lease_seconds, "progress_done": done}
+    if total > 0:
+        values["progress_total"] = total
+    statement = update(JOBS).where(_held(claim_.job_id, worker_id, claim_.attempt)).values(**values)
     with engine.begin() as connection:
         return connection.execute(statement).rowcount == 1
 

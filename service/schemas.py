@@ -29,7 +29,7 @@ EXAMPLE_REQUEST = {
 
 class Progress(BaseModel):
     done: int = Field(description="frames (load cases) solved")
-    total: int = Field(description="frames in the job; 0 until a worker starts it")
+    total: int = Field(description="frames (load cases) in the job, known from its submission")
 
 
 class JobLinks(BaseModel):
@@ -128,3 +128,6 @@ class Readiness(BaseModel):
     database: bool
     migrations_at_head: bool
     live_workers: int
+    auth: Literal["keys", "keyless"] = Field(
+        description="keys: every /v1 request needs an API key; keyless: none is needed (loopback only)"
+    )

@@ -15,6 +15,9 @@ import threading
 import time
 from contextlib import asynccontextmanager, contextmanager
 
+from sqlalchemy import func, select
+
+from .models import ApiKey
 from .settings import Settings
 
 log = logging.getLogger("dea.serve")
@@ -116,6 +119,7 @@ def serve(settings: Settings) -> None:
     import uvicorn
 
     from .app import create_app
+    from .connections import raise_open_file_limit, uvicorn_config
     from .migrate import upgrade
 
     upgrade(settings)
@@ -142,7 +146,8 @@ def serve(settings: Settings) -> None:
             settings.workers,
             _redacted(settings.database_url),
         )
-        uvicorn.run(app, host=settings.host, port=settings.port, log_level="info", log_config=None)
+        raise_open_file_limit()
+        uvicorn.Server(uvicorn_config(app, settings)).run()
     finally:
         pool.close()
 
@@ -152,27 +157,40 @@ class RefusedToStart(SystemExit):
 
 
 def check_binding(settings: Settings) -> None:
-    """Without API keys the service is open to anyone who can reach it: then it serves
-    loopback only, says so, and refuses any other address."""
-    from .auth import LOOPBACK_HOSTS, keys_active
+    """Who may call, said at start. Keyless mode is explicit (``DEA_AUTH_MODE=keyless``),
+    loopback only, and only on a database where no key was ever created: otherwise
+    ``dea serve`` refuses to start. In keys mode with no active key it starts, and every
+    ``/v1`` request is 401 until an operator creates one."""
+    from .auth import LOOPBACK_HOSTS, any_key_ever
     from .db import make_engine, session_factory
 
-    with session_factory(make_engine(settings.database_url))() as session:
-        protected = keys_active(session)
-    if protected:
-        log.info("API keys are configured: every /v1 request needs one")
-    elif settings.host in LOOPBACK_HOSTS:
-        log.warning(
-            "no API keys are configured: serving loopback (%s) only; create keys with "
-            "`dea keys create NAME` before binding any other address",
-            settings.host,
-        )
-    else:
+    engine = make_engine(settings.database_url)
+    try:
+        with session_factory(engine)() as session:
+            ever = any_key_ever(session)
+            active = session.scalar(select(func.count()).select_from(ApiKey).where(ApiKey.revoked_at.is_(None)))
+    finally:
+        engine.dispose()
+    if settings.auth_mode == "keys":
+        if active:
+            log.info("API keys are configured: every /v1 request needs one")
+        else:
+            log.warning(
+                "no API key is active: every /v1 request will be refused (401) until one is created with "
+                "`dea keys create NAME`; for a keyless service on this machine only, set DEA_AUTH_MODE=keyless"
+            )
+        return
+    if settings.host not in LOOPBACK_HOSTS:
         raise RefusedToStart(
-            f"dea: refusing to serve on {settings.host}: no API keys are configured, so anyone "
-            "who can reach it could read every job. Create one with `dea keys create NAME`, or "
-            "bind 127.0.0.1."
+            f"dea: refusing to serve on {settings.host} without keys (DEA_AUTH_MODE=keyless): anyone who can "
+            "reach it could read every job. Bind 127.0.0.1, or use keys: `dea keys create NAME`."
         )
+    if ever:
+        raise RefusedToStart(
+            "dea: refusing keyless mode (DEA_AUTH_MODE=keyless): API keys were created in this database, "
+            "so its service needs keys. Unset DEA_AUTH_MODE."
+        )
+    log.warning("keyless mode (DEA_AUTH_MODE=keyless): no key needed, serving loopback (%s) only", settings.host)
 
 
 def workers(settings: Settings, concurrency: int) -> None:

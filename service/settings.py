@@ -23,7 +23,11 @@ class Settings(BaseSettings):
     host: str = "127.0.0.1"
     port: int = Field(8000, ge=1, le=65535)
     workers: int = Field(2, ge=0, le=64, description="worker processes `dea serve` starts (0: the API alone)")
-    max_body_bytes: int = Field(32 * 1024 * 1024, ge=1024, description="largest request body accepted")
+    max_body_bytes: int = Field(
+        8 * 1024 * 1024,
+        ge=1024,
+        description="largest request body accepted (a CT mesh of 100,000 faces is about 5 MB of JSON)",
+    )
     lease_seconds: float = Field(
         30.0, gt=0, description="a claimed job is claimed again this long after its worker's last renewal"
     )
@@ -35,10 +39,10 @@ class Settings(BaseSettings):
         600.0, gt=0, description="a job's attempt is stopped after this long and counts as failed (None: no limit)"
     )
     job_memory_mb: int | None = Field(
-        None,
+        3072,
         ge=256,
-        description="address-space cap of a worker's compute "
-        "process; a job over it fails with MemoryError (None: no cap)",
+        description="address-space cap of a worker's compute process; a job over it fails with "
+        "MemoryError (None: no cap). The largest job the limits below admit needs about 1.2 GB",
     )
     migrations_dir: Path = Field(ROOT / "migrations", description="the Alembic scripts")
     database_timeout_seconds: float = Field(
@@ -53,6 +57,48 @@ class Settings(BaseSettings):
         le=256,
         description="requests the API process works on at once; the rest wait their turn (each thread "
         "contends for one interpreter lock, and each grows its own malloc arena)",
+    )
+    # ---- what one request may cost, checked from the request's numbers before any work
+    max_elements: int = Field(
+        100_000,
+        ge=1,
+        description="springs (elements) a job or a preview may have, estimated before meshing "
+        "(the typical hip has 3,716)",
+    )
+    max_result_values: int = Field(
+        2_000_000,
+        ge=1,
+        description="elements x frames a job may have: its result's size (the typical hip's 101-frame "
+        "cycle is 375,316)",
+    )
+    max_picture_elements: int = Field(
+        50_000, ge=1, description="elements a result may have for its PNG or GLB to be drawn by the API"
+    )
+    heavy_requests: int = Field(
+        1,
+        ge=1,
+        le=64,
+        description="requests that mesh, draw or parse a large body, at once in an API process; "
+        "the others wait their turn (this bounds the API's memory)",
+    )
+    # ---- connections
+    header_timeout_seconds: float = Field(
+        10.0, gt=0, description="a connection whose request headers have not all come in this long is closed"
+    )
+    body_timeout_seconds: float = Field(
+        30.0, gt=0, description="a request whose body has not all come in this long after its headers gets 408"
+    )
+    max_connections: int = Field(
+        1000, ge=1, description="open connections to an API process; further ones are closed at once"
+    )
+    # ---- who may call
+    auth_mode: Literal["keys", "keyless"] = Field(
+        "keys",
+        description="keys: every /v1 request needs an active API key (none active: every request is 401). "
+        "keyless: no key needed, loopback only, and only while no key was ever created in the database",
+    )
+    auth_failures_per_minute: int = Field(
+        30, ge=1, description="requests with a missing or invalid key a minute from one address, then 429"
     )
     log_format: Literal["text", "json"] = Field("text", description="json: one JSON object a line, with job ids")
     rate_limit_per_minute: int = Field(

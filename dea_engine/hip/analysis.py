@@ -24,6 +24,7 @@ from ..rbsm import cartilage_law
 from ..schemas import (
     ActivityLoads,
     HipCases,
+    HipGeometry,
     HipRequest,
     MeshGeometry,
     RadiographGeometry,
@@ -33,7 +34,14 @@ from ..schemas import (
 from ..solver import Solution, SolverOptions, SpringSystem, solve_linear_unilateral
 from ..springs import SpringGroup
 from . import loads as hip_loads
-from .geometry import REGIONS, Articulation, cap_articulation, mesh_articulation, radiograph_articulation
+from .geometry import (
+    REGIONS,
+    Articulation,
+    cap_articulation,
+    head_radius_mm,
+    mesh_articulation,
+    radiograph_articulation,
+)
 
 FloatArray = NDArray[np.float64]
 
@@ -54,8 +62,11 @@ class Frames:
 
 def articulation_for(request: HipRequest) -> Articulation:
     """The articular surface of a checked request (meshed, regions labelled)."""
-    geometry = request.geometry
-    area = request.mesh.element_area_mm2
+    return articulation_of(request.geometry, request.mesh.element_area_mm2)
+
+
+def articulation_of(geometry: HipGeometry, area: float) -> Articulation:
+    """The articular surface of a checked geometry, meshed at ``area`` mm² an element."""
     if isinstance(geometry, MeshGeometry):
         return mesh_articulation(geometry)
     if isinstance(geometry, SphericalCapGeometry):
@@ -163,6 +174,52 @@ def run(request: dict, progress=None) -> dict:
     system = spring_system(articulation, req)
     options = SolverOptions(req.solver.tolerance, req.solver.max_iterations)
     return hip_result(articulation, frames, solve_frames(system, frames.forces_n, options, progress), __version__)
+
+
+def estimate_elements(geometry: HipGeometry, element_area_mm2: float) -> int:
+    """Springs a geometry will make, from its numbers alone (no meshing), so that a
+    service can refuse one too large before it pays for it: a cap's area
+    2πR²(1 − cos α) over the element area; for a radiograph the whole sphere's 4πR² (an
+    upper bound: its rim is not traced); a mesh's faces."""
+    if isinstance(geometry, MeshGeometry):
+        return len(geometry.faces)
+    if isinstance(geometry, SphericalCapGeometry):
+        cap = 2.0 * np.pi * geometry.radius_mm**2 * (1.0 - np.cos(np.radians(geometry.half_angle_deg)))
+        return int(np.ceil(cap / element_area_mm2))
+    assert isinstance(geometry, RadiographGeometry)
+    return int(np.ceil(4.0 * np.pi * head_radius_mm(geometry) ** 2 / element_area_mm2))
+
+
+def size(request: dict) -> tuple[int, int]:
+    """(elements, frames) of a hip_contact request, before meshing: elements as
+    ``estimate_elements``, frames the cases or the activity's frames."""
+    req = parse(HipRequest, request)
+    assert isinstance(req, HipRequest)
+    loads = req.loads
+    if isinstance(loads, HipCases):
+        frames = len(loads.cases)
+    else:
+        assert isinstance(loads, ActivityLoads)
+        frames = len(hip_loads.activity_forces(loads.activity).cycle_percent) if loads.frames == "cycle" else 1
+    return estimate_elements(req.geometry, req.mesh.element_area_mm2), frames
+
+
+def preview(geometry: HipGeometry, element_area_mm2: float) -> dict:
+    """The articular surface described without solving: side, fitted head (mm), CE
+    angle (deg), articular and per-region areas (mm²), element count, warnings."""
+    a = articulation_of(geometry, element_area_mm2)
+    region_areas = np.bincount(a.regions, weights=a.areas_mm2, minlength=len(REGIONS))
+    return {
+        "side": a.side,
+        "head_center_mm": a.head_center_mm.tolist(),
+        "head_radius_mm": a.radius_mm,
+        "fit_rms_mm": a.fit_rms_mm,
+        "ce_angle_deg": a.ce_angle_deg,
+        "articular_area_mm2": a.articular_area_mm2,
+        "elements": len(a.areas_mm2),
+        "region_areas_mm2": dict(zip(REGIONS, region_areas.tolist(), strict=True)),
+        "warnings": list(a.warnings),
+    }
 
 
 def validate(request: dict) -> dict:

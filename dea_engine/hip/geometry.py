@@ -258,6 +258,11 @@ def _head(geometry: RadiographGeometry, path: str) -> tuple[FloatArray, float, f
     raise AssertionError("the schema guarantees one way")  # pragma: no cover
 
 
+def head_radius_mm(geometry: RadiographGeometry, path: str = "geometry") -> float:
+    """The femoral head's radius (mm): given, or fitted to the contour."""
+    return _head(geometry, path)[1]
+
+
 def back_project(points: FloatArray, centre: FloatArray, radius: float, front: bool, path: str) -> FloatArray:
     """(k, 3) unit directions of radiograph points (k, 2) on the front (x > 0) or back."""
     dz, dy = (points - centre).T

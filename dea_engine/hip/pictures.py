@@ -128,6 +128,7 @@ def pressure_map_png(result: dict, label: str | None = None) -> bytes:
         f"{case['label']}: contact {case['contact_area_percent']:.1f} % of "
         f"{result['geometry']['articular_area_mm2']:.0f} mm²",
         fontsize=10,
+        parse_math=False,  # a label is the client's text, drawn as written ("$" is no mathtext)
     )
     return _png(figure)
 
@@ -154,6 +155,7 @@ def cycle_png(result: dict) -> bytes:
         f"{result['loads']['activity'] or 'cycle'}: peak {result['summary']['peak_pressure_mpa']:.2f} MPa "
         f"at {result['summary']['cycle_percent']:g} %",
         fontsize=10,
+        parse_math=False,
     )
     figure.tight_layout()
     return _png(figure)

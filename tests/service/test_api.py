@@ -80,11 +80,11 @@ def test_bad_input_is_refused_at_the_door_and_nothing_is_stored(client, settings
     assert _jobs(settings) == 0
 
 
-def test_unknown_job_is_404_and_bad_json_is_422(client):
+def test_unknown_job_is_404_and_bad_json_is_400(client):
     response = client.get("/v1/jobs/0123456789abcdef")
     assert response.status_code == 404 and response.json()["title"] == "Not found"
     response = client.post("/v1/jobs", content="{not json", headers={"content-type": "application/json"})
-    assert response.status_code == 422
+    assert response.status_code == 400 and response.json()["detail"].startswith("the body is not JSON")
 
 
 def test_a_method_a_path_does_not_have_is_405_with_every_method_it_has(client):
@@ -174,6 +174,7 @@ def test_activities_preview_health_and_readiness(client, settings):
         "database": True,
         "migrations_at_head": True,
         "live_workers": 1,
+        "auth": "keyless",  # the suite's mode (tests/conftest.py)
     }
 
 

@@ -3,6 +3,9 @@ loopback rule without keys, rate limits, CORS, and the opaque patient reference.
 
 import subprocess
 import sys
+import time
+
+import httpx
 
 from fastapi.testclient import TestClient
 from sqlalchemy import select
@@ -63,13 +66,25 @@ def test_one_clients_jobs_are_invisible_to_another(settings):
         assert a["id"] != b["id"]
 
 
-def test_revoked_key_is_refused(settings):
-    (key,) = _keys(settings, "old")
-    with transaction(session_factory(make_engine(settings.database_url))) as session:
-        assert revoke_key(session, "old")
-    with TestClient(create_app(settings)) as client:
-        # No active key is left: the service is back in loopback mode, and the old key means nothing.
+def test_revoking_the_last_key_never_opens_the_service(settings):
+    """Finding 1 (issue 9): with the last key revoked, the old code went back to keyless
+    mode at run time and answered 200 to anyone; now every /v1 request is 401."""
+    with TestClient(create_app(settings)) as client:  # keyless (the suite's mode), no key yet
         assert client.get("/v1/jobs").status_code == 200
+        assert client.get("/readyz").json()["auth"] == "keyless"
+        (key,) = _keys(settings, "old")
+        time.sleep(1.1)  # the key snapshot is a second old at most
+        assert client.get("/v1/jobs").status_code == 401  # a key exists: keyless mode is over
+        assert client.get("/v1/jobs", headers=_auth(key)).status_code == 200
+        with transaction(session_factory(make_engine(settings.database_url))) as session:
+            assert revoke_key(session, "old")
+        time.sleep(1.1)
+        for response in (client.get("/v1/jobs"), client.post("/v1/jobs", json=SMALL), client.get("/v1/activities")):
+            assert response.status_code == 401, response.request.url
+        assert "no API key is active" in client.get("/v1/jobs", headers=_auth(key)).json()["detail"]
+        assert client.get("/readyz").json()["auth"] == "keys"
+    with TestClient(create_app(settings)) as client:  # a new process: the same
+        assert client.get("/v1/jobs").status_code == 401
     (other,) = _keys(settings, "new")
     with TestClient(create_app(settings)) as client:
         assert client.get("/v1/jobs", headers=_auth(key)).status_code == 401
@@ -111,22 +126,139 @@ def test_patient_ref_is_opaque_stored_and_filterable(settings):
         assert bad.status_code == 422 and bad.json()["errors"][0]["field"] == "Patient-Ref"
 
 
-def test_serve_refuses_a_public_address_without_keys(tmp_path):
-    env = {
-        "DEA_DATABASE_URL": f"sqlite:///{tmp_path / 'dea.sqlite3'}",
-        "DEA_HOST": "0.0.0.0",
-        "DEA_WORKERS": "0",
-        "PATH": "/usr/bin:/bin",
-    }
-    done = subprocess.run(
+def _serve_once(tmp_path, **env) -> subprocess.CompletedProcess:
+    base = {"DEA_DATABASE_URL": f"sqlite:///{tmp_path / 'dea.sqlite3'}", "DEA_WORKERS": "0", "PATH": "/usr/bin:/bin"}
+    return subprocess.run(
         [sys.executable, "-m", "dea_engine.cli", "serve"],
-        env=env,
+        env=base | env,
         capture_output=True,
         text=True,
         timeout=120,
         cwd=tmp_path,
     )
-    assert done.returncode != 0 and "refusing to serve on 0.0.0.0" in done.stderr
+
+
+def test_keyless_mode_is_loopback_only_and_never_on_a_keyed_database(tmp_path):
+    refused = _serve_once(tmp_path, DEA_AUTH_MODE="keyless", DEA_HOST="0.0.0.0")
+    assert refused.returncode != 0 and "refusing to serve on 0.0.0.0 without keys" in refused.stderr
+    (key,) = _keys(Settings(database_url=f"sqlite:///{tmp_path / 'dea.sqlite3'}"), "once")
+    with transaction(session_factory(make_engine(f"sqlite:///{tmp_path / 'dea.sqlite3'}"))) as session:
+        revoke_key(session, "once")
+    keyed = _serve_once(tmp_path, DEA_AUTH_MODE="keyless", DEA_HOST="127.0.0.1")
+    assert keyed.returncode != 0 and "API keys were created in this database" in keyed.stderr
+
+
+def test_a_live_server_on_every_address_stays_closed_when_its_last_key_is_revoked(tmp_path):
+    """Finding 1 as reported: `dea keys create k1; DEA_HOST=0.0.0.0 dea serve`, then
+    `dea keys revoke k1`: the old code then listed the keyless jobs and took keyless
+    POSTs. Here the default mode (keys) on 0.0.0.0, reached through loopback."""
+    from tests.service.conftest import wait_ready
+    from tests.service.test_end_to_end import free_port
+
+    url = f"sqlite:///{tmp_path / 'dea.sqlite3'}"
+    env = {"DEA_DATABASE_URL": url, "PATH": "/usr/bin:/bin"}
+    dea = [sys.executable, "-m", "dea_engine.cli"]
+    key = subprocess.run([*dea, "keys", "create", "k1"], env=env, capture_output=True, text=True, timeout=120)
+    key = key.stdout.strip()
+    port = free_port()
+    log = tmp_path / "serve.log"
+    server = subprocess.Popen(
+        [*dea, "serve", "--workers", "1"],
+        env=env | {"DEA_HOST": "0.0.0.0", "DEA_PORT": str(port)},
+        stdout=open(log, "w"),
+        stderr=subprocess.STDOUT,
+        cwd=tmp_path,
+    )
+    base = f"http://127.0.0.1:{port}"
+    try:
+        wait_ready(base, workers=1, process=server, log_path=log)
+        assert httpx.get(f"{base}/v1/jobs").status_code == 401
+        assert httpx.post(f"{base}/v1/jobs", json=SMALL, headers=_auth(key)).status_code == 202
+        assert subprocess.run([*dea, "keys", "revoke", "k1"], env=env, timeout=120).returncode == 0
+        time.sleep(1.2)
+        assert httpx.get(f"{base}/v1/jobs", params={"patient_ref": "P-1"}).status_code == 401
+        assert httpx.post(f"{base}/v1/jobs", json=SMALL).status_code == 401
+        assert httpx.get(f"{base}/v1/jobs", headers=_auth(key)).status_code == 401
+        assert httpx.get(f"{base}/readyz").json()["auth"] == "keys"
+    finally:
+        server.terminate()
+        server.wait(30)
+
+
+def test_invalid_keys_are_rate_limited_per_address(tmp_path, backend):
+    """Low finding (issue 9): invalid keys were never rate limited."""
+    from tests.service.conftest import fresh_settings
+
+    settings = fresh_settings(backend, tmp_path, auth_mode="keys", auth_failures_per_minute=5)
+    (key,) = _keys(settings, "good")
+    with TestClient(create_app(settings)) as client:
+        codes = [client.get("/v1/jobs", headers=_auth(f"dea_guess{k}")).status_code for k in range(7)]
+        assert codes[:5] == [401] * 5 and codes[5:] == [429, 429]
+        assert int(client.get("/v1/jobs").headers["retry-after"]) >= 1
+        assert client.get("/v1/jobs", headers=_auth(key)).status_code == 200  # a valid key still passes
+
+
+def test_metrics_need_a_metrics_key(tmp_path, backend):
+    """Low finding (issue 9): /metrics needed no key and showed every client's counts."""
+    from tests.service.conftest import fresh_settings
+
+    settings = fresh_settings(backend, tmp_path, auth_mode="keys")
+    with transaction(session_factory(make_engine(settings.database_url))) as session:
+        jobs_key = create_key(session, "planner")[1]
+        metrics_key = create_key(session, "prometheus", "metrics")[1]
+    with TestClient(create_app(settings)) as client:
+        assert client.get("/metrics").status_code == 401
+        assert client.get("/metrics", headers=_auth(jobs_key)).status_code == 403
+        scraped = client.get("/metrics", headers=_auth(metrics_key))
+        assert scraped.status_code == 200 and "dea_queue_depth" in scraped.text
+        assert client.get("/v1/jobs", headers=_auth(metrics_key)).status_code == 403
+        assert client.get("/healthz").status_code == 200 and client.get("/openapi.json").status_code == 200
+    keyless = fresh_settings("sqlite", tmp_path / "keyless", auth_mode="keyless")
+    with TestClient(create_app(keyless)) as client:
+        assert client.get("/metrics").status_code == 200
+
+
+def test_the_key_is_checked_before_the_body_is_read(tmp_path):
+    """Finding 4 (issue 9): the whole body was read and parsed before authentication
+    (a keyless 30 MiB body got its 401 after 3.4 s and 450 MB). Driven as ASGI, the app
+    must answer 401 without asking for the body once."""
+    import anyio
+
+    from tests.service.conftest import fresh_settings
+
+    settings = fresh_settings("sqlite", tmp_path, auth_mode="keys")
+    _keys(settings, "someone")
+    app = create_app(settings)
+    asked, sent = [], []
+
+    async def receive():
+        asked.append(1)
+        return {"type": "http.request", "body": b"{" * 1000, "more_body": True}
+
+    async def send(message):
+        sent.append(message)
+
+    scope = {
+        "type": "http",
+        "asgi": {"version": "3.0"},
+        "http_version": "1.1",
+        "method": "POST",
+        "scheme": "http",
+        "path": "/v1/jobs",
+        "raw_path": b"/v1/jobs",
+        "root_path": "",
+        "query_string": b"",
+        "headers": [(b"content-type", b"application/json"), (b"content-length", b"7000000")],
+        "client": ("127.0.0.1", 5000),
+        "server": ("127.0.0.1", 8000),
+    }
+
+    async def call():
+        async with app.router.lifespan_context(app):
+            await app(scope, receive, send)
+
+    anyio.run(call)
+    assert sent[0]["status"] == 401 and asked == []
 
 
 def test_keys_command_line(tmp_path):
@@ -147,8 +279,9 @@ def test_keys_command_line(tmp_path):
     assert dea("create", "planner").returncode == 2  # names are unique
     assert dea("revoke", "planner").returncode == 0 and "revoked" in dea("list").stdout
     settings = Settings(database_url=url)
-    with TestClient(create_app(settings)) as client:
-        assert client.get("/v1/jobs", headers=_auth(created.stdout.strip())).status_code == 200  # none active
+    with TestClient(create_app(settings)) as client:  # none active: refused, never keyless
+        assert client.get("/v1/jobs", headers=_auth(created.stdout.strip())).status_code == 401
+        assert client.get("/v1/jobs").status_code == 401
 
 
 def test_no_response_may_be_cached_or_sniffed(settings):

@@ -1,0 +1,160 @@
+"""ASGI middleware, outermost first as ``create_app`` stacks them:
+
+``PrivateResponses`` (no-store, nosniff on every answer) -> CORS -> ``auth.Gate`` (the key,
+from the headers) -> ``BodyGuard`` (the body whole, within its size and time) ->
+``HeavyWork`` (meshing, drawing, large bodies: a few at a time) -> ``Failsafe`` (an
+unexpected error is a 500 problem, never a reset connection) -> the routes.
+
+Each refusal is a problem+json answer (``service.problems``) sent before the costly part
+it guards has begun.
+"""
+
+from __future__ import annotations
+
+import logging
+
+import anyio
+
+from .problems import problem
+
+log = logging.getLogger("dea.api")
+
+#: A body over this many bytes is parsed as heavy work (a CT mesh, a long cycle).
+LARGE_BODY_BYTES = 1024 * 1024
+#: How long a heavy request waits for its turn before it is told to come back (503).
+HEAVY_WAIT_SECONDS = 20.0
+
+
+async def send_response(send, response) -> None:
+    await send({"type": "http.response.start", "status": response.status_code, "headers": response.raw_headers})
+    await send({"type": "http.response.body", "body": response.body})
+
+
+class PrivateResponses:
+    """Every response carries patient planning data or could: no cache may keep it
+    (``Cache-Control: no-store``), and no browser may guess its type
+    (``X-Content-Type-Options: nosniff``)."""
+
+    HEADERS = ((b"cache-control", b"no-store"), (b"x-content-type-options", b"nosniff"))
+
+    def __init__(self, app):
+        self.app = app
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] != "http":
+            return await self.app(scope, receive, send)
+
+        async def send_private(message):
+            if message["type"] == "http.response.start":
+                names = {name.lower() for name, _ in message.get("headers", [])}
+                extra = [(n, v) for n, v in self.HEADERS if n not in names]
+                message = {**message, "headers": [*message.get("headers", []), *extra]}
+            await send(message)
+
+        await self.app(scope, receive, send_private)
+
+
+class BodyGuard:
+    """Reads a request's body whole before the route sees it: over ``limit`` bytes (by
+    Content-Length or as it streams, chunked too) it is 413; not all in within
+    ``timeout_seconds`` it is 408. The route then reads it from memory. Marks a body over
+    ``LARGE_BODY_BYTES`` in ``scope["dea.large_body"]`` for ``HeavyWork``."""
+
+    def __init__(self, app, limit: int, timeout_seconds: float):
+        self.app, self.limit, self.timeout = app, limit, timeout_seconds
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] != "http" or scope["method"] in ("GET", "HEAD", "OPTIONS", "DELETE"):
+            return await self.app(scope, receive, send)
+        declared = dict(scope.get("headers") or []).get(b"content-length")
+        if declared is not None and declared.isdigit() and int(declared) > self.limit:
+            return await send_response(send, self._too_large())
+        chunks: list[bytes] = []
+        size = 0
+        with anyio.move_on_after(self.timeout) as waited:
+            while True:
+                message = await receive()
+                if message["type"] == "http.disconnect":
+                    return  # the client left: nobody to answer
+                chunk = message.get("body", b"")
+                size += len(chunk)
+                if size > self.limit:
+                    return await send_response(send, self._too_large())
+                chunks.append(chunk)
+                if not message.get("more_body", False):
+                    break
+        if waited.cancelled_caught:
+            detail = f"the request body did not come in within {self.timeout:g} s (DEA_BODY_TIMEOUT_SECONDS)"
+            return await send_response(send, problem(408, "Request timeout", detail, headers={"Connection": "close"}))
+        body = b"".join(chunks)
+        replayed = False
+
+        async def replay():
+            nonlocal replayed
+            if not replayed:
+                replayed = True
+                return {"type": "http.request", "body": body, "more_body": False}
+            return await receive()  # after the body: a disconnect, when it comes
+
+        scope["dea.large_body"] = size > LARGE_BODY_BYTES
+        await self.app(scope, replay, send)
+
+    def _too_large(self):
+        return problem(413, "Request body too large", f"the limit is {self.limit} bytes (DEA_MAX_BODY_BYTES)")
+
+
+class HeavyWork:
+    """At most ``slots`` heavy requests at once in this process: those on ``paths``
+    (meshing a preview, drawing a picture) and those with a large body (parsing it).
+    The others wait on the event loop, holding no thread, up to ``HEAVY_WAIT_SECONDS``;
+    then 503 with Retry-After. This is what bounds the API process's memory."""
+
+    def __init__(self, app, slots: int, suffixes: tuple[str, ...]):
+        self.app = app
+        self.slots = anyio.Semaphore(slots)
+        self.suffixes = suffixes
+
+    async def __call__(self, scope, receive, send):
+        heavy = scope["type"] == "http" and (scope.get("dea.large_body") or scope["path"].endswith(self.suffixes))
+        if not heavy:
+            return await self.app(scope, receive, send)
+        acquired = False
+        with anyio.move_on_after(HEAVY_WAIT_SECONDS):  # the wait for a slot only, not the work
+            await self.slots.acquire()
+            acquired = True
+        if acquired:
+            try:
+                return await self.app(scope, receive, send)
+            finally:
+                self.slots.release()
+        detail = "the service is busy with other large requests; retry shortly (DEA_HEAVY_REQUESTS)"
+        await send_response(send, problem(503, "Busy", detail, headers={"Retry-After": "2"}))
+
+
+class Failsafe:
+    """An error no handler expected: logged with its traceback, answered 500 problem+json
+    (if nothing was sent yet), and not raised further, so that the outer middleware adds
+    its headers and uvicorn keeps the connection."""
+
+    def __init__(self, app):
+        self.app = app
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] != "http":
+            return await self.app(scope, receive, send)
+        started = False
+
+        async def watching_send(message):
+            nonlocal started
+            if message["type"] == "http.response.start":
+                started = True
+            await send(message)
+
+        try:
+            await self.app(scope, receive, watching_send)
+        except Exception:
+            log.exception("unhandled error in %s %s", scope["method"], scope["path"])
+            if not started:
+                await send_response(
+                    send, problem(500, "Internal error", "the service failed; the error is in its log")
+                )
