@@ -72,11 +72,18 @@ def _rss_mb(pid: int, field: str = "VmHWM") -> float:
     return sum(process_rss_mb(p, field) or 0.0 for p in [pid, *_descendants(pid)])
 
 
-def start_serve(url: str, folder: str, workers: int = 2) -> tuple[subprocess.Popen, str]:
-    """Start `dea serve` on a free loopback port with ``workers`` workers; return the
-    process and its base URL once every worker is live (at most 60 s)."""
+def start_serve(url: str, folder: str, workers: int = 2, **settings: str) -> tuple[subprocess.Popen, str]:
+    """Start `dea serve` on a free loopback port with ``workers`` workers, keyless (loopback
+    only) and with any more ``DEA_`` ``settings``; return the process and its base URL
+    once every worker is live (at most 60 s)."""
     port = _port()
-    env = os.environ | {"DEA_DATABASE_URL": url, "DEA_PORT": str(port), "DEA_WORKERS": str(workers)}
+    env = os.environ | {
+        "DEA_DATABASE_URL": url,
+        "DEA_PORT": str(port),
+        "DEA_WORKERS": str(workers),
+        "DEA_AUTH_MODE": "keyless",
+        **{f"DEA_{k.upper()}": v for k, v in settings.items()},
+    }
     server = subprocess.Popen(
         [sys.executable, "-m", "dea_engine.cli", "serve"],
         env=env,
@@ -87,7 +94,9 @@ def start_serve(url: str, folder: str, workers: int = 2) -> tuple[subprocess.Pop
     base = f"http://127.0.0.1:{port}"
     for _ in range(600):
         try:
-            if httpx.get(f"{base}/readyz", timeout=1).json().get("live_workers") == workers:
+            if httpx.get(f"{base}/readyz", timeout=1).json().get("live_workers") == workers or (
+                workers == 0 and httpx.get(f"{base}/healthz", timeout=1).status_code == 200
+            ):
                 return server, base
         except (httpx.TransportError, ValueError):
             pass

@@ -315,7 +315,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                 blob, media_type="application/json", headers={"Content-Encoding": "gzip", "Vary": "Accept-Encoding"}
             )
         # Decompressed as it is sent: a large result is never whole in memory here.
-        return StreamingResponse(gunzip_chunks(blob), media_type="application/json", headers={"Vary": "Accept-Encoding"})
+        return StreamingResponse(
+            gunzip_chunks(blob), media_type="application/json", headers={"Vary": "Accept-Encoding"}
+        )
 
     @app.get(
         "/v1/jobs/{job_id}/result.png",

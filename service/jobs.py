@@ -115,7 +115,8 @@ def create(
 ) -> Job:
     """Store a request queued for ``client_id``, its ``frames`` the progress total. A
     request not yet checked (``frames`` None) is checked here (``check``): the API checks
-    before its transaction, so that no lock is held while a request is meshed. A repeated Idempotency-Key (per client) returns the first job,
+    before its transaction, so that no lock is held while a request is meshed. A
+    repeated Idempotency-Key (per client) returns the first job,
     and a key reused for another request is a ``Conflict``. Two requests with the same
     new key racing: one commits, the other's commit is an ``IntegrityError`` (its caller
     then answers with ``repeated``)."""

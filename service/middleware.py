@@ -155,6 +155,4 @@ class Failsafe:
         except Exception:
             log.exception("unhandled error in %s %s", scope["method"], scope["path"])
             if not started:
-                await send_response(
-                    send, problem(500, "Internal error", "the service failed; the error is in its log")
-                )
+                await send_response(send, problem(500, "Internal error", "the service failed; the error is in its log"))

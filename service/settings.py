@@ -39,10 +39,11 @@ class Settings(BaseSettings):
         600.0, gt=0, description="a job's attempt is stopped after this long and counts as failed (None: no limit)"
     )
     job_memory_mb: int | None = Field(
-        3072,
+        1024,
         ge=256,
         description="address-space cap of a worker's compute process; a job over it fails with "
-        "MemoryError (None: no cap). The largest job the limits below admit needs about 1.2 GB",
+        "MemoryError (None: no cap). The largest jobs the default limits below admit (100,000 elements x "
+        "20 frames; 20,000 x 100) peaked at 364 and 291 MB (benchmarks/bench_bounds.py)",
     )
     migrations_dir: Path = Field(ROOT / "migrations", description="the Alembic scripts")
     database_timeout_seconds: float = Field(

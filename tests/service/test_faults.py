@@ -26,6 +26,10 @@ SLOW = {
     "loads": {"cases": [{"label": "axial", "force_n": [0, 2000, 0]}]},
 }
 QUICK = {**SLOW, "mesh": {"element_area_mm2": 4.0}}
+#: SLOW is over the service's default limits (DEA_MAX_ELEMENTS 100,000, a 1 GB compute
+#: process): these tests raise them, as an operator of a larger machine would.
+ROOMY = {"max_elements": 500_000, "job_memory_mb": 4096}
+ROOMY_ENV = {f"DEA_{name.upper()}": str(value) for name, value in ROOMY.items()}
 
 
 def _database(kind: str, tmp_path: Path) -> str:
@@ -41,6 +45,7 @@ def _start(url: str, port: int, tmp_path: Path, lease: float) -> subprocess.Pope
         "DEA_PORT": str(port),
         "DEA_LEASE_SECONDS": str(lease),
         "DEA_WORKER_HEARTBEAT_SECONDS": "0.5",
+        **ROOMY_ENV,
     }
     process = subprocess.Popen(
         [sys.executable, "-m", "dea_engine.cli", "serve"],
@@ -159,7 +164,7 @@ def test_a_computation_that_raises_fails_after_its_retries_and_the_worker_goes_o
     from service.worker import JobWorker
     from tests.service.conftest import fresh_settings
 
-    settings = fresh_settings(backend, tmp_path, retry_backoff_seconds=0.0)
+    settings = fresh_settings(backend, tmp_path, retry_backoff_seconds=0.0, **ROOMY)
     broken, quick = _enqueue(settings, QUICK), _enqueue(settings, QUICK)
     engine = make_engine(settings.database_url)
     with engine.begin() as connection:
@@ -181,7 +186,7 @@ def test_time_limit_fails_the_job_after_its_retries_and_the_worker_goes_on(backe
     from service.worker import JobWorker
     from tests.service.conftest import fresh_settings
 
-    settings = fresh_settings(backend, tmp_path, job_timeout_seconds=0.3, retry_backoff_seconds=0.0)
+    settings = fresh_settings(backend, tmp_path, job_timeout_seconds=0.3, retry_backoff_seconds=0.0, **ROOMY)
     slow, quick = _enqueue(settings, SLOW), _enqueue(settings, QUICK)
     worker = JobWorker(settings, "w")
     try:
@@ -200,7 +205,9 @@ def test_out_of_memory_fails_the_job_and_the_worker_goes_on(backend, tmp_path):
     from tests.service.conftest import fresh_settings
 
     # 500 MB of address space: the small job fits, the 400,000-element one does not.
-    settings = fresh_settings(backend, tmp_path, job_memory_mb=500, retry_backoff_seconds=0.0, max_attempts=2)
+    settings = fresh_settings(
+        backend, tmp_path, **ROOMY | {"job_memory_mb": 500}, retry_backoff_seconds=0.0, max_attempts=2
+    )
     big, small = _enqueue(settings, SLOW), _enqueue(settings, QUICK)
     worker = JobWorker(settings, "w")
     try:

@@ -6,7 +6,6 @@ import sys
 import time
 
 import httpx
-
 from fastapi.testclient import TestClient
 from sqlalchemy import select
 
@@ -141,7 +140,7 @@ def _serve_once(tmp_path, **env) -> subprocess.CompletedProcess:
 def test_keyless_mode_is_loopback_only_and_never_on_a_keyed_database(tmp_path):
     refused = _serve_once(tmp_path, DEA_AUTH_MODE="keyless", DEA_HOST="0.0.0.0")
     assert refused.returncode != 0 and "refusing to serve on 0.0.0.0 without keys" in refused.stderr
-    (key,) = _keys(Settings(database_url=f"sqlite:///{tmp_path / 'dea.sqlite3'}"), "once")
+    _keys(Settings(database_url=f"sqlite:///{tmp_path / 'dea.sqlite3'}"), "once")
     with transaction(session_factory(make_engine(f"sqlite:///{tmp_path / 'dea.sqlite3'}"))) as session:
         revoke_key(session, "once")
     keyed = _serve_once(tmp_path, DEA_AUTH_MODE="keyless", DEA_HOST="127.0.0.1")

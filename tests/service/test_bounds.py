@@ -1,0 +1,38 @@
+"""Every cost bounded before it is paid (issue 9, findings 2 and 3): the security review's
+attacks against a real `dea serve` (benchmarks/bench_bounds.py's ``attack``), with the
+default limits. On the old code the 48 KB body was accepted and its computation grew
+without bound, the 2M-element preview took 0.9 GB of the API process, the 30 MiB mesh
+2.45 GB before its 422, and a PNG of a 2M-element result 3.3 GB: each assertion below
+fails there."""
+
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
+
+from bench_bounds import API_BUDGET_MB, attack
+from bench_service import process_rss_mb, start_serve
+
+
+@pytest.mark.slow
+def test_no_request_takes_the_api_past_its_memory_budget(tmp_path):
+    server, base = start_serve(f"sqlite:///{tmp_path / 'b.sqlite3'}", str(tmp_path), workers=1)
+    try:
+        report = attack(base)
+        peak = process_rss_mb(server.pid, "VmHWM")
+    finally:
+        server.terminate()
+        server.wait(30)
+    rows = iter(report.values())
+    huge, many, preview, body = next(rows), next(rows), next(rows), next(rows)
+    assert huge["statuses"] == [422] and huge["field"] == "mesh.element_area_mm2"
+    assert many["statuses"] == [422] and many["field"] == "loads"
+    assert preview["statuses"] == [422] and preview["field"] == "mesh.element_area_mm2"
+    assert body["statuses"] == [413]
+    previews, meshes, pngs, glbs, too_big, streamed = (next(rows) for _ in range(6))
+    for row in (previews, meshes, pngs, glbs, streamed):
+        assert set(row["statuses"]) == {200} or set(row["statuses"]) == {202}, row
+    assert too_big["statuses"] == [409]
+    assert peak < API_BUDGET_MB, f"the API process peaked at {peak:.0f} MB"
