@@ -244,7 +244,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         body: ContractRequest,
         response: Response,
         client_id: ClientDep,
-        idempotency_key: Annotated[str | None, Header(pattern=IDEMPOTENCY_KEY)] = None,
+        idempotency_key: Annotated[str | None, Header(alias="Idempotency-Key", pattern=IDEMPOTENCY_KEY)] = None,
         patient_ref: Annotated[str | None, Header(alias="Patient-Ref", pattern=PATIENT_REF)] = None,
     ) -> JobOut:
         """Queue a contract request. Bad input, or a request over the service's limits
