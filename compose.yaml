@@ -1,5 +1,5 @@
-# The service on PostgreSQL, its workers in their own containers. First a key (the API
-# binds 0.0.0.0 and refuses to start without one; the key is printed once):
+# The service on PostgreSQL, its workers in their own containers. First a key (every /v1
+# request needs one; until one exists they are all 401; the key is printed once):
 #   docker compose run --rm api dea keys create planner
 #   docker compose up -d --scale worker=3
 # Not run here (no Docker engine on the development machines). The suite replays this

@@ -228,6 +228,11 @@ def _parser() -> argparse.ArgumentParser:
     serve.add_argument("--host", help="address to bind (default DEA_HOST, 127.0.0.1)")
     serve.add_argument("--port", type=int, help="port (default DEA_PORT, 8000)")
     serve.add_argument("--database-url", help="SQLAlchemy URL (default DEA_DATABASE_URL)")
+    serve.add_argument(
+        "--keyless",
+        action="store_true",
+        help="no API keys: loopback only, on a database where no key was ever created (DEA_AUTH_MODE=keyless)",
+    )
     worker = commands.add_parser("worker", help="run workers only, against DEA_DATABASE_URL")
     worker.add_argument("--concurrency", type=int, default=2, help="worker processes (default 2)")
     worker.add_argument("--database-url", help="SQLAlchemy URL (default DEA_DATABASE_URL)")
@@ -315,6 +320,7 @@ def _service_command(args: argparse.Namespace) -> int:
             "host": getattr(args, "host", None),
             "port": getattr(args, "port", None),
             "database_url": getattr(args, "database_url", None),
+            "auth_mode": "keyless" if getattr(args, "keyless", False) else None,
         }.items()
         if v is not None
     }

@@ -29,6 +29,7 @@ from dea_engine import InputError, __version__
 from dea_engine.errors import json_path
 from dea_engine.hip.analysis import estimate_elements, preview
 from dea_engine.hip.loads import describe_activities
+from dea_engine.result_schemas import ContractResult
 from dea_engine.schemas import describe_error, field_path
 
 from . import jobs
@@ -302,7 +303,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         tags=["jobs"],
         responses=ERRORS
         | {
-            200: {"content": {"application/json": {}}, "description": "the contract result"},
+            200: {"model": ContractResult, "description": "the contract result"},
             409: NOT_READY,
         },
     )

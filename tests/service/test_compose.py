@@ -43,7 +43,8 @@ def _environment(service: str, port: int) -> dict:
     ).render_as_string(hide_password=False)
     env["DEA_MIGRATIONS_DIR"] = str(ROOT / "migrations")  # /app/migrations in the image
     env["DEA_PORT"] = str(port)
-    return os.environ | env
+    inherited = {k: v for k, v in os.environ.items() if k != "DEA_AUTH_MODE"}  # the image's default: keys
+    return inherited | env
 
 
 def _argv(service: str) -> list[str]:
@@ -67,9 +68,16 @@ def test_compose_services_run_as_written_and_drain_jobs_on_postgresql(tmp_path):
     api_env = _environment("api", port)
     log = open(tmp_path / "compose.log", "w")
 
-    # The image binds 0.0.0.0: without a key the API must refuse to start, and say why.
-    refused = subprocess.run(_argv("api"), env=api_env, cwd=tmp_path, capture_output=True, text=True, timeout=120)
-    assert refused.returncode != 0 and "no API keys are configured" in refused.stdout + refused.stderr
+    # The image binds 0.0.0.0 in keys mode, the default: keyless is refused there, and say why.
+    refused = subprocess.run(
+        _argv("api"),
+        env=api_env | {"DEA_AUTH_MODE": "keyless"},
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert refused.returncode != 0 and "refusing to serve on 0.0.0.0 without keys" in refused.stdout + refused.stderr
     # The deployment docs' first step: `docker compose run --rm api dea keys create planner`.
     key = subprocess.run(
         [_argv("api")[0], "keys", "create", "planner"], env=api_env, cwd=tmp_path, capture_output=True, text=True

@@ -85,14 +85,19 @@ def test_many_jobs_across_both_workers(server):
 
 
 def test_generated_client_drives_the_service(server, tmp_path):
-    """openapi-python-client builds a client from the committed spec; it submits, polls,
-    fetches and meets a 422."""
+    """openapi-python-client builds a client from the committed spec (with the committed
+    generator settings, openapi/client-config.yaml); unchanged, it submits the example,
+    polls, fetches the typed result, the PNG and the GLB, and meets a 422. Old: the
+    pictures declared application/json beside their binary type, so the client called
+    .json() on a PNG, and the result was an untyped dict (its schema was {})."""
     generated = subprocess.run(
         [
             str(Path(sys.executable).with_name("openapi-python-client")),
             "generate",
             "--path",
             str(ROOT / "openapi" / "openapi.json"),
+            "--config",
+            str(ROOT / "openapi" / "client-config.yaml"),
             "--output-path",
             str(tmp_path / "client"),
             "--overwrite",
@@ -109,8 +114,11 @@ def test_generated_client_drives_the_service(server, tmp_path):
 import json, sys, time
 sys.path.insert(0, {str(tmp_path / "client")!r})
 from {package.name} import Client
-from {package.name}.api.jobs import jobs_submit, jobs_get_job, jobs_get_result
-from {package.name}.models import HipRequest
+from {package.name}.api.jobs import (
+    jobs_submit, jobs_get_job, jobs_get_result, jobs_get_result_png, jobs_get_result_glb,
+)
+from {package.name}.models import HipRequest, HipResult
+from {package.name}.types import File
 client = Client(base_url={server!r})
 request = json.loads({json.dumps(json.dumps(HIP))})
 submitted = jobs_submit.sync_detailed(client=client, body=HipRequest.from_dict(request))
@@ -121,16 +129,31 @@ for _ in range(3000):
     if job.status.value == "succeeded":
         break
     time.sleep(0.02)
-result = jobs_get_result.sync_detailed(job_id, client=client)
-summary = json.loads(result.content)["summary"]
+result = jobs_get_result.sync(job_id, client=client)
+assert isinstance(result, HipResult), type(result)
+png = jobs_get_result_png.sync(job_id, client=client)
+glb = jobs_get_result_glb.sync(job_id, client=client)
+assert isinstance(png, File) and isinstance(glb, File), (type(png), type(glb))
 bad = dict(request, mesh={{"element_area_mm2": -1}})
 refused = client.get_httpx_client().post("/v1/jobs", json=bad)
-print(json.dumps({{"summary": summary, "bad": refused.status_code}}))
+print(json.dumps({{
+    "summary": result.summary.to_dict(),
+    "first_case": {{"label": result.cases[0].label, "peak": result.cases[0].peak_pressure_mpa,
+                    "pressures": len(result.cases[0].pressure_mpa)}},
+    "elements": result.geometry.elements,
+    "png": png.payload.read(8).hex(),
+    "glb": glb.payload.read(4).decode(),
+    "bad": refused.status_code,
+}}))
 """
     done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stdout + done.stderr
     out = json.loads(done.stdout.strip().splitlines()[-1])
-    assert_results_close(out["summary"], run(HIP)["summary"])
+    expected = run(HIP)
+    assert_results_close(out["summary"], expected["summary"])
+    assert out["first_case"]["label"] == expected["cases"][0]["label"]
+    assert out["first_case"]["pressures"] == out["elements"] == expected["geometry"]["elements"]
+    assert out["png"] == b"\x89PNG\r\n\x1a\n".hex() and out["glb"] == "glTF"
     assert out["bad"] == 422
 
 
