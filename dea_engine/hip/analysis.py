@@ -184,10 +184,12 @@ def estimate_elements(geometry: HipGeometry, element_area_mm2: float) -> int:
     if isinstance(geometry, MeshGeometry):
         return len(geometry.faces)
     if isinstance(geometry, SphericalCapGeometry):
-        cap = 2.0 * np.pi * geometry.radius_mm**2 * (1.0 - np.cos(np.radians(geometry.half_angle_deg)))
-        return int(np.ceil(cap / element_area_mm2))
-    assert isinstance(geometry, RadiographGeometry)
-    return int(np.ceil(4.0 * np.pi * head_radius_mm(geometry) ** 2 / element_area_mm2))
+        area = 2.0 * np.pi * geometry.radius_mm**2 * (1.0 - np.cos(np.radians(geometry.half_angle_deg)))
+    else:
+        assert isinstance(geometry, RadiographGeometry)
+        area = 4.0 * np.pi * head_radius_mm(geometry) ** 2
+    # Elements of 5e-324 mm² would make an infinite count: cap it (far above any limit).
+    return int(min(np.ceil(area / max(element_area_mm2, 1e-300)), 1e18))
 
 
 def size(request: dict) -> tuple[int, int]:

@@ -1,0 +1,209 @@
+"""Chaos soak: 500 jobs through a real `dea serve` while a random worker or compute process
+is SIGKILLed every few seconds, and the API (with it the supervisor of the workers) now
+and then, then started again on the same database and port.
+
+Clients submit with an Idempotency-Key each and retry through outages, as a front-end
+should. At the end every job must have succeeded exactly once (one job per key, the job
+count equals the submissions) with a whole result: each result is parsed and compared
+with the engine's own result for its request. It prints the kills, the restarts, the
+attempts per job and the verdict; exit 1 if any job is lost, failed, doubled or wrong.
+
+Usage: ``python benchmarks/chaos_soak.py [--jobs 500] [--kill-every 3] [--api-every 25]
+[--database sqlite|postgresql] [--seed 1]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import json
+import os
+import random
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+import httpx
+from bench_service import _children, _port
+from sqlalchemy import create_engine, func, select, text
+
+from dea_engine import run
+
+ROOT = Path(__file__).resolve().parents[1]
+POSTGRES_URL = os.environ.get("DEA_BENCH_POSTGRES_URL", "postgresql+psycopg://postgres@127.0.0.1:5432/test")
+
+
+def requests() -> list[dict]:
+    """A few kinds of job: one frame at three sizes, and the typical hip's walking cycle."""
+    cap = {"kind": "spherical_cap", "radius_mm": 25.0, "half_angle_deg": 90}
+    one = [
+        {
+            "analysis": "hip_contact",
+            "geometry": cap,
+            "mesh": {"element_area_mm2": area},
+            "loads": {"cases": [{"label": "axial", "force_n": [0, 2000, 0]}]},
+        }
+        for area in (8.0, 2.0, 0.5)
+    ]
+    return [*one, json.loads((ROOT / "examples" / "typical_hip_radiograph.json").read_text())]
+
+
+def _spawned(pid: int) -> list[int]:
+    """Children of ``pid`` that multiprocessing spawned (workers, compute processes), not its resource tracker."""
+    found = []
+    for child in _children(pid):
+        try:
+            if b"spawn_main" in Path(f"/proc/{child}/cmdline").read_bytes():
+                found.append(child)
+        except FileNotFoundError:
+            pass
+    return found
+
+
+class Service:
+    """`dea serve` on a fixed port, restartable."""
+
+    def __init__(self, url: str, folder: str, port: int):
+        self.env = os.environ | {
+            "DEA_DATABASE_URL": url,
+            "DEA_PORT": str(port),
+            "DEA_AUTH_MODE": "keyless",
+            "DEA_LEASE_SECONDS": "3",
+            "DEA_WORKER_HEARTBEAT_SECONDS": "0.5",
+            "DEA_RETRY_BACKOFF_SECONDS": "0.2",
+            "DEA_MAX_ATTEMPTS": "50",  # every kill costs its job an attempt
+            "DEA_RATE_LIMIT_PER_MINUTE": "1000000",
+        }
+        self.folder, self.base = folder, f"http://127.0.0.1:{port}"
+        self.process: subprocess.Popen | None = None
+
+    def start(self) -> None:
+        self.process = subprocess.Popen(
+            [sys.executable, "-m", "dea_engine.cli", "serve"],
+            env=self.env,
+            cwd=self.folder,
+            stdout=open(Path(self.folder) / "serve.log", "ab"),
+            stderr=subprocess.STDOUT,
+        )
+
+    def stop(self) -> None:
+        if self.process is not None:
+            self.process.terminate()
+            self.process.wait(30)
+
+
+def chaos(service: Service, stop: threading.Event, kill_every: float, api_every: float, rng, kills) -> None:
+    next_api = time.monotonic() + api_every
+    while not stop.wait(kill_every * rng.uniform(0.5, 1.5)):
+        process = service.process
+        if process is None or process.poll() is not None:
+            continue
+        if time.monotonic() > next_api:
+            process.kill()  # the API and the workers' supervisor; the workers stop when they see it gone
+            process.wait()
+            kills["api"] += 1
+            time.sleep(rng.uniform(0.5, 2.0))
+            service.start()
+            next_api = time.monotonic() + api_every
+            continue
+        workers = _spawned(process.pid)
+        computes = [c for w in workers for c in _spawned(w)]
+        kind, pool = rng.choice([("worker", workers), ("compute", computes)])
+        if pool:
+            try:
+                os.kill(rng.choice(pool), signal.SIGKILL)
+                kills[kind] += 1
+            except ProcessLookupError:
+                pass
+
+
+def _call(method: str, url: str, **kwargs) -> httpx.Response:
+    """A request retried through outages (connection refused, 503), as a client should."""
+    while True:
+        try:
+            response = httpx.request(method, url, timeout=30, **kwargs)
+            if response.status_code != 503:
+                return response
+        except httpx.TransportError:
+            pass
+        time.sleep(0.2)
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--jobs", type=int, default=500)
+    parser.add_argument("--kill-every", type=float, default=3.0, help="seconds between kills (on average)")
+    parser.add_argument("--api-every", type=float, default=25.0, help="seconds between API kills")
+    parser.add_argument("--database", choices=["sqlite", "postgresql"], default="sqlite")
+    parser.add_argument("--seed", type=int, default=1)
+    args = parser.parse_args()
+    rng = random.Random(args.seed)
+    kinds = requests()
+    expected = [json.loads(json.dumps(run(r))) for r in kinds]
+    with tempfile.TemporaryDirectory() as folder:
+        if args.database == "sqlite":
+            url = f"sqlite:///{folder}/chaos.sqlite3"
+        else:
+            url = POSTGRES_URL
+            with create_engine(url).begin() as connection:
+                connection.execute(text("DROP TABLE IF EXISTS jobs, workers, api_keys, alembic_version CASCADE"))
+        service = Service(url, folder, _port())
+        service.start()
+        _call("GET", f"{service.base}/healthz")
+        kills: collections.Counter = collections.Counter()
+        stop = threading.Event()
+        killer = threading.Thread(target=chaos, args=(service, stop, args.kill_every, args.api_every, rng, kills))
+        started = time.monotonic()
+        killer.start()
+        plan = [rng.randrange(len(kinds)) for _ in range(args.jobs)]
+        ids = []
+        for n, kind in enumerate(plan):
+            response = _call(
+                "POST", f"{service.base}/v1/jobs", json=kinds[kind], headers={"Idempotency-Key": f"soak-{n}"}
+            )
+            ids.append(response.json()["id"])
+        for job_id in ids:
+            while _call("GET", f"{service.base}/v1/jobs/{job_id}").json()["status"] in ("queued", "running"):
+                time.sleep(0.2)
+        stop.set()
+        killer.join()
+        elapsed = time.monotonic() - started
+        jobs = [_call("GET", f"{service.base}/v1/jobs/{job_id}").json() for job_id in ids]
+        wrong = []
+        for job, kind in zip(jobs, plan, strict=True):
+            if job["status"] != "succeeded":
+                wrong.append(f"{job['id']}: {job['status']} ({job['error']})")
+                continue
+            result = _call("GET", f"{service.base}/v1/jobs/{job['id']}/result").json()
+            mine, theirs = result["cases"], expected[kind]["cases"]
+            if [c["label"] for c in mine] != [c["label"] for c in theirs] or any(
+                abs(a["peak_pressure_mpa"] - b["peak_pressure_mpa"]) > 1e-9 * b["peak_pressure_mpa"]
+                or len(a["pressure_mpa"]) != len(b["pressure_mpa"])
+                for a, b in zip(mine, theirs, strict=True)
+            ):
+                wrong.append(f"{job['id']}: its result differs from the engine's")
+        service.stop()
+        engine = create_engine(url)
+        with engine.connect() as connection:
+            stored = connection.execute(select(func.count()).select_from(text("jobs"))).scalar_one()
+        engine.dispose()
+    attempts = collections.Counter(j["attempts"] for j in jobs)
+    print(f"{args.jobs} jobs on {args.database} in {elapsed:.0f} s")
+    print(f"kills: {kills['worker']} workers, {kills['compute']} compute processes, {kills['api']} API restarts")
+    print("attempts per job: " + ", ".join(f"{a}: {n}" for a, n in sorted(attempts.items())))
+    print(
+        f"jobs stored: {stored} (submitted {args.jobs}); succeeded with the engine's result: {args.jobs - len(wrong)}"
+    )
+    if wrong or stored != args.jobs or len(set(ids)) != args.jobs:
+        print("FAILED:\n  " + "\n  ".join(wrong[:20]))
+        return 1
+    print("every job ended exactly once, with a whole result")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

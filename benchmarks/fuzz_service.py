@@ -1,0 +1,133 @@
+"""schemathesis against a real `dea serve`, on SQLite and PostgreSQL, keyed and keyless.
+
+Every phase (examples, coverage, fuzzing, stateful) and every check but one
+(``use_after_free``: DELETE of a queued or running job cancels it, and the job stays
+readable as ``cancelled``; see tests/service/test_fuzz.py). The spec fuzzed is the one
+the server serves: the keyed one is the committed ``openapi/openapi.json`` (a test checks
+that they are equal), the keyless one is the same without its security scheme. Settings,
+and why a schema-valid body may still get a 422, are in tests/service/schemathesis.toml.
+
+It prints, per configuration, the test cases generated, the failures and the seconds,
+and exits 1 on any failure or server error (a traceback in the server's log).
+
+Usage: ``python benchmarks/fuzz_service.py [--max-examples 120] [--seed 20261214]
+[--only sqlite-keyed,...]``; 120 examples an operation make about 3,000 cases a
+configuration, over 10,000 in all.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from bench_service import start_serve
+from sqlalchemy import create_engine, text
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIG = ROOT / "tests" / "service" / "schemathesis.toml"
+POSTGRES_URL = os.environ.get("DEA_BENCH_POSTGRES_URL", "postgresql+psycopg://postgres@127.0.0.1:5432/test")
+CONFIGURATIONS = ("sqlite-keyed", "sqlite-keyless", "postgresql-keyed", "postgresql-keyless")
+
+
+def _database(kind: str, folder: str) -> str:
+    if kind == "sqlite":
+        return f"sqlite:///{folder}/fuzz.sqlite3"
+    engine = create_engine(POSTGRES_URL)
+    with engine.begin() as connection:
+        connection.execute(text("DROP TABLE IF EXISTS jobs, workers, api_keys, alembic_version CASCADE"))
+    engine.dispose()
+    return POSTGRES_URL
+
+
+def fuzz(configuration: str, max_examples: int, seed: int) -> dict:
+    """One configuration: {"cases": int, "failures": int, "seconds": float, "output": str, "log": str}."""
+    database, mode = configuration.split("-")
+    with tempfile.TemporaryDirectory() as folder:
+        url = _database(database, folder)
+        headers = []
+        if mode == "keyed":
+            key = subprocess.run(
+                [sys.executable, "-m", "dea_engine.cli", "keys", "create", "fuzz", "--database-url", url],
+                capture_output=True,
+                text=True,
+                check=True,
+                cwd=folder,
+            ).stdout.strip()
+            headers = ["-H", f"Authorization: Bearer {key}"]
+        auth = {"auth_mode": "keys"} if mode == "keyed" else {}
+        # The fuzzer sends far more than a client would: no rate limit gets in its way.
+        server, base = start_serve(url, folder, workers=2, rate_limit_per_minute="1000000", **auth)
+        schemathesis = shutil.which("schemathesis") or str(Path(sys.executable).with_name("schemathesis"))
+        started = time.monotonic()
+        try:
+            done = subprocess.run(
+                [
+                    schemathesis,
+                    "--config-file",
+                    str(CONFIG),
+                    "run",
+                    f"{base}/openapi.json",
+                    "--checks",
+                    "all",
+                    "--exclude-checks",
+                    "use_after_free",
+                    "--phases",
+                    "examples,coverage,fuzzing,stateful",
+                    "--max-examples",
+                    str(max_examples),
+                    "--seed",
+                    str(seed),
+                    "--workers",
+                    "1",
+                    *headers,
+                ],
+                capture_output=True,
+                text=True,
+                timeout=3600,
+                cwd=folder,
+            )
+        finally:
+            server.terminate()
+            server.wait(30)
+        log = (Path(folder) / "serve.log").read_text()
+    output = done.stdout + done.stderr
+    cases = re.search(r"(\d+) generated", output)
+    failed = done.returncode != 0 or "Traceback" in log
+    return {
+        "cases": int(cases.group(1)) if cases else 0,
+        "failed": failed,
+        "seconds": time.monotonic() - started,
+        "output": output,
+        "log": log,
+    }
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--max-examples", type=int, default=120)
+    parser.add_argument("--seed", type=int, default=20261214)
+    parser.add_argument("--only", default=",".join(CONFIGURATIONS))
+    args = parser.parse_args()
+    total, status = 0, 0
+    for configuration in args.only.split(","):
+        report = fuzz(configuration, args.max_examples, args.seed)
+        total += report["cases"]
+        verdict = "FAILED" if report["failed"] else "passed"
+        print(f"{configuration:<20} {report['cases']:>6} cases  {verdict}  {report['seconds']:6.0f} s", flush=True)
+        if report["failed"]:
+            status = 1
+            print(report["output"][-8000:])
+            print(report["log"][-3000:] if "Traceback" in report["log"] else "")
+    print(f"total: {total} test cases")
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())
