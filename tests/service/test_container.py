@@ -82,6 +82,12 @@ def test_the_images_command_runs_from_a_fresh_virtualenv(tmp_path):
             "DEA_MIGRATIONS_DIR": str(app_dir / "migrations"),
         }
     )
+    # The image's default is keys mode: the deployment's first step is a key.
+    created = subprocess.run(
+        [str(venv / "bin" / "dea"), "keys", "create", "planner"], env=env, cwd=app_dir, capture_output=True, text=True
+    )
+    assert created.returncode == 0, created.stderr
+    auth = {"Authorization": f"Bearer {created.stdout.strip()}"}
     server = subprocess.Popen(parts["cmd"], env=env, cwd=app_dir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     try:
         base = f"http://127.0.0.1:{port}"
@@ -104,12 +110,15 @@ def test_the_images_command_runs_from_a_fresh_virtualenv(tmp_path):
                 "mesh": {"element_area_mm2": 4.0},
                 "loads": {"cases": [{"label": "a", "force_n": [0, 1000, 0]}]},
             },
+            headers=auth,
         ).json()
         for _ in range(500):
-            if httpx.get(f"{base}/v1/jobs/{job['id']}").json()["status"] == "succeeded":
+            if httpx.get(f"{base}/v1/jobs/{job['id']}", headers=auth).json()["status"] == "succeeded":
                 break
             time.sleep(0.02)
-        assert httpx.get(f"{base}/v1/jobs/{job['id']}/result").json()["cases"][0]["status"] == "converged"
+        result = httpx.get(f"{base}/v1/jobs/{job['id']}/result", headers=auth).json()
+        assert result["cases"][0]["status"] == "converged"
+        assert httpx.get(f"{base}/v1/jobs").status_code == 401  # the image's default mode: keys
         assert (tmp_path / "data" / "dea.sqlite3").exists()  # the volume's database
     finally:
         server.terminate()

@@ -232,6 +232,7 @@ def test_api_alone_and_workers_elsewhere_on_postgres(tmp_path):
             "database": True,
             "migrations_at_head": True,
             "live_workers": 2,
+            "auth": "keyless",
         }
     finally:
         for process in (workers, api):

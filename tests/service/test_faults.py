@@ -272,7 +272,13 @@ def test_postgresql_going_away_gives_503s_and_everything_recovers_by_itself(tmp_
             if ready["live_workers"] == 2:
                 break
             time.sleep(0.1)
-        assert ready == {"status": "ready", "database": True, "migrations_at_head": True, "live_workers": 2}
+        assert ready == {
+            "status": "ready",
+            "database": True,
+            "migrations_at_head": True,
+            "live_workers": 2,
+            "auth": "keyless",
+        }
     finally:
         os.killpg(server.pid, signal.SIGTERM)
         server.wait(30)
