@@ -61,59 +61,65 @@ def _timed(call) -> tuple[int, float, httpx.Response]:
 
 
 def attack(base: str, repeat: int = 1) -> dict[str, dict]:
-    """Each attack's statuses and answer times (s); the preview and picture attacks run
-    8 at once. Returns {name: {"statuses": [...], "seconds": [...], "field": ...}}."""
+    """Each attack's statuses and answer times (s), by name: the refusals, the largest
+    admitted requests one at a time (the time one holds the API) and 8 at once (what
+    ``HeavyWork`` serialises). Returns {name: {"statuses", "seconds", "field"}}."""
     report: dict[str, dict] = {}
     with httpx.Client(base_url=base, timeout=120) as client:
 
-        def record(name: str, calls) -> None:
-            runs = [_timed(call) for call in calls for _ in range(repeat)]
-            errors = runs[0][2].json().get("errors") if runs[0][0] >= 400 else None
+        def record(name: str, call, count: int = 1) -> None:
+            with concurrent.futures.ThreadPoolExecutor(count) as pool:
+                runs = list(pool.map(lambda _: _timed(call), range(count * repeat)))
+            first = runs[0][2]
+            errors = first.json().get("errors") if first.status_code >= 400 else None
             report[name] = {
                 "statuses": [s for s, _, _ in runs],
                 "seconds": [t for _, t, _ in runs],
                 "field": errors[0]["field"] if errors else None,
             }
 
-        def concurrently(name: str, call, count: int = 8) -> None:
-            with concurrent.futures.ThreadPoolExecutor(count) as pool:
-                runs = list(pool.map(lambda _: _timed(call), range(count * repeat)))
-            report[name] = {"statuses": [s for s, _, _ in runs], "seconds": [t for _, t, _ in runs], "field": None}
-
         huge = cap(0.003927, cases=1000, half_angle_deg=179)  # 48 KB: 2M elements x 1,000 cases
-        record("2M-element cap x 1,000 cases (48 KB)", [lambda: client.post("/v1/jobs", json=huge)])
+        record("huge job", lambda: client.post("/v1/jobs", json=huge))
         many = cap(1.0, cases=1000)  # 3,927 elements x 1,000 cases: over the result limit
-        record("3,927 elements x 1,000 cases", [lambda: client.post("/v1/jobs", json=many)])
+        record("many frames", lambda: client.post("/v1/jobs", json=many))
         preview_huge = {"geometry": huge["geometry"], "mesh": huge["mesh"]}
-        record("preview of a 2M-element cap", [lambda: client.post("/v1/geometry/preview", json=preview_huge)])
+        record("huge preview", lambda: client.post("/v1/geometry/preview", json=preview_huge))
         body = faces_body(700_000)  # the review's body was 30.5 MiB
-        record(
-            f"mesh of 700,000 faces ({len(body) / 2**20:.0f} MiB)",
-            [lambda: client.post("/v1/jobs", content=body, headers={"content-type": "application/json"})],
-        )
+        json_headers = {"content-type": "application/json"}
+        record("huge body", lambda: client.post("/v1/jobs", content=body, headers=json_headers))
         largest = cap(2 * 3.14159265 * 625 / 99_000)  # just under DEA_MAX_ELEMENTS (100,000)
         preview_largest = {"geometry": largest["geometry"], "mesh": largest["mesh"]}
-        concurrently(
-            "8 previews at once of 99,000 elements", lambda: client.post("/v1/geometry/preview", json=preview_largest)
-        )
-        body = faces_body(99_000)  # just under DEA_MAX_ELEMENTS
-        concurrently(
-            f"8 meshes at once of 99,000 faces ({len(body) / 2**20:.1f} MiB)",
-            lambda: client.post("/v1/jobs", content=body, headers={"content-type": "application/json"}),
-        )
+        body = faces_body(99_000)
+        for count, suffix in ((1, ""), (8, " x8")):
+            record("largest preview" + suffix, lambda: client.post("/v1/geometry/preview", json=preview_largest), count)
+            record("largest mesh" + suffix, lambda: client.post("/v1/jobs", content=body, headers=json_headers), count)
         drawable = client.post("/v1/jobs", json=cap(2 * 3.14159265 * 625 / 49_000)).json()["id"]
         too_big = client.post("/v1/jobs", json=cap(2 * 3.14159265 * 625 / 90_000)).json()["id"]
         for job in (drawable, too_big):
             while client.get(f"/v1/jobs/{job}").json()["status"] in ("queued", "running"):
                 time.sleep(0.1)
-        concurrently("8 PNGs at once of 49,000 elements", lambda: client.get(f"/v1/jobs/{drawable}/result.png"))
-        concurrently("8 GLBs at once of 49,000 elements", lambda: client.get(f"/v1/jobs/{drawable}/result.glb"))
-        record("PNG of 90,000 elements", [lambda: client.get(f"/v1/jobs/{too_big}/result.png")])
-        record(
-            "result of 90,000 elements, not gzip",
-            [lambda: client.get(f"/v1/jobs/{too_big}/result", headers={"accept-encoding": "identity"})],
-        )
+        for count, suffix in ((1, ""), (8, " x8")):
+            record("largest PNG" + suffix, lambda: client.get(f"/v1/jobs/{drawable}/result.png"), count)
+            record("largest GLB" + suffix, lambda: client.get(f"/v1/jobs/{drawable}/result.glb"), count)
+        record("PNG too large", lambda: client.get(f"/v1/jobs/{too_big}/result.png"))
+        identity = {"accept-encoding": "identity"}
+        record("large result, not gzip", lambda: client.get(f"/v1/jobs/{too_big}/result", headers=identity))
     return report
+
+
+#: What each attack is, for the printed table.
+DESCRIPTIONS = {
+    "huge job": "cap of 2M elements x 1,000 cases (48 KB body)",
+    "many frames": "3,927 elements x 1,000 cases",
+    "huge preview": "preview of a 2M-element cap",
+    "huge body": "a mesh of 700,000 faces (34 MiB body)",
+    "largest preview": "preview of 99,000 elements",
+    "largest mesh": "a mesh job of 99,000 faces (4.3 MiB body)",
+    "largest PNG": "PNG of a 49,000-element result",
+    "largest GLB": "GLB of a 49,000-element result",
+    "PNG too large": "PNG of a 90,000-element result",
+    "large result, not gzip": "result of 90,000 elements, unzipped as sent",
+}
 
 
 _LARGEST = """
@@ -168,7 +174,8 @@ def main() -> None:
     for name, row in report.items():
         statuses = ",".join(str(s) for s in sorted(set(row["statuses"])))
         field = f" ({row['field']})" if row["field"] else ""
-        print(f"  {name:<48} {statuses}{field:<28} {statistics.median(row['seconds']):6.2f} s")
+        what = DESCRIPTIONS[name.removesuffix(" x8")] + (", 8 at once" if name.endswith(" x8") else "")
+        print(f"  {what:<58} {statuses}{field:<28} {statistics.median(row['seconds']):6.2f} s")
     print(f"API process peak RSS (VmHWM): {peak:.0f} MB (budget {API_BUDGET_MB:.0f} MB)")
     print("largest admitted jobs (compute process):")
     print("\n".join(largest_jobs()))

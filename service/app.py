@@ -15,7 +15,6 @@ from typing import Annotated
 import anyio
 from fastapi import Depends, FastAPI, Header, Query, Request, Response
 from fastapi.exceptions import RequestValidationError
-from fastapi.middleware.cors import CORSMiddleware
 from fastapi.responses import JSONResponse, StreamingResponse
 from fastapi.routing import APIRoute
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
@@ -36,7 +35,7 @@ from . import jobs
 from .auth import Authenticator, Forbidden, Gate, RateLimited, RateLimiter, Unauthorized
 from .db import is_sqlite, make_engine, session_factory
 from .metrics import live_workers, metrics_text
-from .middleware import BodyGuard, Failsafe, HeavyWork, PrivateResponses, send_response
+from .middleware import BodyGuard, Cors, Failsafe, HeavyWork, PrivateResponses, send_response
 from .migrate import current_revision, head_revision
 from .problems import documented, problem
 from .schemas import (
@@ -76,6 +75,8 @@ HEAVY_SUFFIXES = ("/v1/geometry/preview", "/result.png", "/result.glb")
 #: Printable ASCII, no space: what an Idempotency-Key or a Patient-Ref may hold (no NUL,
 #: nothing the database cannot store).
 IDEMPOTENCY_KEY = r"^[!-~]{1,128}$"
+#: A case label, as the contract's ``Name`` (1 to 200 characters).
+CaseLabel = Annotated[str | None, Query(min_length=1, max_length=200, description="a case label (default: the peak)")]
 PATIENT_REF = r"^[A-Za-z0-9._-]{1,64}$"
 
 
@@ -162,7 +163,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     )
     if settings.cors_origins:
         app.add_middleware(
-            CORSMiddleware,
+            Cors,
             allow_origins=settings.cors_origins,
             allow_methods=["GET", "POST", "DELETE"],
             allow_headers=["Authorization", "Content-Type", "Idempotency-Key", "Patient-Ref"],
@@ -326,7 +327,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         response_class=Response,
         responses=ERRORS | {200: _binary("image/png", "pressure map"), 409: NOT_DRAWN},
     )
-    def get_result_png(job_id: str, client_id: ClientDep, case: str | None = None) -> Response:
+    def get_result_png(job_id: str, client_id: ClientDep, case: CaseLabel = None) -> Response:
         """A hip case's pressure map (the peak case unless ``case`` names one)."""
         from dea_engine.hip.pictures import pressure_map_png
 
@@ -339,7 +340,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         response_class=Response,
         responses=ERRORS | {200: _binary("model/gltf-binary", "3D model"), 409: NOT_DRAWN},
     )
-    def get_result_glb(job_id: str, client_id: ClientDep, case: str | None = None) -> Response:
+    def get_result_glb(job_id: str, client_id: ClientDep, case: CaseLabel = None) -> Response:
         """The acetabulum with a case's pressure as vertex colours (binary glTF)."""
         from dea_engine.hip.pictures import pressure_glb
 

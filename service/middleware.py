@@ -1,6 +1,6 @@
 """ASGI middleware, outermost first as ``create_app`` stacks them:
 
-``PrivateResponses`` (no-store, nosniff on every answer) -> CORS -> ``auth.Gate`` (the key,
+``PrivateResponses`` (no-store, nosniff on every answer) -> ``Cors`` -> ``auth.Gate`` (the key,
 from the headers) -> ``BodyGuard`` (the body whole, within its size and time) ->
 ``HeavyWork`` (meshing, drawing, large bodies: a few at a time) -> ``Failsafe`` (an
 unexpected error is a 500 problem, never a reset connection) -> the routes.
@@ -14,6 +14,7 @@ from __future__ import annotations
 import logging
 
 import anyio
+from starlette.middleware.cors import CORSMiddleware
 
 from .problems import problem
 
@@ -52,6 +53,18 @@ class PrivateResponses:
             await send(message)
 
         await self.app(scope, receive, send_private)
+
+
+class Cors(CORSMiddleware):
+    """Starlette's CORS, with a refused preflight answered as a problem (400, naming what
+    was refused) like every other error."""
+
+    def preflight_response(self, request_headers):
+        response = super().preflight_response(request_headers)
+        if response.status_code != 400:
+            return response
+        headers = {k: v for k, v in response.headers.items() if k.lower() not in ("content-length", "content-type")}
+        return problem(400, "CORS preflight refused", response.body.decode(), headers=headers)
 
 
 class BodyGuard:

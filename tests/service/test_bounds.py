@@ -25,14 +25,13 @@ def test_no_request_takes_the_api_past_its_memory_budget(tmp_path):
     finally:
         server.terminate()
         server.wait(30)
-    rows = iter(report.values())
-    huge, many, preview, body = next(rows), next(rows), next(rows), next(rows)
-    assert huge["statuses"] == [422] and huge["field"] == "mesh.element_area_mm2"
-    assert many["statuses"] == [422] and many["field"] == "loads"
-    assert preview["statuses"] == [422] and preview["field"] == "mesh.element_area_mm2"
-    assert body["statuses"] == [413]
-    previews, meshes, pngs, glbs, too_big, streamed = (next(rows) for _ in range(6))
-    for row in (previews, meshes, pngs, glbs, streamed):
-        assert set(row["statuses"]) == {200} or set(row["statuses"]) == {202}, row
-    assert too_big["statuses"] == [409]
+    for name, field in (("huge job", "mesh.element_area_mm2"), ("many frames", "loads")):
+        assert report[name]["statuses"] == [422] and report[name]["field"] == field, name
+    assert report["huge preview"]["statuses"] == [422] and report["huge preview"]["field"] == "mesh.element_area_mm2"
+    assert report["huge body"]["statuses"] == [413]
+    for name in ("largest preview", "largest PNG", "largest GLB", "large result, not gzip"):
+        for suffix in ("", " x8") if name.startswith("largest") else ("",):
+            assert set(report[name + suffix]["statuses"]) == {200}, name + suffix
+    assert set(report["largest mesh"]["statuses"]) == set(report["largest mesh x8"]["statuses"]) == {202}
+    assert report["PNG too large"]["statuses"] == [409]
     assert peak < API_BUDGET_MB, f"the API process peaked at {peak:.0f} MB"

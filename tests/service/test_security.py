@@ -112,6 +112,9 @@ def test_cors_allow_list(tmp_path, backend):
         assert ok.headers.get("access-control-allow-origin") == "https://planner.example"
         other = client.options("/v1/jobs", headers=preflight | {"Origin": "https://evil.example"})
         assert "access-control-allow-origin" not in other.headers
+        # Low finding (issue 9): the refusal was plain text without the private headers.
+        assert other.status_code == 400 and other.headers["content-type"] == "application/problem+json"
+        assert other.json()["detail"] == "Disallowed CORS origin" and other.headers["cache-control"] == "no-store"
 
 
 def test_patient_ref_is_opaque_stored_and_filterable(settings):
