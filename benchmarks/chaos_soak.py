@@ -140,6 +140,7 @@ def main() -> int:
     parser.add_argument("--api-every", type=float, default=25.0, help="seconds between API kills")
     parser.add_argument("--database", choices=["sqlite", "postgresql"], default="sqlite")
     parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--log", help="keep the servers' log in this file")
     args = parser.parse_args()
     rng = random.Random(args.seed)
     kinds = requests()
@@ -187,6 +188,8 @@ def main() -> int:
             ):
                 wrong.append(f"{job['id']}: its result differs from the engine's")
         service.stop()
+        if args.log:
+            Path(args.log).write_bytes((Path(folder) / "serve.log").read_bytes())
         engine = create_engine(url)
         with engine.connect() as connection:
             stored = connection.execute(select(func.count()).select_from(text("jobs"))).scalar_one()

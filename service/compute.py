@@ -118,7 +118,18 @@ class Computer:
         except BrokenProcessPool:  # the child cannot even start (e.g. DEA_JOB_MEMORY_MB too small)
             self.kill()
             raise ComputeDied("the computation's process could not start (DEA_JOB_MEMORY_MB too small?)") from None
-        future = pool.submit(_solve, request_gz)
+        try:
+            future = pool.submit(_solve, request_gz)
+        except BrokenProcessPool:
+            # The child died while idle (killed, or out of memory on the host): a new one
+            # takes this job. (Found by benchmarks/chaos_soak.py: the broken pool used to
+            # escape, and the worker claimed and dropped every job after it.)
+            self.kill()
+            try:
+                future = self._ensure().submit(_solve, request_gz)
+            except BrokenProcessPool:
+                self.kill()
+                raise ComputeDied("the computation's process could not start again") from None
         deadline = None if timeout_seconds is None else time.monotonic() + timeout_seconds
         while True:
             try:

@@ -200,6 +200,30 @@ def test_time_limit_fails_the_job_after_its_retries_and_the_worker_goes_on(backe
         worker.computer.kill()
 
 
+def test_a_compute_process_killed_while_idle_is_replaced_for_the_next_job(backend, tmp_path):
+    """Found by benchmarks/chaos_soak.py: a compute process that died between jobs left
+    its pool broken, `submit` raised out of the worker's loop, and the worker then
+    claimed every job and dropped it until its lease expired (7 and 9 attempts seen).
+    Now the next job gets a new compute process and succeeds at its first attempt."""
+    from service.worker import JobWorker
+    from tests.service.conftest import fresh_settings
+
+    settings = fresh_settings(backend, tmp_path, retry_backoff_seconds=0.0)
+    worker = JobWorker(settings, "w")
+    try:
+        worker.computer.warm_up()
+        (child,) = worker.computer._pool._processes.values()
+        os.kill(child.pid, signal.SIGKILL)
+        child.join(10)
+        time.sleep(0.5)  # the pool's manager thread marks it broken
+        quick = _enqueue(settings, QUICK)
+        assert worker.run_once()
+        job = _job(settings, quick)
+        assert job.status == "succeeded" and job.attempts == 1, (job.status, job.attempts, job.error)
+    finally:
+        worker.computer.kill()
+
+
 def test_out_of_memory_fails_the_job_and_the_worker_goes_on(backend, tmp_path):
     from service.worker import JobWorker
     from tests.service.conftest import fresh_settings

@@ -297,3 +297,17 @@ def test_no_response_may_be_cached_or_sniffed(settings):
         ):
             assert response.headers["cache-control"] == "no-store", response.request.url
             assert response.headers["x-content-type-options"] == "nosniff"
+
+
+def test_the_served_spec_declares_the_security_of_its_mode(tmp_path):
+    """Low finding (issue 9): in keyless mode the spec declared a bearer scheme that was
+    not enforced. Each mode's /openapi.json now says what that mode enforces."""
+    from tests.service.conftest import fresh_settings
+
+    for mode, declared in (("keys", True), ("keyless", False)):
+        settings = fresh_settings("sqlite", tmp_path / mode, auth_mode=mode)
+        with TestClient(create_app(settings)) as client:
+            spec = client.get("/openapi.json").json()
+        schemes = "securitySchemes" in spec.get("components", {})
+        secured = [op for path in spec["paths"].values() for op in path.values() if op.get("security")]
+        assert schemes == declared and bool(secured) == declared, mode
