@@ -38,13 +38,14 @@ class Stopped(Exception):
     """The worker asked the computation to stop (lease lost, job cancelled)."""
 
 
-def _initialise(progress, memory_mb: int | None) -> None:
+def _initialise(progress, memory_mb: int | None, parent: int) -> None:
     global _progress
     _progress = progress
-    parent = os.getppid()
 
     def watch_parent() -> None:
         # A worker killed with SIGKILL cannot stop its compute process: it stops itself.
+        # ``parent`` is the worker's pid as it started us: a worker killed while we were
+        # starting must stop us too (our parent would already be "init").
         while os.getppid() == parent:
             time.sleep(1.0)
         os._exit(1)
@@ -90,7 +91,10 @@ class Computer:
         time limit pays for them."""
         if self._pool is None:
             self._pool = ProcessPoolExecutor(
-                1, mp_context=self.context, initializer=_initialise, initargs=(self.progress, self.memory_mb)
+                1,
+                mp_context=self.context,
+                initializer=_initialise,
+                initargs=(self.progress, self.memory_mb, os.getpid()),
             )
             self._pool.submit(int).result()
         return self._pool

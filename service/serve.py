@@ -24,7 +24,7 @@ log = logging.getLogger("dea.serve")
 ONE_THREAD = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
 
 
-def _worker_process(settings_json: str, name: str) -> None:  # runs in the child
+def _worker_process(settings_json: str, name: str, parent: int) -> None:  # runs in the child
     from .logs import configure
     from .worker import JobWorker
 
@@ -33,14 +33,16 @@ def _worker_process(settings_json: str, name: str) -> None:  # runs in the child
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent stops us with SIGTERM
     stopping = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stopping.set())
-    parent = os.getppid()
 
     def watch_parent() -> None:
         # A worker must not outlive the process that supervises it (killed without a
-        # chance to stop us): when we are re-parented, stop.
-        while not stopping.wait(1.0):
-            if os.getppid() != parent:
-                stopping.set()
+        # chance to stop us): when we are re-parented, stop. ``parent`` is the
+        # supervisor's pid as it started us, not our parent now: a supervisor that died
+        # while we were starting would otherwise be "init", and we would never stop
+        # (found by benchmarks/chaos_soak.py: orphaned workers went on claiming jobs).
+        while os.getppid() == parent and not stopping.wait(1.0):
+            pass
+        stopping.set()
 
     threading.Thread(target=watch_parent, daemon=True, name="parent-watch").start()
     JobWorker(settings, name).run_forever(stopping)
@@ -78,7 +80,10 @@ class WorkerPool:
         name = f"{self.prefix}:{os.getpid()}:{k}"
         with _one_blas_thread():
             process = self.context.Process(
-                target=_worker_process, args=(self.settings_json, name), name=f"dea-worker-{k}", daemon=False
+                target=_worker_process,
+                args=(self.settings_json, name, os.getpid()),
+                name=f"dea-worker-{k}",
+                daemon=False,
             )
             process.start()
         return process

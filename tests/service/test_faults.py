@@ -307,3 +307,48 @@ def test_postgresql_going_away_gives_503s_and_everything_recovers_by_itself(tmp_
         os.killpg(server.pid, signal.SIGTERM)
         server.wait(30)
         proxy.close()
+
+
+def _a_dead_pid() -> int:
+    done = subprocess.Popen(["true"])
+    done.wait()
+    return done.pid
+
+
+def test_a_worker_whose_supervisor_died_while_it_started_stops(tmp_path):
+    """Found by benchmarks/chaos_soak.py: a worker whose `dea serve` died while the
+    worker was starting took "init" for its supervisor and never stopped (orphans were
+    seen claiming jobs for 49 minutes). Given a supervisor that is already gone, it stops."""
+    import multiprocessing
+
+    from service.serve import _worker_process
+    from tests.service.conftest import fresh_settings
+
+    settings = fresh_settings("sqlite", tmp_path)
+    worker = multiprocessing.get_context("spawn").Process(
+        target=_worker_process, args=(settings.model_dump_json(), "orphan", _a_dead_pid())
+    )
+    worker.start()
+    worker.join(30)
+    assert worker.exitcode is not None, "the orphaned worker is still running"
+    if worker.is_alive():
+        worker.kill()
+
+
+def test_a_compute_process_whose_worker_died_while_it_started_stops():
+    """The same race one level down: the compute process stops itself."""
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    from service.compute import _initialise
+
+    context = multiprocessing.get_context("spawn")
+    progress = context.Array("q", 2, lock=False)
+    pool = ProcessPoolExecutor(1, mp_context=context, initializer=_initialise, initargs=(progress, None, _a_dead_pid()))
+    try:
+        pool.submit(int)
+        (child,) = pool._processes.values()
+        child.join(30)
+        assert child.exitcode is not None, "the orphaned compute process is still running"
+    finally:
+        pool.shutdown(wait=False, cancel_futures=True)
