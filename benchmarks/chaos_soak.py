@@ -52,16 +52,16 @@ def requests() -> list[dict]:
     return [*one, json.loads((ROOT / "examples" / "typical_hip_radiograph.json").read_text())]
 
 
+def _cmdline(pid: int) -> bytes:
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_bytes()
+    except FileNotFoundError:
+        return b""
+
+
 def _spawned(pid: int) -> list[int]:
     """Children of ``pid`` that multiprocessing spawned (workers, compute processes), not its resource tracker."""
-    found = []
-    for child in _children(pid):
-        try:
-            if b"spawn_main" in Path(f"/proc/{child}/cmdline").read_bytes():
-                found.append(child)
-        except FileNotFoundError:
-            pass
-    return found
+    return [child for child in _children(pid) if b"spawn_main" in _cmdline(child)]
 
 
 class Service:
@@ -96,7 +96,7 @@ class Service:
             self.process.wait(30)
 
 
-def chaos(service: Service, stop: threading.Event, kill_every: float, api_every: float, rng, kills) -> None:
+def chaos(service: Service, stop: threading.Event, kill_every: float, api_every: float, rng, kills, seen) -> None:
     next_api = time.monotonic() + api_every
     while not stop.wait(kill_every * rng.uniform(0.5, 1.5)):
         process = service.process
@@ -112,6 +112,7 @@ def chaos(service: Service, stop: threading.Event, kill_every: float, api_every:
             continue
         workers = _spawned(process.pid)
         computes = [c for w in workers for c in _spawned(w)]
+        seen.update(workers + computes)
         kind, pool = rng.choice([("worker", workers), ("compute", computes)])
         if pool:
             try:
@@ -156,8 +157,9 @@ def main() -> int:
         service.start()
         _call("GET", f"{service.base}/healthz")
         kills: collections.Counter = collections.Counter()
+        seen: set[int] = set()  # every worker and compute process met
         stop = threading.Event()
-        killer = threading.Thread(target=chaos, args=(service, stop, args.kill_every, args.api_every, rng, kills))
+        killer = threading.Thread(target=chaos, args=(service, stop, args.kill_every, args.api_every, rng, kills, seen))
         started = time.monotonic()
         killer.start()
         plan = [rng.randrange(len(kinds)) for _ in range(args.jobs)]
@@ -188,6 +190,8 @@ def main() -> int:
             ):
                 wrong.append(f"{job['id']}: its result differs from the engine's")
         service.stop()
+        time.sleep(3.0)  # a process whose supervisor is gone notices within a second
+        left = [p for p in seen if Path(f"/proc/{p}").exists() and b"spawn_main" in _cmdline(p)]
         if args.log:
             Path(args.log).write_bytes((Path(folder) / "serve.log").read_bytes())
         engine = create_engine(url)
@@ -198,10 +202,10 @@ def main() -> int:
     print(f"{args.jobs} jobs on {args.database} in {elapsed:.0f} s")
     print(f"kills: {kills['worker']} workers, {kills['compute']} compute processes, {kills['api']} API restarts")
     print("attempts per job: " + ", ".join(f"{a}: {n}" for a, n in sorted(attempts.items())))
-    print(
-        f"jobs stored: {stored} (submitted {args.jobs}); succeeded with the engine's result: {args.jobs - len(wrong)}"
-    )
-    if wrong or stored != args.jobs or len(set(ids)) != args.jobs:
+    right = args.jobs - len(wrong)
+    print(f"jobs stored: {stored} (submitted {args.jobs}); succeeded with the engine's result: {right}")
+    print(f"worker and compute processes met: {len(seen)}; left running after the service stopped: {len(left)}")
+    if wrong or stored != args.jobs or len(set(ids)) != args.jobs or left:
         print("FAILED:\n  " + "\n  ".join(wrong[:20]))
         return 1
     print("every job ended exactly once, with a whole result")
