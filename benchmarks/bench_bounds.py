@@ -89,7 +89,7 @@ def attack(base: str, repeat: int = 1) -> dict[str, dict]:
         record("huge body", lambda: client.post("/v1/jobs", content=body, headers=json_headers))
         largest = cap(2 * 3.14159265 * 625 / 99_000)  # just under DEA_MAX_ELEMENTS (100,000)
         preview_largest = {"geometry": largest["geometry"], "mesh": largest["mesh"]}
-        body = faces_body(99_000)
+        body = faces_body(68_000)  # just under DEA_MAX_BODY_BYTES (3 MiB)
         for count, suffix in ((1, ""), (8, " x8")):
             record("largest preview" + suffix, lambda: client.post("/v1/geometry/preview", json=preview_largest), count)
             record("largest mesh" + suffix, lambda: client.post("/v1/jobs", content=body, headers=json_headers), count)
@@ -114,7 +114,7 @@ DESCRIPTIONS = {
     "huge preview": "preview of a 2M-element cap",
     "huge body": "a mesh of 700,000 faces (34 MiB body)",
     "largest preview": "preview of 99,000 elements",
-    "largest mesh": "a mesh job of 99,000 faces (4.3 MiB body)",
+    "largest mesh": "a mesh job of 68,000 faces (2.8 MiB body)",
     "largest PNG": "PNG of a 49,000-element result",
     "largest GLB": "GLB of a 49,000-element result",
     "PNG too large": "PNG of a 90,000-element result",

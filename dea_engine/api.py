@@ -33,25 +33,17 @@ def run(request: dict, progress: Progress | None = None) -> dict:
     return ANALYSES[_analysis(request)][0](request, progress)
 
 
-def size(request: dict) -> tuple[int, int]:
-    """(elements, frames) a request will make, from its numbers, before any meshing: the
-    result holds elements x frames values. An upper bound for a radiograph (see
-    ``hip.analysis.size``); exact for a cap up to the mesher's rounding, a mesh and rbsm.
-    Raises ``InputError`` on a request that does not parse."""
+def validate(request: dict, max_elements: int | None = None) -> dict:
+    """Check a request without solving it; returns a short description of what it holds
+    (its ``elements`` or ``springs``, and its ``cases``). With ``max_elements``, a request
+    that would make more elements (springs) is refused before it is meshed or turned into
+    arrays: a service's bound on what one request may cost."""
     name = _analysis(request)
     if name == "hip_contact":
-        return hip.size(request)
-    springs = rbsm.count_springs(request)
-    cases = request.get("loads", {}).get("cases") if isinstance(request.get("loads"), dict) else None
-    return springs, len(cases) if isinstance(cases, list) else 0
-
-
-def validate(request: dict) -> dict:
-    """Check a request without solving it; returns a short description of what it holds."""
-    name = _analysis(request)
+        return hip.validate(request, max_elements)
+    if max_elements is not None and (springs := rbsm.count_springs(request)) > max_elements:
+        raise InputError.at("interfaces", f"{springs} springs; at most {max_elements} are allowed here")
     model = ANALYSES[name][1](request)
-    if name == "hip_contact":
-        return model
     if name == "rbsm":
         return {
             "analysis": name,

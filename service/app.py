@@ -26,7 +26,7 @@ from starlette.routing import Match
 
 from dea_engine import InputError, __version__
 from dea_engine.errors import json_path
-from dea_engine.hip.analysis import estimate_elements, preview
+from dea_engine.hip.analysis import check_elements, preview
 from dea_engine.hip.loads import describe_activities
 from dea_engine.result_schemas import ContractResult
 from dea_engine.schemas import describe_error, field_path
@@ -355,8 +355,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     def preview_geometry(body: PreviewRequest, _client: ClientDep) -> Preview:
         """Build the articular surface without solving (for a front-end while a clinician
         digitises). Refused (422) above DEA_MAX_ELEMENTS, estimated before meshing."""
-        elements = estimate_elements(body.geometry, body.mesh.element_area_mm2)
-        jobs.check_elements(elements, body.geometry.kind, settings)
+        check_elements(body.geometry, body.mesh.element_area_mm2, settings.max_elements)
         return Preview(**preview(body.geometry, body.mesh.element_area_mm2))
 
     @app.get(

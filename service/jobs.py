@@ -12,7 +12,6 @@ from sqlalchemy import and_, delete, or_, select, update
 from sqlalchemy.orm import Session
 
 from dea_engine import InputError, validate
-from dea_engine.api import size
 
 from .models import FINISHED, Job
 from .schemas import JobLinks, JobOut, Progress
@@ -55,28 +54,14 @@ def job_out(job: Job) -> JobOut:
 JOB_ID = re.compile(r"[0-9a-f]{32}")
 
 
-def check_elements(elements: int, kind: str, settings: Settings) -> None:
-    """``InputError`` when a request's estimated elements exceed ``DEA_MAX_ELEMENTS``,
-    naming the field that sets them."""
-    if elements <= settings.max_elements:
-        return
-    field = {"mesh": "geometry.faces", "rbsm": "interfaces"}.get(kind, "mesh.element_area_mm2")
-    raise InputError.at(
-        field,
-        f"about {elements} elements; this service takes at most {settings.max_elements} (DEA_MAX_ELEMENTS)"
-        + ("" if field != "mesh.element_area_mm2" else ": choose larger elements"),
-    )
-
-
 def check(request: dict, settings: Settings) -> int:
     """Check a request as the engine will, and against the service's limits, before
-    anything is stored; its frame count. The elements are estimated from the request's
-    numbers and bounded before it is meshed, then the mesh's elements x frames (the
-    result's size) is bounded by ``DEA_MAX_RESULT_VALUES``. ``InputError`` on either."""
-    elements, frames = size(request)
-    check_elements(elements, request["geometry"]["kind"] if request["analysis"] == "hip_contact" else "rbsm", settings)
-    described = validate(request)
-    elements = described.get("elements", described.get("springs", elements))
+    anything is stored; its frame count. The engine bounds the elements from the
+    request's numbers before it meshes (``DEA_MAX_ELEMENTS``); then the mesh's elements x
+    frames (the result's size) is bounded by ``DEA_MAX_RESULT_VALUES``. ``InputError``
+    on either, naming the field."""
+    described = validate(request, max_elements=settings.max_elements)
+    elements, frames = described.get("elements", described.get("springs", 0)), described["cases"]
     if elements * frames > settings.max_result_values:
         raise InputError.at(
             "loads" if request["analysis"] == "hip_contact" else "loads.cases",

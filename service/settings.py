@@ -24,9 +24,10 @@ class Settings(BaseSettings):
     port: int = Field(8000, ge=1, le=65535)
     workers: int = Field(2, ge=0, le=64, description="worker processes `dea serve` starts (0: the API alone)")
     max_body_bytes: int = Field(
-        8 * 1024 * 1024,
+        3 * 1024 * 1024,
         ge=1024,
-        description="largest request body accepted (a CT mesh of 100,000 faces is about 5 MB of JSON)",
+        description="largest request body accepted: a CT mesh of about 70,000 faces (clinical acetabular "
+        "surfaces have a few thousand), whose parse and checks take the API about 0.9 s",
     )
     lease_seconds: float = Field(
         30.0, gt=0, description="a claimed job is claimed again this long after its worker's last renewal"

@@ -192,18 +192,19 @@ def estimate_elements(geometry: HipGeometry, element_area_mm2: float) -> int:
     return int(min(np.ceil(area / max(element_area_mm2, 1e-300)), 1e18))
 
 
-def size(request: dict) -> tuple[int, int]:
-    """(elements, frames) of a hip_contact request, before meshing: elements as
-    ``estimate_elements``, frames the cases or the activity's frames."""
-    req = parse(HipRequest, request)
-    assert isinstance(req, HipRequest)
-    loads = req.loads
-    if isinstance(loads, HipCases):
-        frames = len(loads.cases)
-    else:
-        assert isinstance(loads, ActivityLoads)
-        frames = len(hip_loads.activity_forces(loads.activity).cycle_percent) if loads.frames == "cycle" else 1
-    return estimate_elements(req.geometry, req.mesh.element_area_mm2), frames
+def check_elements(geometry: HipGeometry, element_area_mm2: float, max_elements: int) -> None:
+    """``InputError`` when the geometry's estimated elements (``estimate_elements``, no
+    meshing) exceed ``max_elements``, naming the field that sets them."""
+    elements = estimate_elements(geometry, element_area_mm2)
+    if elements <= max_elements:
+        return
+    if isinstance(geometry, MeshGeometry):
+        raise InputError.at("geometry.faces", f"{elements} faces; at most {max_elements} are allowed here")
+    raise InputError.at(
+        "mesh.element_area_mm2",
+        f"{element_area_mm2:g} mm² elements make about {elements} elements; at most {max_elements} are allowed "
+        "here: choose larger elements",
+    )
 
 
 def preview(geometry: HipGeometry, element_area_mm2: float) -> dict:
@@ -224,10 +225,13 @@ def preview(geometry: HipGeometry, element_area_mm2: float) -> dict:
     }
 
 
-def validate(request: dict) -> dict:
-    """Check a hip_contact request and mesh it, without solving."""
+def validate(request: dict, max_elements: int | None = None) -> dict:
+    """Check a hip_contact request and mesh it, without solving. With ``max_elements``,
+    a request estimated above it is refused before it is meshed (``check_elements``)."""
     req = parse(HipRequest, request)
     assert isinstance(req, HipRequest)
+    if max_elements is not None:
+        check_elements(req.geometry, req.mesh.element_area_mm2, max_elements)
     frames = frames_for(req)
     articulation = articulation_for(req)
     return {
