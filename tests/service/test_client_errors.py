@@ -116,3 +116,20 @@ def test_gzip_is_sent_only_when_accepted_and_varies_on_it(settings):
         assert zipped.headers["content-encoding"] == "gzip"
         assert zipped.json() == plain.json() == refused.json()  # httpx undoes the gzip
         assert all(r.headers["vary"] == "Accept-Encoding" for r in (plain, zipped, refused))
+
+
+def test_a_chunked_body_over_the_limit_is_413(tmp_path):
+    """Low finding (issue 9): a chunked body over the limit got 400, not 413 (the limit
+    raised inside FastAPI's body read, which answers any error there with 400)."""
+    from tests.service.conftest import fresh_settings
+
+    settings = fresh_settings("sqlite", tmp_path, max_body_bytes=4096)
+
+    def chunks():
+        for _ in range(10):
+            yield b" " * 1000
+
+    with TestClient(create_app(settings)) as client:
+        response = client.post("/v1/jobs", content=chunks(), headers={"content-type": "application/json"})
+        assert response.status_code == 413 and response.headers["content-type"] == "application/problem+json"
+        assert client.post("/v1/jobs", json=SMALL).status_code == 202
