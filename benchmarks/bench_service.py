@@ -85,7 +85,7 @@ def start_serve(url: str, folder: str, workers: int = 2, **settings: str) -> tup
         **{f"DEA_{k.upper()}": v for k, v in settings.items()},
     }
     server = subprocess.Popen(
-        [sys.executable, "-m", "dea_engine.cli", "serve"],
+        [sys.executable, "-m", "service.cli", "serve"],
         env=env,
         cwd=folder,
         stdout=open(Path(folder) / "serve.log", "ab"),

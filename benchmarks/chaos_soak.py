@@ -83,7 +83,7 @@ class Service:
 
     def start(self) -> None:
         self.process = subprocess.Popen(
-            [sys.executable, "-m", "dea_engine.cli", "serve"],
+            [sys.executable, "-m", "service.cli", "serve"],
             env=self.env,
             cwd=self.folder,
             stdout=open(Path(self.folder) / "serve.log", "ab"),

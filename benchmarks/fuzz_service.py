@@ -54,7 +54,7 @@ def fuzz(configuration: str, max_examples: int, seed: int) -> dict:
         headers = []
         if mode == "keyed":
             key = subprocess.run(
-                [sys.executable, "-m", "dea_engine.cli", "keys", "create", "fuzz", "--database-url", url],
+                [sys.executable, "-m", "service.cli", "keys", "create", "fuzz", "--database-url", url],
                 capture_output=True,
                 text=True,
                 check=True,

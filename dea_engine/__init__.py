@@ -9,9 +9,8 @@ stages behind it are, in pipeline order: ``schemas`` (the request contract) ->
 ``solver`` (eq. 23–31 with contact iteration) -> ``results``.
 """
 
-__version__ = "0.1.0"
-
 from .api import run, validate
 from .errors import FieldProblem, InputError
+from .version import __version__
 
 __all__ = ["FieldProblem", "InputError", "__version__", "run", "validate"]

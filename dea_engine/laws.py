@@ -32,6 +32,8 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .schemas import LinearCartilage
+
 LawName = Literal["linear", "exact", "cubic", "log"]
 LAW_NAMES: tuple[LawName, ...] = ("linear", "exact", "cubic", "log")
 
@@ -139,3 +141,17 @@ class CartilageLaw:
         else:
             out = 0.5 * e_mod * (0.5 * lam_safe**2 - np.log(lam_safe) - 0.5)
         return np.where(inside, out, np.inf)
+
+
+def elastic_layer_moduli(youngs_mpa: float, poisson: float) -> tuple[float, float]:
+    """``(E', G)`` of a layer, seed eq. 10: E' = (1−ν)E/((1+ν)(1−2ν)), G = E/(2(1+ν)); MPa."""
+    e_prime = (1.0 - poisson) * youngs_mpa / ((1.0 + poisson) * (1.0 - 2.0 * poisson))
+    return e_prime, youngs_mpa / (2.0 * (1.0 + poisson))
+
+
+def cartilage_law(spec: object) -> tuple[CartilageLaw, float]:
+    """Law and thickness (mm) of a contract ``cartilage`` object."""
+    if isinstance(spec, LinearCartilage):
+        e_prime, _ = elastic_layer_moduli(spec.youngs_modulus_mpa, spec.poisson_ratio)
+        return CartilageLaw("linear", e_prime), spec.thickness_mm
+    return CartilageLaw(spec.law, spec.aggregate_modulus_mpa, spec.beta), spec.thickness_mm  # type: ignore[attr-defined]

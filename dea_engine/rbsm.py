@@ -15,8 +15,9 @@ from numpy.typing import NDArray
 from . import constants
 from .errors import FieldProblem, InputError
 from .kinematics import dofs_per_body
-from .laws import CartilageLaw
-from .schemas import LinearCartilage, NormalSprings, RbsmRequest, ShearSprings, parse
+from .laws import CartilageLaw, cartilage_law, elastic_layer_moduli
+from .results import rbsm_result
+from .schemas import NormalSprings, RbsmRequest, ShearSprings, parse
 from .solver import SolverOptions, SpringSystem, solve
 from .springs import make_group
 
@@ -66,12 +67,6 @@ class RbsmModel:
     options: SolverOptions
 
 
-def elastic_layer_moduli(youngs_mpa: float, poisson: float) -> tuple[float, float]:
-    """``(E', G)`` of a layer, seed eq. 10: E' = (1−ν)E/((1+ν)(1−2ν)), G = E/(2(1+ν)); MPa."""
-    e_prime = (1.0 - poisson) * youngs_mpa / ((1.0 + poisson) * (1.0 - 2.0 * poisson))
-    return e_prime, youngs_mpa / (2.0 * (1.0 + poisson))
-
-
 def normal_law(spec: NormalSprings) -> tuple[CartilageLaw, float]:
     """The normal springs' law and thickness h (mm). A stiffness given directly is a
     linear law of modulus k on h = 1 mm, so that σ = k δ."""
@@ -81,14 +76,6 @@ def normal_law(spec: NormalSprings) -> tuple[CartilageLaw, float]:
         e_prime, _ = elastic_layer_moduli(spec.youngs_modulus_mpa, spec.poisson_ratio)  # type: ignore[arg-type]
         return CartilageLaw("linear", e_prime), float(spec.thickness_mm)  # type: ignore[arg-type]
     return cartilage_law(spec.cartilage)
-
-
-def cartilage_law(spec: object) -> tuple[CartilageLaw, float]:
-    """Law and thickness (mm) of a contract ``cartilage`` object."""
-    if isinstance(spec, LinearCartilage):
-        e_prime, _ = elastic_layer_moduli(spec.youngs_modulus_mpa, spec.poisson_ratio)
-        return CartilageLaw("linear", e_prime), spec.thickness_mm
-    return CartilageLaw(spec.law, spec.aggregate_modulus_mpa, spec.beta), spec.thickness_mm  # type: ignore[attr-defined]
 
 
 def shear_stiffness(spec: ShearSprings | None) -> float:
@@ -316,7 +303,6 @@ def build_model(request: dict) -> RbsmModel:
 def run(request: dict, progress=None) -> dict:
     """Solve every load case of an rbsm request; the result per the contract.
     ``progress(done, total)`` is called after each case."""
-    from .results import rbsm_result
 
     model = build_model(request)
     solutions = []

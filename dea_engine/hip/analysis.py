@@ -18,9 +18,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from .. import __version__
 from ..errors import FieldProblem, InputError
-from ..rbsm import cartilage_law
+from ..laws import cartilage_law
 from ..schemas import (
     ActivityLoads,
     HipCases,
@@ -33,6 +32,7 @@ from ..schemas import (
 )
 from ..solver import Solution, SolverOptions, SpringSystem, solve_linear_unilateral
 from ..springs import SpringGroup
+from ..version import __version__
 from . import loads as hip_loads
 from .geometry import (
     REGIONS,
@@ -42,6 +42,7 @@ from .geometry import (
     mesh_articulation,
     radiograph_articulation,
 )
+from .results import hip_result
 
 FloatArray = NDArray[np.float64]
 
@@ -165,8 +166,6 @@ def solve_frames(system: SpringSystem, forces_n: FloatArray, options: SolverOpti
 def run(request: dict, progress=None) -> dict:
     """Solve a hip_contact request; the result per the contract. ``progress(done, total)``
     is called after each frame."""
-    from .results import hip_result
-
     req = parse(HipRequest, request)
     assert isinstance(req, HipRequest)
     frames = frames_for(req)

@@ -6,12 +6,16 @@ forces ``Σ p_i ΔS_i n_i`` on the head plus the load must vanish.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 from numpy.typing import NDArray
 
 from ..solver import Solution
-from .analysis import Frames
 from .geometry import REGIONS, Articulation
+
+if TYPE_CHECKING:  # the frames are made by analysis, which returns through this module
+    from .analysis import Frames
 
 FloatArray = NDArray[np.float64]
 

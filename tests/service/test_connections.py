@@ -96,7 +96,7 @@ def test_running_out_of_file_descriptors_is_logged_once_per_interval(tmp_path):
         "DEA_HEADER_TIMEOUT_SECONDS": "60",
     }
     server = subprocess.Popen(
-        [sys.executable, "-m", "dea_engine.cli", "serve"],
+        [sys.executable, "-m", "service.cli", "serve"],
         env=env,
         cwd=tmp_path,
         stdout=open(log, "w"),

@@ -37,7 +37,7 @@ def server(request, tmp_path):
     env = os.environ | {"DEA_DATABASE_URL": url, "DEA_PORT": str(port), "DEA_WORKERS": "2"}
     log = open(tmp_path / "serve.log", "w")
     process = subprocess.Popen(
-        [sys.executable, "-m", "dea_engine.cli", "serve"], env=env, stdout=log, stderr=subprocess.STDOUT, cwd=tmp_path
+        [sys.executable, "-m", "service.cli", "serve"], env=env, stdout=log, stderr=subprocess.STDOUT, cwd=tmp_path
     )
     base = f"http://127.0.0.1:{port}"
     try:
@@ -164,7 +164,7 @@ def test_stopping_dea_serve_stops_its_workers(tmp_path):
     port = free_port()
     env = os.environ | {"DEA_DATABASE_URL": f"sqlite:///{tmp_path / 'dea.sqlite3'}", "DEA_PORT": str(port)}
     process = subprocess.Popen(
-        [sys.executable, "-m", "dea_engine.cli", "serve"],
+        [sys.executable, "-m", "service.cli", "serve"],
         env=env,
         cwd=tmp_path,
         stdout=subprocess.DEVNULL,
@@ -195,7 +195,7 @@ def test_api_alone_and_workers_elsewhere_on_postgres(tmp_path):
     port = free_port()
     env = os.environ | {"DEA_DATABASE_URL": POSTGRES_URL, "DEA_PORT": str(port)}
     api = subprocess.Popen(
-        [sys.executable, "-m", "dea_engine.cli", "serve", "--workers", "0"],
+        [sys.executable, "-m", "service.cli", "serve", "--workers", "0"],
         env=env,
         cwd=tmp_path,
         stdout=subprocess.DEVNULL,
@@ -215,7 +215,7 @@ def test_api_alone_and_workers_elsewhere_on_postgres(tmp_path):
         time.sleep(0.3)
         assert httpx.get(f"{base}/v1/jobs/{job_id}").json()["status"] == "queued"
         workers = subprocess.Popen(
-            [sys.executable, "-m", "dea_engine.cli", "worker", "--concurrency", "2"],
+            [sys.executable, "-m", "service.cli", "worker", "--concurrency", "2"],
             env=env,
             cwd=tmp_path,
             stdout=subprocess.DEVNULL,

@@ -48,7 +48,7 @@ def _start(url: str, port: int, tmp_path: Path, lease: float) -> subprocess.Pope
         **ROOMY_ENV,
     }
     process = subprocess.Popen(
-        [sys.executable, "-m", "dea_engine.cli", "serve"],
+        [sys.executable, "-m", "service.cli", "serve"],
         env=env,
         cwd=tmp_path,
         stdout=open(tmp_path / "serve.log", "a"),

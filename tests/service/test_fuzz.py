@@ -20,7 +20,7 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from fuzz_service import fuzz  # noqa: E402
 
-from dea_engine.cli import openapi_document  # noqa: E402
+from service.cli import openapi_document  # noqa: E402
 
 
 @pytest.mark.slow

@@ -3,7 +3,7 @@
 import json
 from pathlib import Path
 
-from dea_engine.cli import openapi_document
+from service.cli import openapi_document
 
 COMMITTED = Path(__file__).resolve().parents[2] / "openapi" / "openapi.json"
 

@@ -116,7 +116,7 @@ def test_prune_deletes_only_old_finished_jobs(settings):
             [
                 sys.executable,
                 "-m",
-                "dea_engine.cli",
+                "service.cli",
                 "prune",
                 "--older-than",
                 "30d",
@@ -135,7 +135,7 @@ def test_prune_deletes_only_old_finished_jobs(settings):
         [
             sys.executable,
             "-m",
-            "dea_engine.cli",
+            "service.cli",
             "prune",
             "--older-than",
             "soon",
@@ -166,7 +166,7 @@ def test_json_logs_carry_job_ids_and_never_request_bodies(tmp_path):
     }
     log_file = tmp_path / "serve.log"
     server = subprocess.Popen(
-        [sys.executable, "-m", "dea_engine.cli", "serve"],
+        [sys.executable, "-m", "service.cli", "serve"],
         env=env,
         cwd=tmp_path,
         stdout=open(log_file, "w"),

@@ -33,7 +33,7 @@ def test_three_worker_processes_drain_a_thousand_jobs_once_each(tmp_path):
     env = os.environ | {"DEA_DATABASE_URL": POSTGRES_URL}
     workers = [
         subprocess.Popen(
-            [sys.executable, "-m", "dea_engine.cli", "worker", "--concurrency", "2"],
+            [sys.executable, "-m", "service.cli", "worker", "--concurrency", "2"],
             env=env,
             cwd=tmp_path,
             stdout=open(tmp_path / f"w{k}.log", "w"),

@@ -131,7 +131,7 @@ def test_patient_ref_is_opaque_stored_and_filterable(settings):
 def _serve_once(tmp_path, **env) -> subprocess.CompletedProcess:
     base = {"DEA_DATABASE_URL": f"sqlite:///{tmp_path / 'dea.sqlite3'}", "DEA_WORKERS": "0", "PATH": "/usr/bin:/bin"}
     return subprocess.run(
-        [sys.executable, "-m", "dea_engine.cli", "serve"],
+        [sys.executable, "-m", "service.cli", "serve"],
         env=base | env,
         capture_output=True,
         text=True,
@@ -159,7 +159,7 @@ def test_a_live_server_on_every_address_stays_closed_when_its_last_key_is_revoke
 
     url = f"sqlite:///{tmp_path / 'dea.sqlite3'}"
     env = {"DEA_DATABASE_URL": url, "PATH": "/usr/bin:/bin"}
-    dea = [sys.executable, "-m", "dea_engine.cli"]
+    dea = [sys.executable, "-m", "service.cli"]
     key = subprocess.run([*dea, "keys", "create", "k1"], env=env, capture_output=True, text=True, timeout=120)
     key = key.stdout.strip()
     port = free_port()
@@ -268,7 +268,7 @@ def test_keys_command_line(tmp_path):
 
     def dea(*args):
         return subprocess.run(
-            [sys.executable, "-m", "dea_engine.cli", "keys", *args, "--database-url", url],
+            [sys.executable, "-m", "service.cli", "keys", *args, "--database-url", url],
             capture_output=True,
             text=True,
             timeout=120,

@@ -1,0 +1,114 @@
+"""The layers run one way (``../shared/STYLE.md``: scikit-fem's layers): the engine never
+imports the service, no module imports one that imports it back (through any chain, with
+function-level imports counted: a cycle deferred into a function is still a cycle), and
+no analysis borrows from a sibling analysis. Imports under ``if TYPE_CHECKING:`` are
+annotations only and are not counted. The graph is read from the source with ``ast``."""
+
+import ast
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGES = ("dea_engine", "service")
+#: The analyses: each depends on shared lower modules, never on another analysis.
+ANALYSES = ("dea_engine.rbsm", "dea_engine.hip.analysis")
+
+
+def _modules() -> dict[str, Path]:
+    found = {}
+    for package in PACKAGES:
+        for path in (ROOT / package).rglob("*.py"):
+            name = ".".join(path.relative_to(ROOT).with_suffix("").parts)
+            found[name.removesuffix(".__init__")] = path
+    return found
+
+
+def _type_checking_only(tree: ast.AST) -> set[int]:
+    """Line numbers of imports inside ``if TYPE_CHECKING:`` blocks."""
+    lines = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.If) and getattr(node.test, "id", getattr(node.test, "attr", None)) == "TYPE_CHECKING":
+            for inner in node.body:
+                lines.update(range(inner.lineno, (inner.end_lineno or inner.lineno) + 1))
+    return lines
+
+
+def import_graph() -> dict[str, set[str]]:
+    """module -> the project modules it imports (at any depth of its code)."""
+    modules = _modules()
+    graph: dict[str, set[str]] = {name: set() for name in modules}
+    for name, path in modules.items():
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        skip = _type_checking_only(tree)
+        package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+        for node in ast.walk(tree):
+            if getattr(node, "lineno", None) in skip:
+                continue
+            if isinstance(node, ast.Import):
+                graph[name] |= {a.name for a in node.names if a.name in modules}
+            elif isinstance(node, ast.ImportFrom):
+                if node.level:
+                    parts = package.split(".")[: len(package.split(".")) - node.level + 1]
+                    target = ".".join(parts + ([node.module] if node.module else []))
+                else:
+                    target = node.module or ""
+                submodules = {f"{target}.{a.name}" for a in node.names} & modules.keys()
+                if submodules and len(submodules) == len(node.names):
+                    graph[name] |= submodules  # `from . import constants`: the submodule only
+                elif target in modules:
+                    graph[name].add(target)
+    return graph
+
+
+def _cycle_from(graph: dict[str, set[str]], start: str) -> list[str] | None:
+    stack = [(start, [start])]
+    seen = set()
+    while stack:
+        node, path = stack.pop()
+        for nxt in sorted(graph[node]):
+            if nxt == start:
+                return [*path, start]
+            if nxt not in seen:
+                seen.add(nxt)
+                stack.append((nxt, [*path, nxt]))
+    return None
+
+
+def _reachable(graph: dict[str, set[str]], start: str) -> set[str]:
+    seen, todo = set(), [start]
+    while todo:
+        for nxt in graph[todo.pop()]:
+            if nxt not in seen:
+                seen.add(nxt)
+                todo.append(nxt)
+    return seen
+
+
+def test_the_engine_never_imports_the_service():
+    graph = import_graph()
+    wrong = sorted(
+        (m, t)
+        for m, targets in graph.items()
+        for t in targets
+        if m.startswith("dea_engine") and t.startswith("service")
+    )
+    assert wrong == [], wrong
+
+
+def test_no_module_imports_itself_back():
+    graph = import_graph()
+    cycles = [cycle for m in sorted(graph) if (cycle := _cycle_from(graph, m))]
+    assert cycles == [], " ; ".join(" -> ".join(c) for c in cycles[:5])
+
+
+def test_no_analysis_depends_on_another():
+    graph = import_graph()
+    for analysis in ANALYSES:
+        others = set(ANALYSES) - {analysis}
+        assert not (_reachable(graph, analysis) & others), f"{analysis} reaches {others}"
+
+
+def test_the_walker_sees_a_cycle_and_a_wrong_way_import():
+    """The checks above can fail: on a graph with a cycle and an upward import, they do."""
+    graph = {"dea_engine.a": {"dea_engine.b"}, "dea_engine.b": {"dea_engine.a", "service.x"}, "service.x": set()}
+    assert _cycle_from(graph, "dea_engine.a") == ["dea_engine.a", "dea_engine.b", "dea_engine.a"]
+    assert "service.x" in _reachable(graph, "dea_engine.a")
