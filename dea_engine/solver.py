@@ -233,13 +233,24 @@ def solve(
                 )
             it = travelled
             continue
-        it, ratio = _line_search(system, it, load, scale * newton_step)
+        searched = _line_search(system, it, load, scale * newton_step)
+        if searched is None:  # the same step would be tried again and again: say so now
+            return ended(
+                "not_converged",
+                "the line search found no decrease of the energy along the Newton step "
+                f"(relative force residual {residual:.3g}, tolerance {tol:g}): the equilibrium is not "
+                "reachable from here at this tolerance",
+            )
+        it, ratio = searched
         ratios.append(ratio)
 
 
-def _line_search(system: SpringSystem, it: _Iterate, load: FloatArray, step: FloatArray) -> tuple[_Iterate, float]:
+def _line_search(
+    system: SpringSystem, it: _Iterate, load: FloatArray, step: FloatArray
+) -> tuple[_Iterate, float] | None:
     """Armijo back-tracking on Π along the Newton ``step``; returns the new iterate and
-    the eq. 31 ratio of the step taken. The shear masks are held fixed meanwhile."""
+    the eq. 31 ratio of the step taken, or None when no step length decreases Π. The
+    shear masks are held fixed meanwhile."""
     masks = tuple(s.shear_active for s in it.states)
     energy = it.energy(load)
     slope = float((it.force - load) @ step)
@@ -252,8 +263,7 @@ def _line_search(system: SpringSystem, it: _Iterate, load: FloatArray, step: Flo
             break
         alpha *= 0.5
     else:
-        trial = it  # no decrease found: stay, and let the iteration cap report it
-        alpha = 0.0
+        return None
     if system.has_shear:
         new = evaluate(system, trial.u)  # shear masks from the new position's contact
     else:  # without shear the trial's states are the new position's: add their force

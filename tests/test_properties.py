@@ -94,3 +94,17 @@ def test_random_plates_balance_and_respect_contact(request):
     scale = max(np.abs(opening).max(), 1e-12)
     assert np.all(opening[~closed] + gaps[~closed] >= -1e-9 * scale)
     assert np.all(opening[closed] + gaps[closed] <= 1e-9 * scale)
+
+
+def test_a_line_search_that_finds_no_decrease_ends_the_solve_at_once(monkeypatch):
+    """Issue 10: a failed line search used to leave the step length at 0, so the solver
+    repeated the same step until max_iterations (up to 100 x 40 energy evaluations) and
+    then said only that it ran out of iterations. No halving allowed here: the first
+    line search fails, and the solve ends there, saying why."""
+    from dea_engine import constants, run
+    from tests.helpers import footing_2d
+
+    monkeypatch.setattr(constants, "MAX_LINE_SEARCH_HALVINGS", 0)
+    case = run(footing_2d(10, max_iterations=100))["cases"][0]
+    assert case["status"] == "not_converged" and case["iterations"] == 1
+    assert "line search found no decrease" in case["message"]
