@@ -62,6 +62,7 @@ ERRORS = {
     404: documented("no such job (or not this client's)"),
     408: documented("the request body did not come in within DEA_BODY_TIMEOUT_SECONDS"),
     413: documented("the request body is over DEA_MAX_BODY_BYTES"),
+    415: documented("the body is not sent as application/json"),
     422: documented("bad input: each bad field named by its JSON path"),
     429: documented("this key's rate limit, or too many failed keys from this address; see Retry-After"),
     503: documented("the database did not answer, or the service is busy; see Retry-After"),
@@ -201,12 +202,21 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     ClientDep = Annotated[str | None, Depends(client)]
 
     @app.exception_handler(RequestValidationError)
-    async def _invalid(_request: Request, exc: RequestValidationError):
+    async def _invalid(request: Request, exc: RequestValidationError):
         fields = []
         for item in exc.errors():
             if item.get("type") == "json_invalid":
                 return problem(400, "Bad request", f"the body is not JSON: {item.get('msg', '')}")
             loc = tuple(item["loc"])
+            if loc == ("body",) and not item["type"].startswith("union_tag"):  # the body as a whole
+                media = request.headers.get("content-type", "").split(";")[0].strip().lower()
+                if media != "application/json":
+                    detail = f"the body is {media or 'untyped'}; send it as Content-Type: application/json"
+                    return problem(415, "Unsupported media type", detail)
+                if item.get("type") == "missing":
+                    return problem(400, "Bad request", "the body is empty: send a JSON object")
+                fields.append({"field": "body", "message": "a request is a JSON object"})
+                continue
             where = field_path(loc[1:]) if loc and loc[0] == "body" else json_path(loc[1:] or loc)
             fields.append(describe_error(item, where).__dict__)
         return problem(422, "Invalid request", "; ".join(f"{f['field']}: {f['message']}" for f in fields), fields)

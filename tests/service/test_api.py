@@ -87,6 +87,20 @@ def test_unknown_job_is_404_and_bad_json_is_400(client):
     assert response.status_code == 400 and response.json()["detail"].startswith("the body is not JSON")
 
 
+def test_a_body_that_is_not_a_json_object_names_the_body(client):
+    """Issue 10: these were 422s naming the field "" (an empty name)."""
+    untyped = client.post("/v1/jobs", content=json.dumps(SMALL), headers={"content-type": "text/plain"})
+    assert untyped.status_code == 415 and "application/json" in untyped.json()["detail"]
+    empty = client.post("/v1/jobs", content=b"", headers={"content-type": "application/json"})
+    assert empty.status_code == 400 and "empty" in empty.json()["detail"]
+    listed = client.post("/v1/jobs", json=[1, 2])
+    assert listed.status_code == 422 and listed.json()["errors"] == [
+        {"field": "body", "message": "a request is a JSON object"}
+    ]
+    for response in (untyped, empty, listed):
+        assert all(e["field"] for e in response.json()["errors"])
+
+
 def test_a_method_a_path_does_not_have_is_405_with_every_method_it_has(client):
     response = client.put("/v1/jobs/abc")  # GET and DELETE are two routes on this path
     assert response.status_code == 405
