@@ -199,3 +199,19 @@ def test_stored_result_is_compact(client, settings):
         stored = connection.execute(select(Job.result_gz).where(Job.id == job["id"])).scalar_one()
     assert len(stored) < 4_000_000  # measured 3.0 MB; the JSON itself is 6.5 MB
     assert len(gzip.decompress(stored)) > 6_000_000
+
+
+def test_the_api_docs_are_served_from_the_package(client):
+    """Issue 10: /docs was blank offline (Swagger UI from a CDN). Both pages now name only
+    this service's own paths, and those paths serve the scripts."""
+    import re
+
+    for page in ("/docs", "/redoc"):
+        html = client.get(page)
+        assert html.status_code == 200 and html.headers["content-type"].startswith("text/html")
+        urls = re.findall(r"""(?:src|href|url)\s*[:=]\s*['"]([^'"]+)['"]""", html.text)
+        assert urls and all(u.startswith("/") for u in urls), (page, urls)
+        assert "http://" not in html.text and "https://" not in html.text.replace("https://github.com", "")
+        for url in urls:
+            asset = client.get(url)
+            assert asset.status_code == 200 and len(asset.content) > 1000, url
