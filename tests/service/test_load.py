@@ -15,6 +15,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
 from load_test import run_load
 
 
+@pytest.mark.soak
 @pytest.mark.parametrize("kind", ["sqlite", "postgresql"])
 def test_2000_jobs_from_20_clients_each_succeed_once_with_no_5xx_and_flat_memory(kind, tmp_path):
     url = None

@@ -6,6 +6,7 @@ import subprocess
 import sys
 import time
 
+import pytest
 from sqlalchemy import create_engine, func, select, text
 
 from service.db import make_engine, session_factory, transaction
@@ -23,6 +24,7 @@ SMALL = {
 }
 
 
+@pytest.mark.soak
 def test_three_worker_processes_drain_a_thousand_jobs_once_each(tmp_path):
     reset_postgres(POSTGRES_URL)
     settings = Settings(database_url=POSTGRES_URL)
