@@ -16,16 +16,14 @@ FROM python:3.11-slim
 RUN groupadd --system --gid 10001 dea \
     && useradd --system --uid 10001 --gid dea --home-dir /app --shell /usr/sbin/nologin dea \
     && mkdir -p /data /app && chown 10001:10001 /data
+# The migrations are inside the package (service.migrations): nothing else to copy.
 COPY --from=build /opt/dea /opt/dea
-COPY --chown=10001:10001 alembic.ini /app/alembic.ini
-COPY --chown=10001:10001 migrations /app/migrations
 ENV PATH="/opt/dea/bin:${PATH}" \
     PYTHONUNBUFFERED=1 \
     DEA_HOST=0.0.0.0 \
     DEA_PORT=8000 \
     DEA_WORKERS=2 \
-    DEA_DATABASE_URL=sqlite:////data/dea.sqlite3 \
-    DEA_MIGRATIONS_DIR=/app/migrations
+    DEA_DATABASE_URL=sqlite:////data/dea.sqlite3
 WORKDIR /app
 USER 10001:10001
 VOLUME ["/data"]

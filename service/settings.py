@@ -9,6 +9,8 @@ from typing import Literal
 from pydantic import Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
+from . import migrations
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
@@ -46,7 +48,10 @@ class Settings(BaseSettings):
         "MemoryError (None: no cap). The largest jobs the default limits below admit (100,000 elements x "
         "20 frames; 20,000 x 100) peaked at 364 and 291 MB (benchmarks/bench_bounds.py)",
     )
-    migrations_dir: Path = Field(ROOT / "migrations", description="the Alembic scripts")
+    migrations_dir: Path = Field(
+        default_factory=lambda: Path(migrations.__file__).parent,
+        description="the Alembic scripts: by default the package's own (migrations/ in the repository)",
+    )
     database_timeout_seconds: float = Field(
         30.0,
         gt=0,

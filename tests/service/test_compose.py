@@ -41,7 +41,6 @@ def _environment(service: str, port: int) -> dict:
     env["DEA_DATABASE_URL"] = compose_url.set(
         host=local.host, port=local.port, username=local.username, password=local.password, database=local.database
     ).render_as_string(hide_password=False)
-    env["DEA_MIGRATIONS_DIR"] = str(ROOT / "migrations")  # /app/migrations in the image
     env["DEA_PORT"] = str(port)
     inherited = {k: v for k, v in os.environ.items() if k != "DEA_AUTH_MODE"}  # the image's default: keys
     return inherited | env

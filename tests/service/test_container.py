@@ -1,9 +1,11 @@
 """The Dockerfile: hadolint-clean, and its command works from a fresh virtual environment.
 
 No Docker engine runs here, so the image's recipe is replayed instead. The project is
-installed non-editable into a new venv, as the build stage does. The Dockerfile's own
-ENV, CMD and HEALTHCHECK, parsed from it, are run on loopback from a folder outside the
-repository, with the migrations copied as the image copies them.
+built as a wheel and installed into a new venv, as the build stage does. The Dockerfile's
+own ENV, CMD and HEALTHCHECK, parsed from it, are run on loopback from an empty folder
+outside the repository: the wheel is the whole product (issue 10: its migrations ship
+inside it, as ``service.migrations``; the image used to copy them beside it and point
+``DEA_MIGRATIONS_DIR`` at them).
 """
 
 import json
@@ -60,12 +62,20 @@ def test_the_images_command_runs_from_a_fresh_virtualenv(tmp_path):
             ".venv", ".git", "var", "out", "__pycache__", ".pytest_cache", ".hypothesis", ".ruff_cache"
         ),
     )
-    install = subprocess.run(
-        [str(venv / "bin" / "pip"), "install", "-q", f"{build}[service]"], capture_output=True, text=True, timeout=900
+    pip = str(venv / "bin" / "pip")
+    wheel = subprocess.run(
+        [pip, "wheel", "-q", "--no-deps", "-w", str(tmp_path / "dist"), str(build)],
+        capture_output=True,
+        text=True,
+        timeout=900,
     )
+    assert wheel.returncode == 0, wheel.stdout + wheel.stderr
+    (built,) = (tmp_path / "dist").glob("dea_engine-*.whl")
+    shutil.rmtree(build)  # no repository beside the installed wheel
+    install = subprocess.run([pip, "install", "-q", f"{built}[service]"], capture_output=True, text=True, timeout=900)
     assert install.returncode == 0, install.stdout + install.stderr
     app_dir = tmp_path / "app"
-    shutil.copytree(ROOT / "migrations", app_dir / "migrations")
+    app_dir.mkdir()
     parts = _instructions()
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
@@ -79,7 +89,6 @@ def test_the_images_command_runs_from_a_fresh_virtualenv(tmp_path):
             "DEA_HOST": "127.0.0.1",  # loopback only on this machine
             "DEA_PORT": str(port),
             "DEA_DATABASE_URL": f"sqlite:///{tmp_path / 'data' / 'dea.sqlite3'}",
-            "DEA_MIGRATIONS_DIR": str(app_dir / "migrations"),
         }
     )
     # The image's default is keys mode: the deployment's first step is a key.

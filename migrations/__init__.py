@@ -1,0 +1,1 @@
+"""The Alembic scripts, installed as ``service.migrations`` (see pyproject.toml)."""
