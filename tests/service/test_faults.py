@@ -335,20 +335,28 @@ def test_a_worker_whose_supervisor_died_while_it_started_stops(tmp_path):
         worker.kill()
 
 
-def test_a_compute_process_whose_worker_died_while_it_started_stops():
-    """The same race one level down: the compute process stops itself."""
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor
-
+def _initialise_then_wait(progress, parent: int) -> None:  # runs in the child
     from service.compute import _initialise
+
+    try:
+        _initialise(progress, None, parent)
+    except Exception:
+        os._exit(3)  # not the watch's exit code (1)
+    time.sleep(60)  # as an idle compute process waits for work: only the watch ends it
+
+
+def test_a_compute_process_whose_worker_died_while_it_started_stops():
+    """The same race one level down: a compute process (its pool's initializer) given a
+    worker that is already gone stops itself."""
+    import multiprocessing
 
     context = multiprocessing.get_context("spawn")
     progress = context.Array("q", 2, lock=False)
-    pool = ProcessPoolExecutor(1, mp_context=context, initializer=_initialise, initargs=(progress, None, _a_dead_pid()))
+    child = context.Process(target=_initialise_then_wait, args=(progress, _a_dead_pid()))
+    child.start()
+    child.join(30)
     try:
-        pool.submit(int)
-        (child,) = pool._processes.values()
-        child.join(30)
-        assert child.exitcode is not None, "the orphaned compute process is still running"
+        assert child.exitcode == 1, f"the orphaned compute process is still running ({child.exitcode})"
     finally:
-        pool.shutdown(wait=False, cancel_futures=True)
+        if child.is_alive():
+            child.kill()
