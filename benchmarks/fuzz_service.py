@@ -1,8 +1,8 @@
 """schemathesis against a real `dea serve`, on SQLite and PostgreSQL, keyed and keyless.
 
-Every phase (examples, coverage, fuzzing, stateful) and every check but one
-(``use_after_free``: DELETE of a queued or running job cancels it, and the job stays
-readable as ``cancelled``; see tests/service/test_fuzz.py). The spec fuzzed is the one
+Every phase (examples, coverage, fuzzing, stateful) and every check (``--checks all``,
+``use_after_free`` included: a deleted job is 404 afterwards, whatever state it was
+in; a job stopped and kept is ``POST /v1/jobs/{id}/cancel``). The spec fuzzed is the one
 the server serves: the keyed one is the committed ``openapi/openapi.json`` (a test checks
 that they are equal), the keyless one is the same without its security scheme. Settings,
 and why a schema-valid body may still get a 422, are in tests/service/schemathesis.toml.
@@ -76,8 +76,6 @@ def fuzz(configuration: str, max_examples: int, seed: int) -> dict:
                     f"{base}/openapi.json",
                     "--checks",
                     "all",
-                    "--exclude-checks",
-                    "use_after_free",
                     "--phases",
                     "examples,coverage,fuzzing,stateful",
                     "--max-examples",

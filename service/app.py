@@ -302,15 +302,33 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     @app.delete(
         "/v1/jobs/{job_id}",
         tags=["jobs"],
-        responses=ERRORS | {200: {"model": JobOut, "description": "cancelled"}, 204: {"description": "deleted"}},
+        responses=ERRORS
+        | {200: {"model": JobOut, "description": "was queued or running: cancelled, then deleted"},
+           204: {"description": "was finished: deleted"}},
     )
     def delete_job(job_id: str, client_id: ClientDep):
-        """Cancel a queued or running job (200, the job), or delete a finished one (204)."""
+        """Delete a job, its request and its result; it is 404 afterwards. A queued or
+        running job is cancelled first (its worker stops and writes nothing) and the
+        answer is the job as it ended (200, ``cancelled``); a finished job is 204. To stop
+        a job and keep it readable, use ``POST /v1/jobs/{id}/cancel``."""
         with writing() as s:
-            job = jobs.cancel_or_delete(s, job_id, client_id)
-        if job is None:
+            ended = jobs.delete_job(s, job_id, client_id)
+        if ended is None:
             return Response(status_code=204)
-        return JSONResponse(jobs.job_out(job).model_dump())
+        return JSONResponse(ended.model_dump())
+
+    @app.post(
+        "/v1/jobs/{job_id}/cancel",
+        tags=["jobs"],
+        response_model=JobOut,
+        responses=ERRORS | {409: documented("the job has already succeeded or failed")},
+    )
+    def cancel_job(job_id: str, client_id: ClientDep) -> JobOut:
+        """Stop a queued or running job and keep it, readable as ``cancelled`` (its worker
+        stops at its next lease renewal and writes nothing). Cancelling a cancelled job
+        returns it unchanged; a job that succeeded or failed is 409."""
+        with writing() as s:
+            return jobs.job_out(jobs.cancel(s, job_id, client_id))
 
     @app.get(
         "/v1/jobs/{job_id}/result",

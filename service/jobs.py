@@ -176,19 +176,40 @@ def listing(
     return rows, (_cursor(rows[-1]) if more and rows else None)
 
 
-def cancel_or_delete(session: Session, job_id: str, client_id: str | None = None) -> Job | None:
-    """Cancel a queued or running job (returns it), or delete a finished one (None)."""
-    job = get(session, job_id, client_id)
-    if job.status in FINISHED:
-        session.execute(delete(Job).where(Job.id == job_id))
-        return None
-    session.execute(
+def _cancel_statement(job_id: str):
+    return (
         update(Job)
         .where(Job.id == job_id, Job.status.in_(("queued", "running")))
         .values(status="cancelled", finished_at=time.time(), lease_owner=None, lease_expires_at=None)
     )
+
+
+def cancel(session: Session, job_id: str, client_id: str | None = None) -> Job:
+    """Cancel a queued or running job and keep it, readable as ``cancelled``; a job
+    already cancelled is returned as it is. ``Conflict`` for a job that succeeded or
+    failed: there is nothing left to stop. Its worker notices at its next lease renewal
+    (``queue.renew`` is fenced on ``status='running'``), stops, and writes nothing."""
+    job = get(session, job_id, client_id)
+    if job.status in ("succeeded", "failed"):
+        raise Conflict(f"job {job_id} is {job.status}: there is nothing to cancel")
+    session.execute(_cancel_statement(job_id))
     session.refresh(job)
     return job
+
+
+def delete_job(session: Session, job_id: str, client_id: str | None = None) -> JobOut | None:
+    """Delete a job, its request and its result; afterwards it is 404. A queued or
+    running job is cancelled first (its worker stops and writes nothing, since every
+    worker write is an UPDATE fenced on the row) and returned as it ended, ``cancelled``;
+    a finished one returns None."""
+    job = get(session, job_id, client_id)
+    ended = None
+    if job.status not in FINISHED:
+        session.execute(_cancel_statement(job_id))
+        session.refresh(job)
+        ended = job_out(job)
+    session.execute(delete(Job).where(Job.id == job_id))
+    return ended
 
 
 def result_blob(session: Session, job_id: str, client_id: str | None = None) -> bytes:

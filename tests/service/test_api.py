@@ -146,14 +146,41 @@ def test_listing_filters_and_pages(client):
     assert client.get("/v1/jobs", params={"cursor": "###"}).status_code == 422
 
 
-def test_cancel_then_delete(client, settings):
+def test_cancel_keeps_the_job_and_delete_removes_it(client, settings):
     job = client.post("/v1/jobs", json=SMALL).json()
-    cancelled = client.delete(f"/v1/jobs/{job['id']}")
+    cancelled = client.post(f"/v1/jobs/{job['id']}/cancel")
     assert cancelled.status_code == 200 and cancelled.json()["status"] == "cancelled"
+    assert client.post(f"/v1/jobs/{job['id']}/cancel").json() == cancelled.json()  # once is enough
     assert not JobWorker(settings, "w").run_once()  # a cancelled job is not claimed
+    assert client.get(f"/v1/jobs/{job['id']}").json()["status"] == "cancelled"
     assert client.get(f"/v1/jobs/{job['id']}/result").status_code == 409
     assert client.delete(f"/v1/jobs/{job['id']}").status_code == 204
     assert client.get(f"/v1/jobs/{job['id']}").status_code == 404
+    assert client.delete(f"/v1/jobs/{job['id']}").status_code == 404
+
+
+def test_delete_of_a_queued_job_cancels_it_and_leaves_nothing(client, settings):
+    """Before, DELETE of a queued or running job only cancelled it: the job stayed readable,
+    which schemathesis's ``use_after_free`` check reports (ST301). Now it is gone; the answer
+    still shows how it ended."""
+    job = client.post("/v1/jobs", json=SMALL, headers={"Idempotency-Key": "del-1"}).json()
+    ended = client.delete(f"/v1/jobs/{job['id']}")
+    assert ended.status_code == 200 and ended.json()["status"] == "cancelled" and ended.json()["id"] == job["id"]
+    for path in ("", "/result", "/result.png", "/result.glb"):
+        assert client.get(f"/v1/jobs/{job['id']}{path}").status_code == 404, path
+    assert client.post(f"/v1/jobs/{job['id']}/cancel").status_code == 404
+    assert job["id"] not in [j["id"] for j in client.get("/v1/jobs").json()["items"]]
+    assert not JobWorker(settings, "w").run_once()  # nothing left to claim
+    again = client.post("/v1/jobs", json=SMALL, headers={"Idempotency-Key": "del-1"})
+    assert again.status_code == 202 and again.json()["id"] != job["id"]  # the key was freed with the job
+
+
+def test_a_finished_job_cannot_be_cancelled(client, settings):
+    job = client.post("/v1/jobs", json=SMALL).json()
+    assert JobWorker(settings, "w").run_once()
+    refused = client.post(f"/v1/jobs/{job['id']}/cancel")
+    assert refused.status_code == 409 and "succeeded" in refused.json()["detail"]
+    assert client.get(f"/v1/jobs/{job['id']}/result").status_code == 200  # untouched
 
 
 def test_pictures_of_a_result(client, settings):

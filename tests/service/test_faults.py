@@ -136,6 +136,50 @@ def test_everything_killed_and_restarted_finishes_every_job(kind, tmp_path):
         server.wait(30)
 
 
+@pytest.mark.parametrize("kind", ["sqlite", "postgresql"])
+def test_a_running_job_deleted_stops_its_computation_and_comes_back_never(kind, tmp_path):
+    """DELETE under a real worker: the job is 404 at once, the worker kills its compute
+    process at its next renewal and writes nothing, and goes on with the next job. The
+    compute process is held (SIGSTOP) so that the job is surely still running."""
+    url = _database(kind, tmp_path)
+    port = free_port()
+    base = f"http://127.0.0.1:{port}"
+    server = _start(url, port, tmp_path, lease=2.0)
+    try:
+        doomed = httpx.post(f"{base}/v1/jobs", json=SLOW, timeout=60).json()["id"]
+        _wait(base, doomed, {"running"})
+        computing = subprocess.run(
+            ["pgrep", "-P", str(_owner_pid(url, doomed))], capture_output=True, text=True
+        ).stdout.split()
+        assert computing, "the worker has no compute process"
+        for pid in computing:
+            os.kill(int(pid), signal.SIGSTOP)
+        ended = httpx.delete(f"{base}/v1/jobs/{doomed}", timeout=30)
+        assert ended.status_code == 200 and ended.json()["status"] == "cancelled"
+        assert httpx.get(f"{base}/v1/jobs/{doomed}", timeout=5).status_code == 404
+        stopped = f"job {doomed}: lease lost or job cancelled at attempt 1; stopped, nothing written"
+        deadline = time.monotonic() + 30
+        while stopped not in (tmp_path / "serve.log").read_text():
+            assert time.monotonic() < deadline, "the worker never stopped the deleted job"
+            time.sleep(0.1)
+        deadline = time.monotonic() + 10
+        while any(Path(f"/proc/{pid}").exists() for pid in computing):  # killed, not left stopped
+            assert time.monotonic() < deadline, "the held compute process was left behind"
+            time.sleep(0.1)
+        after = [httpx.post(f"{base}/v1/jobs", json=QUICK, timeout=60).json()["id"] for _ in range(3)]
+        assert [_wait(base, job_id, {"succeeded", "failed"})["status"] for job_id in after] == ["succeeded"] * 3
+        engine = create_engine(url)
+        try:
+            with engine.connect() as connection:
+                left = set(connection.execute(text("SELECT id FROM jobs")).scalars())
+        finally:
+            engine.dispose()
+        assert left == set(after)  # nothing of the deleted job came back
+    finally:
+        os.killpg(server.pid, signal.SIGTERM)
+        server.wait(30)
+
+
 def _enqueue(settings, request) -> str:
     from service.db import make_engine, session_factory, transaction
     from service.jobs import create

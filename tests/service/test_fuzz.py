@@ -1,12 +1,11 @@
 """schemathesis against a live `dea serve` (benchmarks/fuzz_service.py's ``fuzz``): every
-phase, stateful included, and every check but one, with a fixed seed. The suite runs a
-short pass on both databases and both modes (SQLite keyed, PostgreSQL keyless); the
-benchmark runs all four at over 10,000 cases.
+phase, stateful included, and every check, ``use_after_free`` included, with a fixed
+seed. The suite runs a short pass on both databases and both modes (SQLite keyed,
+PostgreSQL keyless); the benchmark runs all four at over 10,000 cases.
 
-Excluded, by design: ``use_after_free``. DELETE of a queued or running job cancels it,
-and the job stays readable as ``cancelled`` (the REST-service issue's contract: a
-front-end shows what was cancelled). Only a finished job is deleted, and that one is
-404 afterwards (tests/service/test_api.py::test_cancel_then_delete).
+``use_after_free`` failed (ST301) while DELETE of a queued or running job only cancelled
+it and left it readable; DELETE now removes every job (tests/service/test_api.py), and
+``POST /v1/jobs/{id}/cancel`` is the way to stop one and keep it.
 """
 
 import json

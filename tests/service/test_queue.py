@@ -103,13 +103,30 @@ def test_cancel_while_running_discards_the_result(settings):
     engine = make_engine(settings.database_url)
     c = queue.claim(engine, "w", 60.0)
     factory = session_factory(engine)
-    from service.jobs import cancel_or_delete
+    from service.jobs import cancel
 
     with transaction(factory) as session:
-        cancel_or_delete(session, job_id)
+        cancel(session, job_id)
     assert not queue.renew(engine, c, "w", 60.0, 0, 1)
     assert not queue.succeed(engine, c, "w", b"late", 1)
     assert _job(settings, job_id).status == "cancelled"
+
+
+def test_delete_while_running_writes_nothing_back(settings):
+    """A running job deleted under its worker: every later write of the worker is fenced
+    on the row, so nothing brings the job back, neither a renewal nor a late result."""
+    (job_id,) = _enqueue(settings, 1)
+    engine = make_engine(settings.database_url)
+    c = queue.claim(engine, "w", 60.0)
+    from service.jobs import delete_job
+
+    with transaction(session_factory(engine)) as session:
+        assert delete_job(session, job_id).status == "cancelled"
+    assert not queue.renew(engine, c, "w", 60.0, 0, 1)
+    assert not queue.succeed(engine, c, "w", b"late", 1)
+    assert queue.fail(engine, c, "w", "late", 0.1) == ""
+    with transaction(session_factory(engine)) as session:
+        assert session.get(Job, job_id) is None
 
 
 def test_worker_solves_what_the_engine_solves(settings):

@@ -54,6 +54,7 @@ def test_one_clients_jobs_are_invisible_to_another(settings):
             ("GET", f"/v1/jobs/{job['id']}"),
             ("GET", f"/v1/jobs/{job['id']}/result"),
             ("GET", f"/v1/jobs/{job['id']}/result.png"),
+            ("POST", f"/v1/jobs/{job['id']}/cancel"),
             ("DELETE", f"/v1/jobs/{job['id']}"),
         ):
             assert client.request(method, path, headers=_auth(bob)).status_code == 404, path
