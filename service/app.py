@@ -303,8 +303,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         "/v1/jobs/{job_id}",
         tags=["jobs"],
         responses=ERRORS
-        | {200: {"model": JobOut, "description": "was queued or running: cancelled, then deleted"},
-           204: {"description": "was finished: deleted"}},
+        | {
+            200: {"model": JobOut, "description": "was queued or running: cancelled, then deleted"},
+            204: {"description": "was finished: deleted"},
+        },
     )
     def delete_job(job_id: str, client_id: ClientDep):
         """Delete a job, its request and its result; it is 404 afterwards. A queued or
