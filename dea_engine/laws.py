@@ -26,6 +26,7 @@ solver's line search treats as a step too far.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
 
@@ -35,14 +36,116 @@ from numpy.typing import ArrayLike, NDArray
 from .schemas import LinearCartilage
 
 LawName = Literal["linear", "exact", "cubic", "log"]
-LAW_NAMES: tuple[LawName, ...] = ("linear", "exact", "cubic", "log")
-
 FloatArray = NDArray[np.float64]
+#: ``f(strain, modulus_mpa, beta)``: stress, tangent or energy density, MPa.
+LawFunction = Callable[[FloatArray, float, float], FloatArray]
+
+
+@dataclass(frozen=True)
+class Law:
+    """One law as three functions of ``(ε, modulus, β)``.
+
+    barrier : True where the law is defined for ε > −1 only (λ = 1 + ε > 0); outside
+        it the functions give −inf (stress), +inf (tangent, energy), evaluated at λ = 1
+        so that nothing overflows on the way.
+    linear : True where the tangent is constant (the solver's fast path, its reuse of
+        one tangent per contact set).
+    """
+
+    name: LawName
+    stress: LawFunction
+    tangent: LawFunction
+    energy_density: LawFunction
+    barrier: bool = False
+    linear: bool = False
+
+
+def _cubic_coefficients(h: float, b: float) -> tuple[float, float, float]:
+    """``(α1, α2, α3)`` of seed eq. 18, MPa."""
+    return h, -h / 2.0, h * (1.0 + 4.0 * b) / 2.0
+
+
+def _cubic_stress(e, h, b):
+    a1, a2, a3 = _cubic_coefficients(h, b)
+    return e * (a1 + e * (a2 + e * a3))
+
+
+def _cubic_tangent(e, h, b):  # α1 + 2α2ε + 3α3ε², seed eq. 26/28
+    a1, a2, a3 = _cubic_coefficients(h, b)
+    return a1 + e * (2.0 * a2 + e * 3.0 * a3)
+
+
+def _cubic_energy(e, h, b):  # seed eq. 17
+    a1, a2, a3 = _cubic_coefficients(h, b)
+    return e**2 * (a1 / 2.0 + e * (a2 / 3.0 + e * a3 / 4.0))
+
+
+def _exact_stress(lam, h, b):  # seed eq. 15
+    return 0.5 * h * (lam**2 - 1.0) * lam ** (-2.0 * b - 1.0) * np.exp(b * (lam**2 - 1.0))
+
+
+def _exact_tangent(lam, h, b):
+    l2m1 = lam**2 - 1.0
+    return (
+        0.5
+        * h
+        * np.exp(b * l2m1)
+        * lam ** (-2.0 * b - 1.0)
+        * (2.0 * lam + l2m1 * (2.0 * b * lam - (2.0 * b + 1.0) / lam))
+    )
+
+
+def _exact_energy(lam, h, b):
+    if b > 0.0:  # σ = H/(4β) d/dλ [λ^(−2β) exp(β(λ²−1))], so w has this closed form
+        return h / (4.0 * b) * (lam ** (-2.0 * b) * np.exp(b * (lam**2 - 1.0)) - 1.0)
+    return 0.5 * h * (0.5 * lam**2 - np.log(lam) - 0.5)
+
+
+def _of_stretch(f: Callable[[FloatArray, float, float], FloatArray], outside: float) -> LawFunction:
+    """A function of the stretch λ = 1 + ε as a function of ε, ``outside`` where λ <= 0."""
+
+    def of_strain(e: FloatArray, h: float, b: float) -> FloatArray:
+        lam = 1.0 + e
+        inside = lam > 0.0
+        return np.where(inside, f(np.where(inside, lam, 1.0), h, b), outside)
+
+    return of_strain
+
+
+#: Every law, by its contract name: the one place a name becomes behaviour.
+LAWS: dict[str, Law] = {
+    law.name: law
+    for law in (
+        Law(
+            "linear",
+            lambda e, h, b: h * e,
+            lambda e, h, b: np.full_like(e, h),
+            lambda e, h, b: 0.5 * h * e**2,
+            linear=True,
+        ),
+        Law(
+            "exact",
+            _of_stretch(_exact_stress, -np.inf),
+            _of_stretch(_exact_tangent, np.inf),
+            _of_stretch(_exact_energy, np.inf),
+            barrier=True,
+        ),
+        Law("cubic", _cubic_stress, _cubic_tangent, _cubic_energy),
+        Law(
+            "log",
+            _of_stretch(lambda lam, h, b: h * np.log(lam), -np.inf),
+            _of_stretch(lambda lam, h, b: h / lam, np.inf),
+            _of_stretch(lambda lam, h, b: h * (lam * np.log(lam) - (lam - 1.0)), np.inf),
+            barrier=True,
+        ),
+    )
+}
+LAW_NAMES: tuple[LawName, ...] = tuple(LAWS)  # type: ignore[assignment]
 
 
 @dataclass(frozen=True)
 class CartilageLaw:
-    """A spring law ``σ(ε)``.
+    """A spring law ``σ(ε)`` with its constants.
 
     Parameters
     ----------
@@ -58,7 +161,7 @@ class CartilageLaw:
     beta: float = 0.0
 
     def __post_init__(self) -> None:
-        if self.name not in LAW_NAMES:
+        if self.name not in LAWS:
             raise ValueError(f"unknown law {self.name!r}; expected one of {LAW_NAMES}")
         if not (np.isfinite(self.modulus_mpa) and self.modulus_mpa > 0):
             raise ValueError("modulus_mpa must be finite and > 0")
@@ -66,81 +169,34 @@ class CartilageLaw:
             raise ValueError("beta must be finite and >= 0")
 
     @property
+    def law(self) -> Law:
+        return LAWS[self.name]
+
+    @property
     def has_barrier(self) -> bool:
         """True where the law is only defined for ε > −1."""
-        return self.name in ("exact", "log")
+        return self.law.barrier
+
+    @property
+    def is_linear(self) -> bool:
+        """True where the tangent is the constant ``modulus_mpa``."""
+        return self.law.linear
 
     def cubic_coefficients(self) -> tuple[float, float, float]:
         """``(α1, α2, α3)`` of seed eq. 18, MPa."""
-        h = self.modulus_mpa
-        return h, -h / 2.0, h * (1.0 + 4.0 * self.beta) / 2.0
+        return _cubic_coefficients(self.modulus_mpa, self.beta)
 
     def stress(self, strain: ArrayLike) -> FloatArray:
         """σ(ε), MPa, tension positive. ``strain``: (n,) float, dimensionless."""
-        eps = np.asarray(strain, dtype=np.float64)
-        e_mod = self.modulus_mpa
-        if self.name == "linear":
-            return e_mod * eps
-        if self.name == "cubic":
-            a1, a2, a3 = self.cubic_coefficients()
-            return eps * (a1 + eps * (a2 + eps * a3))
-        lam = 1.0 + eps
-        inside = lam > 0.0
-        lam_safe = np.where(inside, lam, 1.0)
-        if self.name == "log":
-            out = e_mod * np.log(lam_safe)
-        else:  # exact, eq. 15
-            b = self.beta
-            out = 0.5 * e_mod * (lam_safe**2 - 1.0) * lam_safe ** (-2.0 * b - 1.0) * np.exp(b * (lam_safe**2 - 1.0))
-        return np.where(inside, out, -np.inf)
+        return self.law.stress(np.asarray(strain, dtype=np.float64), self.modulus_mpa, self.beta)
 
     def tangent(self, strain: ArrayLike) -> FloatArray:
-        """dσ/dε, MPa (the ``α1 + 2α2ε + 3α3ε²`` of seed eq. 26/28 for the cubic law)."""
-        eps = np.asarray(strain, dtype=np.float64)
-        e_mod = self.modulus_mpa
-        if self.name == "linear":
-            return np.full_like(eps, e_mod)
-        if self.name == "cubic":
-            a1, a2, a3 = self.cubic_coefficients()
-            return a1 + eps * (2.0 * a2 + eps * 3.0 * a3)
-        lam = 1.0 + eps
-        inside = lam > 0.0
-        lam_safe = np.where(inside, lam, 1.0)
-        if self.name == "log":
-            out = e_mod / lam_safe
-        else:
-            b = self.beta
-            l2m1 = lam_safe**2 - 1.0
-            out = (
-                0.5
-                * e_mod
-                * np.exp(b * l2m1)
-                * lam_safe ** (-2.0 * b - 1.0)
-                * (2.0 * lam_safe + l2m1 * (2.0 * b * lam_safe - (2.0 * b + 1.0) / lam_safe))
-            )
-        return np.where(inside, out, np.inf)
+        """dσ/dε, MPa."""
+        return self.law.tangent(np.asarray(strain, dtype=np.float64), self.modulus_mpa, self.beta)
 
     def energy_density(self, strain: ArrayLike) -> FloatArray:
-        """w(ε) = ∫₀^ε σ dε, MPa (= mJ/mm³); seed eq. 17 for the cubic law."""
-        eps = np.asarray(strain, dtype=np.float64)
-        e_mod = self.modulus_mpa
-        if self.name == "linear":
-            return 0.5 * e_mod * eps**2
-        if self.name == "cubic":
-            a1, a2, a3 = self.cubic_coefficients()
-            return eps**2 * (a1 / 2.0 + eps * (a2 / 3.0 + eps * a3 / 4.0))
-        lam = 1.0 + eps
-        inside = lam > 0.0
-        lam_safe = np.where(inside, lam, 1.0)
-        if self.name == "log":
-            out = e_mod * (lam_safe * np.log(lam_safe) - eps)
-        elif self.beta > 0.0:
-            # σ = H/(4β) d/dλ [λ^(−2β) exp(β(λ²−1))], so w has this closed form.
-            b = self.beta
-            out = e_mod / (4.0 * b) * (lam_safe ** (-2.0 * b) * np.exp(b * (lam_safe**2 - 1.0)) - 1.0)
-        else:
-            out = 0.5 * e_mod * (0.5 * lam_safe**2 - np.log(lam_safe) - 0.5)
-        return np.where(inside, out, np.inf)
+        """w(ε) = ∫₀^ε σ dε, MPa (= mJ/mm³)."""
+        return self.law.energy_density(np.asarray(strain, dtype=np.float64), self.modulus_mpa, self.beta)
 
 
 def elastic_layer_moduli(youngs_mpa: float, poisson: float) -> tuple[float, float]:

@@ -58,6 +58,17 @@ class SpringSystem:
     length_scale_mm: float
     dof_labels: tuple[str, ...] = ()
 
+    def __post_init__(self) -> None:
+        if np.shape(self.rotation_dofs) != (self.dof_count,):
+            raise ValueError(f"rotation_dofs must have shape ({self.dof_count},), got {np.shape(self.rotation_dofs)}")
+        if self.dof_labels and len(self.dof_labels) != self.dof_count:
+            raise ValueError(f"dof_labels has {len(self.dof_labels)} names for {self.dof_count} DOFs")
+        for k, g in enumerate(self.groups):
+            if g.columns.size and (g.columns.min() < 0 or g.columns.max() >= self.dof_count):
+                raise ValueError(f"group {k} has columns outside 0..{self.dof_count - 1}: {g.columns.tolist()}")
+        if not (np.isfinite(self.length_scale_mm) and self.length_scale_mm > 0):
+            raise ValueError(f"length_scale_mm must be finite and > 0, got {self.length_scale_mm}")
+
     @property
     def dof_scale(self) -> FloatArray:
         """``u = S v``: v is in mm for every DOF (rotations times the length scale)."""
@@ -71,7 +82,7 @@ class SpringSystem:
     @property
     def tangent_is_constant(self) -> bool:
         """True when the tangent depends on the contact set only (every law linear)."""
-        return all(g.law.name == "linear" for g in self.groups)
+        return all(g.law.is_linear for g in self.groups)
 
     @property
     def has_shear(self) -> bool:
@@ -131,12 +142,18 @@ def evaluate(
     states = tuple(
         group_state(g, u, None if shear_masks is None else shear_masks[k]) for k, g in enumerate(system.groups)
     )
-    force = np.zeros(system.dof_count)
     if not with_force:
-        return _Iterate(u, states, force)
-    for g, s in zip(system.groups, states, strict=True):
-        force[g.columns] += group_force(g, s)
-    return _Iterate(u, states, force)
+        return _Iterate(u, states, np.zeros(system.dof_count))
+    return _Iterate(u, states, internal_force(system, states))
+
+
+def internal_force(system: SpringSystem, states: tuple[GroupState, ...]) -> FloatArray:
+    """The internal force ∂V/∂u (eq. 23), (dof_count,) N and N·mm: every group's spring
+    forces gathered onto its bodies' DOFs. The one place forces are assembled."""
+    force = np.zeros(system.dof_count)
+    for g, state in zip(system.groups, states, strict=True):
+        force[g.columns] += group_force(g, state)  # a group's columns are distinct
+    return force
 
 
 def tangent_stiffness(system: SpringSystem, it: _Iterate) -> FloatArray:
@@ -145,6 +162,22 @@ def tangent_stiffness(system: SpringSystem, it: _Iterate) -> FloatArray:
     for g, s in zip(system.groups, it.states, strict=True):
         stiffness[np.ix_(g.columns, g.columns)] += group_tangent(g, s)
     return stiffness
+
+
+def _checked_vector(name: str, value: object, system: SpringSystem) -> FloatArray:
+    """``value`` as a finite (dof_count,) float array, or a ValueError that says what it
+    is and what was expected (a researcher scripting the engine sees this, not a
+    broadcasting error three calls down)."""
+    array = np.asarray(value, dtype=np.float64)
+    if array.shape != (system.dof_count,):
+        raise ValueError(
+            f"{name} must have shape ({system.dof_count},), one entry per free DOF; got shape {array.shape}"
+        )
+    if not np.all(np.isfinite(array)):
+        bad = int(np.argmax(~np.isfinite(array)))
+        label = system.dof_labels[bad] if system.dof_labels else f"DOF {bad}"
+        raise ValueError(f"{name}[{bad}] ({label}) is {array[bad]}: every entry must be finite")
+    return array
 
 
 def _contact_key(it: _Iterate) -> tuple[bytes, ...]:
@@ -167,12 +200,14 @@ def solve(
     start : (dof_count,) initial guess, e.g. the previous frame of a cycle; zero by
         default, where touching springs (zero gap) count as engaged, which is the seed's
         "much larger area assumed to initiate the calculation".
+
+    Raises ValueError when ``load`` or ``start`` is not a finite (dof_count,) array.
     """
     options = options or SolverOptions()
     tol = options.tolerance
     scale = system.dof_scale
-    load = np.asarray(load, dtype=np.float64)
-    u = np.zeros(system.dof_count) if start is None else np.array(start, dtype=np.float64)
+    load = _checked_vector("load", load, system)
+    u = np.zeros(system.dof_count) if start is None else _checked_vector("start", start, system).copy()
     it = evaluate(system, u)
     force_scale = float(np.linalg.norm(scale * load))
     if system.has_preload:
@@ -267,10 +302,7 @@ def _line_search(
     if system.has_shear:
         new = evaluate(system, trial.u)  # shear masks from the new position's contact
     else:  # without shear the trial's states are the new position's: add their force
-        force = np.zeros(system.dof_count)
-        for g, state in zip(system.groups, trial.states, strict=True):
-            force[g.columns] += group_force(g, state)
-        new = _Iterate(trial.u, trial.states, force)
+        new = _Iterate(trial.u, trial.states, internal_force(system, trial.states))
     size = float(np.linalg.norm(new.u / scale))
     ratio = float(np.linalg.norm(alpha * step / scale)) / size if size > 0 else 0.0
     return new, ratio
@@ -346,6 +378,9 @@ def solve_linear_unilateral(
     ``tests/test_solver_fast_path.py`` checks it against ``solve``.
     """
     options = options or SolverOptions()
+    load = _checked_vector("load", load, system)
+    if start is not None:
+        start = _checked_vector("start", start, system)
     if not (
         len(system.groups) == 1
         and system.tangent_is_constant
@@ -360,7 +395,7 @@ def solve_linear_unilateral(
     gaps = group.gaps_mm
     scale = system.dof_scale
     force_scale = float(np.linalg.norm(scale * load)) or 1.0
-    u = np.zeros(system.dof_count) if start is None else np.asarray(start, dtype=np.float64)
+    u = np.zeros(system.dof_count) if start is None else start
     engaged = (u @ rows_t + gaps) <= 0.0
     residuals: list[float] = []
     for attempt in range(1, FAST_PATH_MAX_SETS + 1):
@@ -374,9 +409,7 @@ def solve_linear_unilateral(
         now = (u @ rows_t + gaps) <= 0.0
         if np.array_equal(now, engaged):
             state = group_state(group, u)
-            force = np.zeros(system.dof_count)
-            force[group.columns] += group_force(group, state)
-            residual = float(np.linalg.norm(scale * (force - load))) / force_scale
+            residual = float(np.linalg.norm(scale * (internal_force(system, (state,)) - load))) / force_scale
             residuals.append(residual)
             if residual <= options.tolerance:
                 return Solution("converged", None, u, (state,), attempt, tuple(residuals), (0.0,), attempt - 1)

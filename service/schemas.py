@@ -14,6 +14,12 @@ ContractRequest = Annotated[RbsmRequest | HipRequest, Field(discriminator="analy
 
 JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
 
+#: Printable ASCII, no space: what an Idempotency-Key may hold (no NUL, nothing the
+#: database cannot store).
+IDEMPOTENCY_KEY = r"^[!-~]{1,128}$"
+#: A patient reference (header ``Patient-Ref``, query ``patient_ref``): no names, no NUL.
+PATIENT_REF = r"^[A-Za-z0-9._-]{1,64}$"
+
 EXAMPLE_REQUEST = {
     "analysis": "hip_contact",
     "geometry": {

@@ -206,9 +206,12 @@ def check_elements(geometry: HipGeometry, element_area_mm2: float, max_elements:
     )
 
 
-def preview(geometry: HipGeometry, element_area_mm2: float) -> dict:
+def preview(geometry: HipGeometry, element_area_mm2: float, max_elements: int | None = None) -> dict:
     """The articular surface described without solving: side, fitted head (mm), CE
-    angle (deg), articular and per-region areas (mm²), element count, warnings."""
+    angle (deg), articular and per-region areas (mm²), element count, warnings.
+    ``max_elements``: refused (``InputError``) above it, estimated before meshing."""
+    if max_elements is not None:
+        check_elements(geometry, element_area_mm2, max_elements)
     a = articulation_of(geometry, element_area_mm2)
     region_areas = np.bincount(a.regions, weights=a.areas_mm2, minlength=len(REGIONS))
     return {

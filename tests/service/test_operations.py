@@ -187,7 +187,12 @@ def test_json_logs_carry_job_ids_and_never_request_bodies(tmp_path):
         server.terminate()
         server.wait(30)
     lines = [line for line in log_file.read_text().splitlines() if line.strip()]
-    entries = [json.loads(line) for line in lines]  # every line is a JSON object
+    entries = []
+    for line in lines:  # every line is a JSON object
+        try:
+            entries.append(json.loads(line))
+        except ValueError:
+            raise AssertionError(f"a log line that is not JSON: {line!r} in\n{chr(10).join(lines)}") from None
     mine = [e for e in entries if e.get("job_id") == job_id]
     assert {e["status"] for e in mine} >= {"running", "succeeded"} and all(e.get("worker_id") for e in mine)
     text = log_file.read_text()

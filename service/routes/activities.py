@@ -1,0 +1,18 @@
+"""``/v1/activities``: the activity presets a hip request can name."""
+
+from __future__ import annotations
+
+from fastapi import APIRouter
+
+from dea_engine.hip.loads import describe_activities
+
+from ..dependencies import ClientDep
+from ..errors import ERRORS
+
+router = APIRouter(prefix="/v1/activities", tags=["activities"])
+
+
+@router.get("", responses=ERRORS)
+def list_activities(_client: ClientDep) -> list[dict]:
+    """The activity presets, which of their numbers are measured and which assumed."""
+    return describe_activities()

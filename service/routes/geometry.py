@@ -1,0 +1,21 @@
+"""``/v1/geometry/preview``: the articular surface without solving, for a front-end
+while a clinician digitises."""
+
+from __future__ import annotations
+
+from fastapi import APIRouter
+
+from dea_engine.hip.analysis import preview
+
+from ..dependencies import ClientDep, SettingsDep
+from ..errors import ERRORS
+from ..schemas import Preview, PreviewRequest
+
+router = APIRouter(prefix="/v1/geometry", tags=["geometry"])
+
+
+@router.post("/preview", response_model=Preview, responses=ERRORS)
+def preview_geometry(body: PreviewRequest, _client: ClientDep, settings: SettingsDep) -> Preview:
+    """Build the articular surface without solving (for a front-end while a clinician
+    digitises). Refused (422) above DEA_MAX_ELEMENTS, estimated before meshing."""
+    return Preview(**preview(body.geometry, body.mesh.element_area_mm2, max_elements=settings.max_elements))

@@ -1,0 +1,109 @@
+"""``/v1/jobs``: submit, list, read, cancel and delete jobs."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import APIRouter, Header, Query, Response
+from fastapi.responses import JSONResponse
+from sqlalchemy.exc import IntegrityError
+
+from dea_engine import InputError
+
+from .. import jobs
+from ..dependencies import ClientDep, DatabaseDep, SettingsDep
+from ..errors import ERRORS
+from ..problems import documented
+from ..schemas import EXAMPLE_REQUEST, IDEMPOTENCY_KEY, PATIENT_REF, ContractRequest, JobList, JobOut, JobStatus
+
+router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
+
+
+@router.post(
+    "",
+    status_code=202,
+    response_model=JobOut,
+    responses=ERRORS | {409: documented("Idempotency-Key reused for another request")},
+    openapi_extra={"requestBody": {"content": {"application/json": {"example": EXAMPLE_REQUEST}}}},
+)
+def submit(
+    body: ContractRequest,
+    response: Response,
+    client_id: ClientDep,
+    database: DatabaseDep,
+    settings: SettingsDep,
+    idempotency_key: Annotated[str | None, Header(alias="Idempotency-Key", pattern=IDEMPOTENCY_KEY)] = None,
+    patient_ref: Annotated[str | None, Header(alias="Patient-Ref", pattern=PATIENT_REF)] = None,
+) -> JobOut:
+    """Queue a contract request. Bad input, or a request over the service's limits
+    (elements, elements x frames), is refused here (422) and nothing is stored."""
+    request = body.model_dump(mode="json", exclude_unset=True)
+    frames = jobs.check(request, settings)
+    try:
+        with database.writing() as s:
+            job = jobs.create(s, request, settings, idempotency_key, client_id, patient_ref, frames=frames)
+            s.flush()
+    except IntegrityError:
+        # Another request with the same Idempotency-Key committed first: its job is the answer.
+        with database.reading() as s:
+            job = jobs.repeated(s, request, idempotency_key, client_id)
+    response.headers["Location"] = f"/v1/jobs/{job.id}"  # committed: the job is stored
+    return jobs.job_out(job)
+
+
+@router.get("", response_model=JobList, responses=ERRORS)
+def list_jobs(
+    client_id: ClientDep,
+    database: DatabaseDep,
+    status: JobStatus | None = None,
+    limit: Annotated[int, Query(ge=1, le=500)] = 50,
+    cursor: Annotated[str | None, Query(min_length=4, max_length=200, pattern=r"^[A-Za-z0-9_=-]+$")] = None,
+    patient_ref: Annotated[str | None, Query(pattern=PATIENT_REF)] = None,
+) -> JobList:
+    """This client's jobs, newest first, a page at a time (``next_cursor``)."""
+    try:
+        with database.reading() as s:
+            rows, next_cursor = jobs.listing(s, status, limit, cursor, client_id, patient_ref)
+    except ValueError as exc:
+        raise InputError.at("cursor", str(exc)) from None
+    return JobList(items=[jobs.job_out(j) for j in rows], next_cursor=next_cursor)
+
+
+@router.get("/{job_id}", response_model=JobOut, responses=ERRORS)
+def get_job(job_id: str, client_id: ClientDep, database: DatabaseDep) -> JobOut:
+    """A job's status, progress, timestamps, attempts and error."""
+    with database.reading() as s:
+        return jobs.job_out(jobs.get(s, job_id, client_id))
+
+
+@router.delete(
+    "/{job_id}",
+    responses=ERRORS
+    | {
+        200: {"model": JobOut, "description": "was queued or running: cancelled, then deleted"},
+        204: {"description": "was finished: deleted"},
+    },
+)
+def delete_job(job_id: str, client_id: ClientDep, database: DatabaseDep):
+    """Delete a job, its request and its result; it is 404 afterwards. A queued or
+    running job is cancelled first (its worker stops and writes nothing) and the
+    answer is the job as it ended (200, ``cancelled``); a finished job is 204. To stop
+    a job and keep it readable, use ``POST /v1/jobs/{id}/cancel``."""
+    with database.writing() as s:
+        ended = jobs.delete_job(s, job_id, client_id)
+    if ended is None:
+        return Response(status_code=204)
+    return JSONResponse(ended.model_dump())
+
+
+@router.post(
+    "/{job_id}/cancel",
+    response_model=JobOut,
+    responses=ERRORS | {409: documented("the job has already succeeded or failed")},
+)
+def cancel_job(job_id: str, client_id: ClientDep, database: DatabaseDep) -> JobOut:
+    """Stop a queued or running job and keep it, readable as ``cancelled`` (its worker
+    stops at its next lease renewal and writes nothing). Cancelling a cancelled job
+    returns it unchanged; a job that succeeded or failed is 409."""
+    with database.writing() as s:
+        return jobs.job_out(jobs.cancel(s, job_id, client_id))

@@ -1,0 +1,120 @@
+"""``/v1/jobs/{id}/result``: the contract result, and a hip result's PNG and GLB."""
+
+from __future__ import annotations
+
+import zlib
+from collections.abc import Iterator
+from typing import Annotated
+
+from fastapi import APIRouter, Query, Request, Response
+from fastapi.responses import StreamingResponse
+
+from dea_engine.result_schemas import ContractResult
+
+from .. import jobs
+from ..dependencies import ClientDep, Database, DatabaseDep, SettingsDep
+from ..errors import ERRORS
+from ..problems import documented
+from ..settings import Settings
+from ..store import unpack
+
+router = APIRouter(prefix="/v1/jobs/{job_id}", tags=["jobs"])
+
+NOT_READY = documented("the job has not succeeded: not finished, failed or cancelled")
+NOT_DRAWN = documented(
+    "the job has not succeeded, is not a hip_contact result, or has more elements than DEA_MAX_PICTURE_ELEMENTS"
+)
+#: A case label, as the contract's ``Name`` (1 to 200 characters).
+CaseLabel = Annotated[str | None, Query(min_length=1, max_length=200, description="a case label (default: the peak)")]
+
+
+def _binary(media_type: str, description: str) -> dict:
+    return {"content": {media_type: {"schema": {"type": "string", "format": "binary"}}}, "description": description}
+
+
+@router.get(
+    "/result",
+    responses=ERRORS | {200: {"model": ContractResult, "description": "the contract result"}, 409: NOT_READY},
+)
+def get_result(job_id: str, request: Request, client_id: ClientDep, database: DatabaseDep) -> Response:
+    """The contract result, gzip-encoded when the client accepts it."""
+    with database.reading() as s:
+        blob = jobs.result_blob(s, job_id, client_id)
+    if accepts_gzip(request.headers.get("accept-encoding", "")):
+        return Response(
+            blob, media_type="application/json", headers={"Content-Encoding": "gzip", "Vary": "Accept-Encoding"}
+        )
+    # Decompressed as it is sent: a large result is never whole in memory here.
+    return StreamingResponse(gunzip_chunks(blob), media_type="application/json", headers={"Vary": "Accept-Encoding"})
+
+
+@router.get(
+    "/result.png",
+    response_class=Response,
+    responses=ERRORS | {200: _binary("image/png", "pressure map"), 409: NOT_DRAWN},
+)
+def get_result_png(
+    job_id: str, client_id: ClientDep, database: DatabaseDep, settings: SettingsDep, case: CaseLabel = None
+) -> Response:
+    """A hip case's pressure map (the peak case unless ``case`` names one)."""
+    from dea_engine.hip.pictures import pressure_map_png  # matplotlib: loaded when first drawn
+
+    result = _drawable_result(database, settings, job_id, client_id)
+    return Response(pressure_map_png(result, case), media_type="image/png")
+
+
+@router.get(
+    "/result.glb",
+    response_class=Response,
+    responses=ERRORS | {200: _binary("model/gltf-binary", "3D model"), 409: NOT_DRAWN},
+)
+def get_result_glb(
+    job_id: str, client_id: ClientDep, database: DatabaseDep, settings: SettingsDep, case: CaseLabel = None
+) -> Response:
+    """The acetabulum with a case's pressure as vertex colours (binary glTF)."""
+    from dea_engine.hip.pictures import pressure_glb
+
+    result = _drawable_result(database, settings, job_id, client_id)
+    return Response(pressure_glb(result, case), media_type="model/gltf-binary")
+
+
+def _drawable_result(database: Database, settings: Settings, job_id: str, client_id: str | None) -> dict:
+    """The stored hip result, if it is small enough to draw here, read in a transaction
+    of its own (drawing it takes none)."""
+    with database.reading() as s:
+        blob = jobs.result_blob(s, job_id, client_id)
+    result = unpack(blob)
+    if result.get("analysis") != "hip_contact":
+        raise jobs.Conflict("pictures are drawn for hip_contact results only")
+    elements = len(result["mesh"]["faces"])
+    if elements > settings.max_picture_elements:
+        raise jobs.Conflict(
+            f"this result has {elements} elements; the service draws at most {settings.max_picture_elements} "
+            "(DEA_MAX_PICTURE_ELEMENTS): fetch the result and draw it with `dea solve --png`"
+        )
+    return result
+
+
+def accepts_gzip(accept_encoding: str) -> bool:
+    """Whether an Accept-Encoding header accepts gzip (``gzip;q=0`` refuses it; RFC 9110)."""
+    for part in accept_encoding.lower().split(","):
+        name, _, params = part.strip().partition(";")
+        if name.strip() in ("gzip", "*"):
+            q = params.strip().removeprefix("q=") if params.strip().startswith("q=") else "1"
+            try:
+                return float(q) > 0
+            except ValueError:
+                return False
+    return False
+
+
+def gunzip_chunks(blob: bytes, chunk: int = 256 * 1024) -> Iterator[bytes]:
+    """The decompressed bytes of a gzip blob, a piece at a time."""
+    inflater = zlib.decompressobj(wbits=31)
+    for start in range(0, len(blob), chunk):
+        piece = inflater.decompress(blob[start : start + chunk])
+        if piece:
+            yield piece
+    tail = inflater.flush()
+    if tail:
+        yield tail
