@@ -88,3 +88,22 @@ def wait_ready(base: str, workers: int = 2, timeout: float = 60.0, process=None,
         time.sleep(0.1)
     log = log_path.read_text() if log_path is not None and log_path.exists() else ""
     pytest.fail(f"dea serve at {base} did not become ready with {workers} workers: {log[-3000:]}")
+
+
+@pytest.fixture
+def live_server(tmp_path):
+    """Start live ``dea`` processes (``tests.service.live.LiveServer.start``'s arguments
+    but the folder, which is the test's ``tmp_path``); each is stopped at the end."""
+    from tests.service.live import LiveServer
+
+    started: list[LiveServer] = []
+
+    def start(database_url: str | None = None, **kwargs) -> LiveServer:
+        url = database_url or f"sqlite:///{tmp_path / 'dea.sqlite3'}"
+        server = LiveServer.start(tmp_path, url, **kwargs)
+        started.append(server)
+        return server
+
+    yield start
+    for server in reversed(started):
+        server.stop()

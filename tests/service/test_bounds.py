@@ -13,18 +13,19 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
 
 from bench_bounds import API_BUDGET_MB, attack
-from bench_service import process_rss_mb, start_serve
+from bench_service import process_rss_mb
+
+from tests.service.live import LiveServer
 
 
 @pytest.mark.slow
 def test_no_request_takes_the_api_past_its_memory_budget(tmp_path):
-    server, base = start_serve(f"sqlite:///{tmp_path / 'b.sqlite3'}", str(tmp_path), workers=1)
+    server = LiveServer.start(tmp_path, f"sqlite:///{tmp_path / 'b.sqlite3'}", workers=1, auth_mode="keyless")
     try:
-        report = attack(base)
-        peak = process_rss_mb(server.pid, "VmHWM")
+        report = attack(server.base)
+        peak = process_rss_mb(server.process.pid, "VmHWM")
     finally:
-        server.terminate()
-        server.wait(30)
+        server.stop()
     for name, field in (("huge job", "mesh.element_area_mm2"), ("many frames", "loads")):
         assert report[name]["statuses"] == [422] and report[name]["field"] == field, name
     assert report["huge preview"]["statuses"] == [422] and report["huge preview"]["field"] == "mesh.element_area_mm2"

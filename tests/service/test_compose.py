@@ -18,8 +18,8 @@ import yaml
 from sqlalchemy.engine import make_url
 
 from tests.service.conftest import POSTGRES_URL, reset_postgres
+from tests.service.live import free_port
 from tests.service.test_container import _instructions
-from tests.service.test_end_to_end import free_port
 
 ROOT = Path(__file__).resolve().parents[2]
 COMPOSE = yaml.safe_load((ROOT / "compose.yaml").read_text())

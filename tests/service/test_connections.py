@@ -3,10 +3,8 @@ connections trickling headers stayed open for ever; 20,400 half-open connections
 the file descriptors, `/healthz` timed out, and asyncio logged a traceback for every
 refused accept (160 MB in 35 s). Each test below fails there."""
 
-import os
 import resource
 import socket
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -15,9 +13,8 @@ import httpx
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
 
-from bench_service import start_serve
 
-from tests.service.test_end_to_end import free_port
+from tests.service.live import LiveServer
 
 
 def _closed(sock: socket.socket) -> bool:
@@ -41,15 +38,16 @@ def _trickling(port: int, count: int) -> list[socket.socket]:
 
 
 def test_header_deadline_body_deadline_and_connection_cap(tmp_path):
-    server, base = start_serve(
+    server = LiveServer.start(
+        tmp_path,
         f"sqlite:///{tmp_path / 'c.sqlite3'}",
-        str(tmp_path),
         workers=0,
-        header_timeout_seconds="1.5",
-        body_timeout_seconds="1.5",
-        max_connections="30",
+        auth_mode="keyless",
+        header_timeout_seconds=1.5,
+        body_timeout_seconds=1.5,
+        max_connections=30,
     )
-    port = int(base.rsplit(":", 1)[1])
+    base, port = server.base, server.port
     try:
         slow = _trickling(port, 20)
         time.sleep(0.3)
@@ -77,40 +75,24 @@ def test_header_deadline_body_deadline_and_connection_cap(tmp_path):
         for s in slow + held:
             s.close()
     finally:
-        server.terminate()
-        server.wait(30)
+        server.stop()
 
 
 def test_running_out_of_file_descriptors_is_logged_once_per_interval(tmp_path):
-    port = free_port()
-    log = tmp_path / "serve.log"
-
     def few_descriptors():
         resource.setrlimit(resource.RLIMIT_NOFILE, (128, 128))
 
-    env = os.environ | {
-        "DEA_DATABASE_URL": f"sqlite:///{tmp_path / 'f.sqlite3'}",
-        "DEA_PORT": str(port),
-        "DEA_WORKERS": "0",
-        "DEA_AUTH_MODE": "keyless",
-        "DEA_HEADER_TIMEOUT_SECONDS": "60",
-    }
-    server = subprocess.Popen(
-        [sys.executable, "-m", "service.cli", "serve"],
-        env=env,
-        cwd=tmp_path,
-        stdout=open(log, "w"),
-        stderr=subprocess.STDOUT,
+    server = LiveServer.start(
+        tmp_path,
+        f"sqlite:///{tmp_path / 'f.sqlite3'}",
+        workers=0,
+        auth_mode="keyless",
+        header_timeout_seconds=60,
         preexec_fn=few_descriptors,
     )
+    port, log = server.port, server.log_path
     sockets: list[socket.socket] = []
     try:
-        for _ in range(300):
-            try:
-                if httpx.get(f"http://127.0.0.1:{port}/healthz", timeout=1).status_code == 200:
-                    break
-            except httpx.TransportError:
-                time.sleep(0.1)
         for _ in range(400):  # more than the server's 128 descriptors
             try:
                 sockets.append(socket.create_connection(("127.0.0.1", port), timeout=1))
@@ -128,5 +110,4 @@ def test_running_out_of_file_descriptors_is_logged_once_per_interval(tmp_path):
     finally:
         for s in sockets:
             s.close()
-        server.terminate()
-        server.wait(30)
+        server.stop()

@@ -5,7 +5,6 @@ its time or memory limit, and the PostgreSQL server going away and coming back."
 import os
 import signal
 import subprocess
-import sys
 import time
 from pathlib import Path
 
@@ -14,9 +13,9 @@ import pytest
 from sqlalchemy import create_engine, text
 from sqlalchemy.engine import make_url
 
-from tests.service.conftest import POSTGRES_URL, reset_postgres, wait_ready
+from tests.service.conftest import POSTGRES_URL, reset_postgres
+from tests.service.live import LiveServer
 from tests.service.tcp_proxy import ProxyProcess
-from tests.service.test_end_to_end import free_port
 
 #: About 400,000 elements: a job of a second or two, long enough to be caught running.
 SLOW = {
@@ -29,7 +28,6 @@ QUICK = {**SLOW, "mesh": {"element_area_mm2": 4.0}}
 #: SLOW is over the service's default limits (DEA_MAX_ELEMENTS 100,000, a 1 GB compute
 #: process): these tests raise them, as an operator of a larger machine would.
 ROOMY = {"max_elements": 500_000, "job_memory_mb": 4096}
-ROOMY_ENV = {f"DEA_{name.upper()}": str(value) for name, value in ROOMY.items()}
 
 
 def _database(kind: str, tmp_path: Path) -> str:
@@ -39,24 +37,8 @@ def _database(kind: str, tmp_path: Path) -> str:
     return POSTGRES_URL
 
 
-def _start(url: str, port: int, tmp_path: Path, lease: float) -> subprocess.Popen:
-    env = os.environ | {
-        "DEA_DATABASE_URL": url,
-        "DEA_PORT": str(port),
-        "DEA_LEASE_SECONDS": str(lease),
-        "DEA_WORKER_HEARTBEAT_SECONDS": "0.5",
-        **ROOMY_ENV,
-    }
-    process = subprocess.Popen(
-        [sys.executable, "-m", "service.cli", "serve"],
-        env=env,
-        cwd=tmp_path,
-        stdout=open(tmp_path / "serve.log", "a"),
-        stderr=subprocess.STDOUT,
-        start_new_session=True,
-    )
-    wait_ready(f"http://127.0.0.1:{port}", 2, process=process, log_path=tmp_path / "serve.log")
-    return process
+def _start(url: str, tmp_path: Path, lease: float, port: int | None = None) -> LiveServer:
+    return LiveServer.start(tmp_path, url, port=port, lease_seconds=lease, worker_heartbeat_seconds=0.5, **ROOMY)
 
 
 def _owner_pid(url: str, job_id: str) -> int:
@@ -83,9 +65,8 @@ def _wait(base: str, job_id: str, wanted: set[str], timeout: float = 120.0) -> d
 @pytest.mark.parametrize("kind", ["sqlite", "postgresql"])
 def test_worker_killed_mid_job_is_replaced_and_the_job_finishes_once(kind, tmp_path):
     url = _database(kind, tmp_path)
-    port = free_port()
-    base = f"http://127.0.0.1:{port}"
-    server = _start(url, port, tmp_path, lease=2.0)
+    server = _start(url, tmp_path, lease=2.0)
+    base = server.base
     try:
         job_id = httpx.post(f"{base}/v1/jobs", json=SLOW, timeout=60).json()["id"]
         _wait(base, job_id, {"running"})
@@ -110,30 +91,26 @@ def test_worker_killed_mid_job_is_replaced_and_the_job_finishes_once(kind, tmp_p
             time.sleep(0.1)
         assert computing and not any(Path(f"/proc/{pid}").exists() for pid in computing)
     finally:
-        os.killpg(server.pid, signal.SIGTERM)
-        server.wait(30)
+        server.stop()
 
 
 @pytest.mark.parametrize("kind", ["sqlite", "postgresql"])
 def test_everything_killed_and_restarted_finishes_every_job(kind, tmp_path):
     url = _database(kind, tmp_path)
-    port = free_port()
-    base = f"http://127.0.0.1:{port}"
-    server = _start(url, port, tmp_path, lease=2.0)
+    server = _start(url, tmp_path, lease=2.0)
+    base = server.base
     ids = [httpx.post(f"{base}/v1/jobs", json=SLOW, timeout=60).json()["id"] for _ in range(2)]
     ids += [httpx.post(f"{base}/v1/jobs", json=QUICK, timeout=60).json()["id"] for _ in range(20)]
     _wait(base, ids[0], {"running"})
-    os.killpg(server.pid, signal.SIGKILL)  # the API and every worker, with no chance to clean up
-    server.wait(30)
+    server.kill()  # the API and every worker, with no chance to clean up
     time.sleep(0.5)
-    server = _start(url, port, tmp_path, lease=2.0)
+    server = _start(url, tmp_path, lease=2.0, port=server.port)
     try:
         jobs = [_wait(base, job_id, {"succeeded", "failed", "cancelled"}) for job_id in ids]
         assert [j["status"] for j in jobs] == ["succeeded"] * len(ids)
         assert jobs[0]["attempts"] == 2  # the one that was running when everything died
     finally:
-        os.killpg(server.pid, signal.SIGTERM)
-        server.wait(30)
+        server.stop()
 
 
 @pytest.mark.parametrize("kind", ["sqlite", "postgresql"])
@@ -142,9 +119,8 @@ def test_a_running_job_deleted_stops_its_computation_and_comes_back_never(kind, 
     process at its next renewal and writes nothing, and goes on with the next job. The
     compute process is held (SIGSTOP) so that the job is surely still running."""
     url = _database(kind, tmp_path)
-    port = free_port()
-    base = f"http://127.0.0.1:{port}"
-    server = _start(url, port, tmp_path, lease=2.0)
+    server = _start(url, tmp_path, lease=2.0)
+    base = server.base
     try:
         doomed = httpx.post(f"{base}/v1/jobs", json=SLOW, timeout=60).json()["id"]
         _wait(base, doomed, {"running"})
@@ -176,8 +152,7 @@ def test_a_running_job_deleted_stops_its_computation_and_comes_back_never(kind, 
             engine.dispose()
         assert left == set(after)  # nothing of the deleted job came back
     finally:
-        os.killpg(server.pid, signal.SIGTERM)
-        server.wait(30)
+        server.stop()
 
 
 def _enqueue(settings, request) -> str:
@@ -296,9 +271,8 @@ def test_postgresql_going_away_gives_503s_and_everything_recovers_by_itself(tmp_
     reset_postgres(POSTGRES_URL)
     proxy = ProxyProcess(make_url(POSTGRES_URL).port or 5432)
     url = make_url(POSTGRES_URL).set(port=proxy.port).render_as_string(hide_password=False)
-    port = free_port()
-    base = f"http://127.0.0.1:{port}"
-    server = _start(url, port, tmp_path, lease=30.0)  # a lease that outlasts the outage
+    server = _start(url, tmp_path, lease=30.0)
+    base = server.base  # a lease that outlasts the outage
     try:
         slow = httpx.post(f"{base}/v1/jobs", json=SLOW, timeout=60).json()["id"]
         quick = [httpx.post(f"{base}/v1/jobs", json=QUICK, timeout=60).json()["id"] for _ in range(5)]
@@ -348,8 +322,7 @@ def test_postgresql_going_away_gives_503s_and_everything_recovers_by_itself(tmp_
             "auth": "keyless",
         }
     finally:
-        os.killpg(server.pid, signal.SIGTERM)
-        server.wait(30)
+        server.stop()
         proxy.close()
 
 

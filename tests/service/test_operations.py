@@ -149,43 +149,23 @@ def test_prune_deletes_only_old_finished_jobs(settings):
     assert bad.returncode == 2 and "--older-than" in bad.stderr
 
 
-def test_json_logs_carry_job_ids_and_never_request_bodies(tmp_path):
+def test_json_logs_carry_job_ids_and_never_request_bodies(live_server):
     import json
-    import os
 
     import httpx
 
-    from tests.service.conftest import wait_ready
-    from tests.service.test_end_to_end import free_port
-
-    port = free_port()
-    env = os.environ | {
-        "DEA_DATABASE_URL": f"sqlite:///{tmp_path / 'dea.sqlite3'}",
-        "DEA_PORT": str(port),
-        "DEA_LOG_FORMAT": "json",
-    }
-    log_file = tmp_path / "serve.log"
-    server = subprocess.Popen(
-        [sys.executable, "-m", "service.cli", "serve"],
-        env=env,
-        cwd=tmp_path,
-        stdout=open(log_file, "w"),
-        stderr=subprocess.STDOUT,
-    )
-    try:
-        base = f"http://127.0.0.1:{port}"
-        wait_ready(base, 2, process=server)
-        secret = {**SMALL, "loads": {"cases": [{"label": "PatientSmithLeftHip", "force_n": [0, 1000, 0]}]}}
-        job_id = httpx.post(f"{base}/v1/jobs", json=secret, headers={"Patient-Ref": "P-7"}).json()["id"]
-        for _ in range(300):
-            if httpx.get(f"{base}/v1/jobs/{job_id}").json()["status"] == "succeeded":
-                break
-            time.sleep(0.02)
-        assert httpx.get(f"{base}/v1/jobs", params={"patient_ref": "P-7"}).json()["items"][0]["id"] == job_id
-        time.sleep(0.3)
-    finally:
-        server.terminate()
-        server.wait(30)
+    server = live_server(log_format="json")
+    base = server.base
+    secret = {**SMALL, "loads": {"cases": [{"label": "PatientSmithLeftHip", "force_n": [0, 1000, 0]}]}}
+    job_id = httpx.post(f"{base}/v1/jobs", json=secret, headers={"Patient-Ref": "P-7"}).json()["id"]
+    for _ in range(300):
+        if httpx.get(f"{base}/v1/jobs/{job_id}").json()["status"] == "succeeded":
+            break
+        time.sleep(0.02)
+    assert httpx.get(f"{base}/v1/jobs", params={"patient_ref": "P-7"}).json()["items"][0]["id"] == job_id
+    time.sleep(0.3)
+    server.stop()
+    log_file = server.log_path
     lines = [line for line in log_file.read_text().splitlines() if line.strip()]
     entries = []
     for line in lines:  # every line is a JSON object

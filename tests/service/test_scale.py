@@ -1,9 +1,6 @@
 """Many machines: 3 `dea worker` processes of concurrency 2 share one PostgreSQL and drain
 1,000 jobs, each claimed and finished exactly once."""
 
-import os
-import subprocess
-import sys
 import time
 
 import pytest
@@ -25,24 +22,14 @@ SMALL = {
 
 
 @pytest.mark.soak
-def test_three_worker_processes_drain_a_thousand_jobs_once_each(tmp_path):
+def test_three_worker_processes_drain_a_thousand_jobs_once_each(live_server):
     reset_postgres(POSTGRES_URL)
     settings = Settings(database_url=POSTGRES_URL)
     upgrade(settings)
     with transaction(session_factory(make_engine(POSTGRES_URL))) as session:
         for _ in range(1000):
             create(session, SMALL, settings, None)
-    env = os.environ | {"DEA_DATABASE_URL": POSTGRES_URL}
-    workers = [
-        subprocess.Popen(
-            [sys.executable, "-m", "service.cli", "worker", "--concurrency", "2"],
-            env=env,
-            cwd=tmp_path,
-            stdout=open(tmp_path / f"w{k}.log", "w"),
-            stderr=subprocess.STDOUT,
-        )
-        for k in range(3)
-    ]
+    workers = [live_server(POSTGRES_URL, command=("worker", "--concurrency", "2"), wait=False) for _ in range(3)]
     engine = create_engine(POSTGRES_URL)
     try:
         deadline = time.monotonic() + 300
@@ -59,9 +46,7 @@ def test_three_worker_processes_drain_a_thousand_jobs_once_each(tmp_path):
             owners = connection.execute(text("SELECT count(DISTINCT host || pid) FROM workers")).scalar_one()
     finally:
         for w in workers:
-            w.terminate()
-        for w in workers:
-            w.wait(60)
+            w.stop(60)
         engine.dispose()
     assert len(rows) == 1000
     assert {(status, attempts) for status, attempts, _ in rows} == {("succeeded", 1)}  # each claimed once

@@ -155,26 +155,18 @@ def test_a_live_server_on_every_address_stays_closed_when_its_last_key_is_revoke
     """Finding 1 as reported: `dea keys create k1; DEA_HOST=0.0.0.0 dea serve`, then
     `dea keys revoke k1`: the old code then listed the keyless jobs and took keyless
     POSTs. Here the default mode (keys) on 0.0.0.0, reached through loopback."""
-    from tests.service.conftest import wait_ready
-    from tests.service.test_end_to_end import free_port
+    from tests.service.live import LiveServer
 
     url = f"sqlite:///{tmp_path / 'dea.sqlite3'}"
     env = {"DEA_DATABASE_URL": url, "PATH": "/usr/bin:/bin"}
     dea = [sys.executable, "-m", "service.cli"]
     key = subprocess.run([*dea, "keys", "create", "k1"], env=env, capture_output=True, text=True, timeout=120)
     key = key.stdout.strip()
-    port = free_port()
-    log = tmp_path / "serve.log"
-    server = subprocess.Popen(
-        [*dea, "serve", "--workers", "1"],
-        env=env | {"DEA_HOST": "0.0.0.0", "DEA_PORT": str(port)},
-        stdout=open(log, "w"),
-        stderr=subprocess.STDOUT,
-        cwd=tmp_path,
+    server = LiveServer.start(
+        tmp_path, url, command=("serve", "--workers", "1"), workers=1, host="0.0.0.0", auth_mode="keys"
     )
-    base = f"http://127.0.0.1:{port}"
+    base = server.base
     try:
-        wait_ready(base, workers=1, process=server, log_path=log)
         assert httpx.get(f"{base}/v1/jobs").status_code == 401
         assert httpx.post(f"{base}/v1/jobs", json=SMALL, headers=_auth(key)).status_code == 202
         assert subprocess.run([*dea, "keys", "revoke", "k1"], env=env, timeout=120).returncode == 0
@@ -184,8 +176,7 @@ def test_a_live_server_on_every_address_stays_closed_when_its_last_key_is_revoke
         assert httpx.get(f"{base}/v1/jobs", headers=_auth(key)).status_code == 401
         assert httpx.get(f"{base}/readyz").json()["auth"] == "keys"
     finally:
-        server.terminate()
-        server.wait(30)
+        server.stop()
 
 
 def test_invalid_keys_are_rate_limited_per_address(tmp_path, backend):
