@@ -1,21 +1,32 @@
-# syntax=docker/dockerfile:1
 # The DEA service: `dea serve` (API and 2 workers) on SQLite in /data, port 8000.
 # For PostgreSQL and workers on other machines, set DEA_DATABASE_URL and run
 # `dea worker` from the same image (see README, Deployment).
+#
+# Build arguments (both optional):
+#   BASE        the base image, python:3.11-slim by default; any Debian-like image with
+#               python3 (3.11+) and its venv module, e.g. one made by debootstrap where
+#               Docker Hub cannot be reached (tests/service/test_image.py does that).
+#   WHEELHOUSE  a folder of the build context holding the project's wheel and every
+#               dependency's (`pip wheel '.[service]' -w FOLDER`): the image then builds
+#               with no network at all (`docker build --network none`), as an air-gapped
+#               hospital needs. Empty (the default): pip installs from PyPI.
+ARG BASE=python:3.11-slim
 
-FROM python:3.11-slim AS build
+FROM ${BASE} AS build
+ARG WHEELHOUSE=
 WORKDIR /src
-COPY pyproject.toml README.md alembic.ini ./
-COPY dea_engine ./dea_engine
-COPY service ./service
-COPY migrations ./migrations
-RUN python -m venv /opt/dea \
-    && /opt/dea/bin/pip install --no-cache-dir ".[service]"
+COPY . ./
+RUN python3 -m venv /opt/dea \
+    && if [ -n "$WHEELHOUSE" ]; then \
+         /opt/dea/bin/pip install --no-cache-dir --no-index --find-links "/src/$WHEELHOUSE" "dea-engine[service]"; \
+       else \
+         /opt/dea/bin/pip install --no-cache-dir ".[service]"; \
+       fi
 
-FROM python:3.11-slim
+FROM ${BASE}
 RUN groupadd --system --gid 10001 dea \
     && useradd --system --uid 10001 --gid dea --home-dir /app --shell /usr/sbin/nologin dea \
-    && mkdir -p /data /app && chown 10001:10001 /data
+    && mkdir -p /data /app && chown 10001:10001 /data /app
 # The migrations are inside the package (service.migrations): nothing else to copy.
 COPY --from=build /opt/dea /opt/dea
 ENV PATH="/opt/dea/bin:${PATH}" \

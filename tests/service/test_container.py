@@ -1,7 +1,8 @@
 """The Dockerfile: hadolint-clean, and its command works from a fresh virtual environment.
 
-No Docker engine runs here, so the image's recipe is replayed instead. The project is
-built as a wheel and installed into a new venv, as the build stage does. The Dockerfile's
+The image itself is built and run in ``test_image.py`` (a soak test: it takes minutes).
+Here, in seconds, the image's recipe is replayed: the project is built as a wheel and
+installed into a new venv, as the build stage does. The Dockerfile's
 own ENV, CMD and HEALTHCHECK, parsed from it, are run on loopback from an empty folder
 outside the repository: the wheel is the whole product (issue 10: its migrations ship
 inside it, as ``service.migrations``; the image used to copy them beside it and point
@@ -44,7 +45,9 @@ def _instructions() -> dict:
 def test_dockerfile_is_what_the_issue_asks():
     text = DOCKERFILE.read_text()
     parts = _instructions()
-    assert text.count("\nFROM python:3.11-slim") + text.startswith("FROM python:3.11-slim") >= 2  # multi-stage
+    assert "\nARG BASE=python:3.11-slim\n" in text  # the default base; debootstrap's where Docker Hub is away
+    assert text.count("\nFROM ${BASE}") == 2 and "AS build" in text  # multi-stage
+    assert "ARG WHEELHOUSE=" in text and "--no-index" in text  # builds offline from a wheelhouse
     assert parts["user"] != "0" and not parts["user"].startswith("root")
     assert 'VOLUME ["/data"]' in text and parts["cmd"] == ["dea", "serve"]
     assert parts["env"]["DEA_HOST"] == "0.0.0.0" and parts["env"]["DEA_DATABASE_URL"].startswith("sqlite:////data/")
