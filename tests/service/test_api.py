@@ -52,7 +52,11 @@ def test_submit_poll_and_fetch(client, settings):
 
     assert result == json.loads(json.dumps(run(SMALL)))  # the contract result, exactly as the engine gives it
     zipped = client.get(f"/v1/jobs/{job['id']}/result", headers={"Accept-Encoding": "gzip"})
-    assert zipped.status_code == 200
+    assert zipped.status_code == 200  # (this test checked only that, issue 10: it could not fail)
+    assert zipped.headers["content-encoding"] == "gzip" and zipped.headers["vary"] == "Accept-Encoding"
+    assert zipped.json() == result  # the client undid the gzip: the same result
+    plain = client.get(f"/v1/jobs/{job['id']}/result", headers={"Accept-Encoding": "identity"})
+    assert "content-encoding" not in plain.headers and plain.json() == result
 
 
 def test_bad_input_is_refused_at_the_door_and_nothing_is_stored(client, settings):
