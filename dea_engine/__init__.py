@@ -9,8 +9,23 @@ stages behind it are, in pipeline order: ``schemas`` (the request contract) ->
 ``solver`` (eq. 23–31 with contact iteration) -> ``results``.
 """
 
-from .api import run, validate
+from typing import TYPE_CHECKING
+
 from .errors import FieldProblem, InputError
 from .version import __version__
 
+if TYPE_CHECKING:
+    from .api import run, validate
+
 __all__ = ["FieldProblem", "InputError", "__version__", "run", "validate"]
+
+
+def __getattr__(name: str):
+    """``run`` and ``validate`` load the engine (numpy, scipy, trimesh: about a second)
+    when first used, not on ``import dea_engine``: the ``dea`` command, and every worker
+    process spawned from it, starts without paying for what it may not need (PEP 562)."""
+    if name in ("run", "validate"):
+        from . import api
+
+        return getattr(api, name)
+    raise AttributeError(f"module 'dea_engine' has no attribute {name!r}")

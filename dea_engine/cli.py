@@ -24,7 +24,6 @@ import sys
 from pathlib import Path
 from typing import TextIO
 
-from .api import run, validate
 from .errors import InputError
 from .version import __version__
 
@@ -238,6 +237,8 @@ def run_command(args: argparse.Namespace) -> int:
 
         print(json.dumps(describe_activities(), indent=1) if args.json else "\n".join(activities_lines()))
         return 0
+    from .api import run, validate  # the engine loads with the command that needs it
+
     try:
         request = read_request(args.request)
         base = Path.cwd() if args.request == "-" else Path(args.request).resolve().parent

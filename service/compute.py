@@ -54,7 +54,7 @@ def _initialise(progress, memory_mb: int | None, parent: int) -> None:
     if memory_mb:
         limit = memory_mb * 1024 * 1024
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
-    import dea_engine  # noqa: F401 - loaded once, not per job
+    import dea_engine.api  # noqa: F401 - the engine (numpy, scipy, trimesh) loaded once, not per job
 
 
 def _solve(request_gz: bytes) -> tuple[str, object, int]:

@@ -37,8 +37,9 @@ def _database(kind: str, tmp_path: Path) -> str:
     return POSTGRES_URL
 
 
-def _start(url: str, tmp_path: Path, lease: float, port: int | None = None) -> LiveServer:
-    return LiveServer.start(tmp_path, url, port=port, lease_seconds=lease, worker_heartbeat_seconds=0.5, **ROOMY)
+def _start(live_server, url: str, lease: float, port: int | None = None) -> LiveServer:
+    """`dea serve` through the ``live_server`` fixture: stopped at the end whatever happens."""
+    return live_server(url, port=port, lease_seconds=lease, worker_heartbeat_seconds=0.5, **ROOMY)
 
 
 def _owner_pid(url: str, job_id: str) -> int:
@@ -63,9 +64,9 @@ def _wait(base: str, job_id: str, wanted: set[str], timeout: float = 120.0) -> d
 
 
 @pytest.mark.parametrize("kind", ["sqlite", "postgresql"])
-def test_worker_killed_mid_job_is_replaced_and_the_job_finishes_once(kind, tmp_path):
+def test_worker_killed_mid_job_is_replaced_and_the_job_finishes_once(kind, tmp_path, live_server):
     url = _database(kind, tmp_path)
-    server = _start(url, tmp_path, lease=2.0)
+    server = _start(live_server, url, lease=2.0)
     base = server.base
     try:
         job_id = httpx.post(f"{base}/v1/jobs", json=SLOW, timeout=60).json()["id"]
@@ -95,16 +96,16 @@ def test_worker_killed_mid_job_is_replaced_and_the_job_finishes_once(kind, tmp_p
 
 
 @pytest.mark.parametrize("kind", ["sqlite", "postgresql"])
-def test_everything_killed_and_restarted_finishes_every_job(kind, tmp_path):
+def test_everything_killed_and_restarted_finishes_every_job(kind, tmp_path, live_server):
     url = _database(kind, tmp_path)
-    server = _start(url, tmp_path, lease=2.0)
+    server = _start(live_server, url, lease=2.0)
     base = server.base
     ids = [httpx.post(f"{base}/v1/jobs", json=SLOW, timeout=60).json()["id"] for _ in range(2)]
     ids += [httpx.post(f"{base}/v1/jobs", json=QUICK, timeout=60).json()["id"] for _ in range(20)]
     _wait(base, ids[0], {"running"})
     server.kill()  # the API and every worker, with no chance to clean up
     time.sleep(0.5)
-    server = _start(url, tmp_path, lease=2.0, port=server.port)
+    server = _start(live_server, url, lease=2.0, port=server.port)
     try:
         jobs = [_wait(base, job_id, {"succeeded", "failed", "cancelled"}) for job_id in ids]
         assert [j["status"] for j in jobs] == ["succeeded"] * len(ids)
@@ -114,12 +115,12 @@ def test_everything_killed_and_restarted_finishes_every_job(kind, tmp_path):
 
 
 @pytest.mark.parametrize("kind", ["sqlite", "postgresql"])
-def test_a_running_job_deleted_stops_its_computation_and_comes_back_never(kind, tmp_path):
+def test_a_running_job_deleted_stops_its_computation_and_comes_back_never(kind, tmp_path, live_server):
     """DELETE under a real worker: the job is 404 at once, the worker kills its compute
     process at its next renewal and writes nothing, and goes on with the next job. The
     compute process is held (SIGSTOP) so that the job is surely still running."""
     url = _database(kind, tmp_path)
-    server = _start(url, tmp_path, lease=2.0)
+    server = _start(live_server, url, lease=2.0)
     base = server.base
     try:
         doomed = httpx.post(f"{base}/v1/jobs", json=SLOW, timeout=60).json()["id"]
@@ -264,14 +265,54 @@ def test_out_of_memory_fails_the_job_and_the_worker_goes_on(backend, tmp_path):
         worker.computer.kill()
 
 
-def test_postgresql_going_away_gives_503s_and_everything_recovers_by_itself(tmp_path):
+def test_a_compute_process_that_dies_while_it_starts_does_not_kill_its_worker(tmp_path):
+    """Found by the JSON-log test (1 run in about 50): a worker stopped while its compute
+    process was still loading the engine died with a BrokenProcessPool traceback, and a
+    compute process that cannot start at all (DEA_JOB_MEMORY_MB at its least, 256 MB,
+    is under the ~350 MB of address space the engine's imports take) crashed its worker
+    at every start. Now the worker goes on, and the job fails saying why."""
+    import threading
+
+    from service.worker import JobWorker
+    from tests.service.conftest import fresh_settings
+
+    settings = fresh_settings("sqlite", tmp_path, job_memory_mb=256, retry_backoff_seconds=0.0, max_attempts=1)
+    job_id = _enqueue(settings, QUICK)
+    worker = JobWorker(settings, "w")
+    stop = threading.Event()
+    crashed: list[BaseException] = []
+
+    def work():
+        try:
+            worker.run_forever(stop)
+        except BaseException as exc:  # what the old code did
+            crashed.append(exc)
+
+    thread = threading.Thread(target=work)
+    thread.start()
+    try:
+        deadline = time.monotonic() + 60
+        while _job(settings, job_id).status in ("queued", "running") and not crashed:
+            assert time.monotonic() < deadline, "the job never ended"
+            time.sleep(0.1)
+        assert not crashed, crashed
+        job = _job(settings, job_id)
+        assert job.status == "failed" and "could not start" in job.error, job.error
+        assert thread.is_alive()  # the worker goes on
+    finally:
+        stop.set()
+        thread.join(30)
+        worker.computer.kill()
+
+
+def test_postgresql_going_away_gives_503s_and_everything_recovers_by_itself(tmp_path, live_server):
     """The database server unreachable for a few seconds, while a job computes: requests
     answer 503 problems and write nothing, the worker keeps its finished result and stores
     it when the server is back, and every job then finishes once, with no restart."""
     reset_postgres(POSTGRES_URL)
     proxy = ProxyProcess(make_url(POSTGRES_URL).port or 5432)
     url = make_url(POSTGRES_URL).set(port=proxy.port).render_as_string(hide_password=False)
-    server = _start(url, tmp_path, lease=30.0)
+    server = _start(live_server, url, lease=30.0)
     base = server.base  # a lease that outlasts the outage
     try:
         slow = httpx.post(f"{base}/v1/jobs", json=SLOW, timeout=60).json()["id"]
