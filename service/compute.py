@@ -99,9 +99,16 @@ class Computer:
             self._pool.submit(int).result()
         return self._pool
 
-    def warm_up(self) -> None:
-        """Start the child now, not with the first job."""
-        self._ensure()
+    def warm_up(self) -> bool:
+        """Start the child now, not with the first job; False when it died while it
+        started (stopped with the rest of the service as it loaded the engine, or it
+        cannot start at all): the first job then starts one, or fails saying why."""
+        try:
+            self._ensure()
+        except BrokenProcessPool:
+            self.kill()
+            return False
+        return True
 
     def kill(self) -> None:
         """Kill the child (if any) and drop the pool; the next job starts a new one."""

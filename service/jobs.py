@@ -176,12 +176,15 @@ def listing(
     return rows, (_cursor(rows[-1]) if more and rows else None)
 
 
-def _cancel_statement(job_id: str):
-    return (
+def _cancelled(session: Session, job: Job) -> Job:
+    """``job`` marked ``cancelled`` if it is still queued or running (read back)."""
+    session.execute(
         update(Job)
-        .where(Job.id == job_id, Job.status.in_(("queued", "running")))
+        .where(Job.id == job.id, Job.status.in_(("queued", "running")))
         .values(status="cancelled", finished_at=time.time(), lease_owner=None, lease_expires_at=None)
     )
+    session.refresh(job)
+    return job
 
 
 def cancel(session: Session, job_id: str, client_id: str | None = None) -> Job:
@@ -192,9 +195,7 @@ def cancel(session: Session, job_id: str, client_id: str | None = None) -> Job:
     job = get(session, job_id, client_id)
     if job.status in ("succeeded", "failed"):
         raise Conflict(f"job {job_id} is {job.status}: there is nothing to cancel")
-    session.execute(_cancel_statement(job_id))
-    session.refresh(job)
-    return job
+    return _cancelled(session, job)
 
 
 def delete_job(session: Session, job_id: str, client_id: str | None = None) -> JobOut | None:
@@ -203,11 +204,7 @@ def delete_job(session: Session, job_id: str, client_id: str | None = None) -> J
     worker write is an UPDATE fenced on the row) and returned as it ended, ``cancelled``;
     a finished one returns None."""
     job = get(session, job_id, client_id)
-    ended = None
-    if job.status not in FINISHED:
-        session.execute(_cancel_statement(job_id))
-        session.refresh(job)
-        ended = job_out(job)
+    ended = None if job.status in FINISHED else job_out(_cancelled(session, job))
     session.execute(delete(Job).where(Job.id == job_id))
     return ended
 

@@ -18,7 +18,6 @@ import socket
 import threading
 import time
 from collections.abc import Callable
-from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
 from typing import TypeVar
 
@@ -85,16 +84,8 @@ class JobWorker:
     def run_forever(self, stop: threading.Event) -> None:
         beat = threading.Thread(target=self._beat, args=(stop,), daemon=True, name="heartbeat")
         beat.start()
-        try:
-            self.computer.warm_up()
-        except BrokenProcessPool:
-            # Its compute process died while it started: stopped with the rest of the
-            # service (SIGTERM to the process group while it loaded the engine), or it
-            # cannot start. The first job starts it again, and fails if it cannot.
-            # (Uncaught, this was a traceback in the log, found by the JSON-log test.)
-            self.computer.kill()
-            if not stop.is_set():
-                log.warning("worker %s: its compute process died while it started; the next job starts one", self.id)
+        if not self.computer.warm_up() and not stop.is_set():
+            log.warning("worker %s: its compute process died while it started; the next job starts one", self.id)
         log.info("worker %s started", self.id)
         while not stop.is_set():
             try:

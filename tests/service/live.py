@@ -13,7 +13,7 @@ import socket
 import subprocess
 import sys
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import httpx
@@ -36,7 +36,6 @@ class LiveServer:
     process: subprocess.Popen
     log_path: Path
     database_url: str
-    env: dict[str, str] = field(default_factory=dict)
 
     @classmethod
     def start(
@@ -75,7 +74,7 @@ class LiveServer:
                 start_new_session=True,
                 preexec_fn=preexec_fn,
             )
-        server = cls(f"http://127.0.0.1:{port}", port, process, log_path, database_url, env)
+        server = cls(f"http://127.0.0.1:{port}", port, process, log_path, database_url)
         if wait:
             server.wait_ready(workers, timeout)
         return server
@@ -99,10 +98,6 @@ class LiveServer:
 
     def log(self) -> str:
         return self.log_path.read_text(errors="replace") if self.log_path.exists() else ""
-
-    def children(self) -> list[int]:
-        done = subprocess.run(["pgrep", "-P", str(self.process.pid)], capture_output=True, text=True)
-        return [int(pid) for pid in done.stdout.split()]
 
     def stop(self, timeout: float = 30.0) -> None:
         """SIGTERM to the whole process group (the server, its workers and their compute

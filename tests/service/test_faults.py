@@ -53,6 +53,12 @@ def _owner_pid(url: str, job_id: str) -> int:
         engine.dispose()
 
 
+def _computing(worker_pid: int) -> list[int]:
+    """The compute processes of a worker (its children)."""
+    done = subprocess.run(["pgrep", "-P", str(worker_pid)], capture_output=True, text=True)
+    return [int(pid) for pid in done.stdout.split()]
+
+
 def _wait(base: str, job_id: str, wanted: set[str], timeout: float = 120.0) -> dict:
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
@@ -68,31 +74,28 @@ def test_worker_killed_mid_job_is_replaced_and_the_job_finishes_once(kind, tmp_p
     url = _database(kind, tmp_path)
     server = _start(live_server, url, lease=2.0)
     base = server.base
-    try:
-        job_id = httpx.post(f"{base}/v1/jobs", json=SLOW, timeout=60).json()["id"]
-        _wait(base, job_id, {"running"})
-        victim = _owner_pid(url, job_id)
-        computing = subprocess.run(["pgrep", "-P", str(victim)], capture_output=True, text=True).stdout.split()
-        os.kill(victim, signal.SIGSTOP)  # hold it mid-job...
-        os.kill(victim, signal.SIGKILL)  # ...and kill it there
-        job = _wait(base, job_id, {"succeeded", "failed"})
-        assert job["status"] == "succeeded" and job["attempts"] == 2  # claimed again after the lease, once
-        result = httpx.get(f"{base}/v1/jobs/{job_id}/result", timeout=60).json()
-        assert len(result["cases"][0]["pressure_mpa"]) == result["geometry"]["elements"] > 300_000  # whole
-        assert result["cases"][0]["force_balance_error_n"] < 1e-6 * 2000
-        for _ in range(100):  # `dea serve` restarted the dead worker
-            if httpx.get(f"{base}/readyz").json()["live_workers"] >= 2 and not Path(f"/proc/{victim}").exists():
-                break
-            time.sleep(0.1)
-        log = (tmp_path / "serve.log").read_text()
-        assert "died" in log and "starting it again" in log
-        for _ in range(50):  # the dead worker's compute process stops by itself, too
-            if not any(Path(f"/proc/{pid}").exists() for pid in computing):
-                break
-            time.sleep(0.1)
-        assert computing and not any(Path(f"/proc/{pid}").exists() for pid in computing)
-    finally:
-        server.stop()
+    job_id = httpx.post(f"{base}/v1/jobs", json=SLOW, timeout=60).json()["id"]
+    _wait(base, job_id, {"running"})
+    victim = _owner_pid(url, job_id)
+    computing = _computing(victim)
+    os.kill(victim, signal.SIGSTOP)  # hold it mid-job...
+    os.kill(victim, signal.SIGKILL)  # ...and kill it there
+    job = _wait(base, job_id, {"succeeded", "failed"})
+    assert job["status"] == "succeeded" and job["attempts"] == 2  # claimed again after the lease, once
+    result = httpx.get(f"{base}/v1/jobs/{job_id}/result", timeout=60).json()
+    assert len(result["cases"][0]["pressure_mpa"]) == result["geometry"]["elements"] > 300_000  # whole
+    assert result["cases"][0]["force_balance_error_n"] < 1e-6 * 2000
+    for _ in range(100):  # `dea serve` restarted the dead worker
+        if httpx.get(f"{base}/readyz").json()["live_workers"] >= 2 and not Path(f"/proc/{victim}").exists():
+            break
+        time.sleep(0.1)
+    log = (tmp_path / "serve.log").read_text()
+    assert "died" in log and "starting it again" in log
+    for _ in range(50):  # the dead worker's compute process stops by itself, too
+        if not any(Path(f"/proc/{pid}").exists() for pid in computing):
+            break
+        time.sleep(0.1)
+    assert computing and not any(Path(f"/proc/{pid}").exists() for pid in computing)
 
 
 @pytest.mark.parametrize("kind", ["sqlite", "postgresql"])
@@ -106,12 +109,9 @@ def test_everything_killed_and_restarted_finishes_every_job(kind, tmp_path, live
     server.kill()  # the API and every worker, with no chance to clean up
     time.sleep(0.5)
     server = _start(live_server, url, lease=2.0, port=server.port)
-    try:
-        jobs = [_wait(base, job_id, {"succeeded", "failed", "cancelled"}) for job_id in ids]
-        assert [j["status"] for j in jobs] == ["succeeded"] * len(ids)
-        assert jobs[0]["attempts"] == 2  # the one that was running when everything died
-    finally:
-        server.stop()
+    jobs = [_wait(base, job_id, {"succeeded", "failed", "cancelled"}) for job_id in ids]
+    assert [j["status"] for j in jobs] == ["succeeded"] * len(ids)
+    assert jobs[0]["attempts"] == 2  # the one that was running when everything died
 
 
 @pytest.mark.parametrize("kind", ["sqlite", "postgresql"])
@@ -122,38 +122,33 @@ def test_a_running_job_deleted_stops_its_computation_and_comes_back_never(kind, 
     url = _database(kind, tmp_path)
     server = _start(live_server, url, lease=2.0)
     base = server.base
+    doomed = httpx.post(f"{base}/v1/jobs", json=SLOW, timeout=60).json()["id"]
+    _wait(base, doomed, {"running"})
+    computing = _computing(_owner_pid(url, doomed))
+    assert computing, "the worker has no compute process"
+    for pid in computing:
+        os.kill(pid, signal.SIGSTOP)
+    ended = httpx.delete(f"{base}/v1/jobs/{doomed}", timeout=30)
+    assert ended.status_code == 200 and ended.json()["status"] == "cancelled"
+    assert httpx.get(f"{base}/v1/jobs/{doomed}", timeout=5).status_code == 404
+    stopped = f"job {doomed}: lease lost or job cancelled at attempt 1; stopped, nothing written"
+    deadline = time.monotonic() + 30
+    while stopped not in (tmp_path / "serve.log").read_text():
+        assert time.monotonic() < deadline, "the worker never stopped the deleted job"
+        time.sleep(0.1)
+    deadline = time.monotonic() + 10
+    while any(Path(f"/proc/{pid}").exists() for pid in computing):  # killed, not left stopped
+        assert time.monotonic() < deadline, "the held compute process was left behind"
+        time.sleep(0.1)
+    after = [httpx.post(f"{base}/v1/jobs", json=QUICK, timeout=60).json()["id"] for _ in range(3)]
+    assert [_wait(base, job_id, {"succeeded", "failed"})["status"] for job_id in after] == ["succeeded"] * 3
+    engine = create_engine(url)
     try:
-        doomed = httpx.post(f"{base}/v1/jobs", json=SLOW, timeout=60).json()["id"]
-        _wait(base, doomed, {"running"})
-        computing = subprocess.run(
-            ["pgrep", "-P", str(_owner_pid(url, doomed))], capture_output=True, text=True
-        ).stdout.split()
-        assert computing, "the worker has no compute process"
-        for pid in computing:
-            os.kill(int(pid), signal.SIGSTOP)
-        ended = httpx.delete(f"{base}/v1/jobs/{doomed}", timeout=30)
-        assert ended.status_code == 200 and ended.json()["status"] == "cancelled"
-        assert httpx.get(f"{base}/v1/jobs/{doomed}", timeout=5).status_code == 404
-        stopped = f"job {doomed}: lease lost or job cancelled at attempt 1; stopped, nothing written"
-        deadline = time.monotonic() + 30
-        while stopped not in (tmp_path / "serve.log").read_text():
-            assert time.monotonic() < deadline, "the worker never stopped the deleted job"
-            time.sleep(0.1)
-        deadline = time.monotonic() + 10
-        while any(Path(f"/proc/{pid}").exists() for pid in computing):  # killed, not left stopped
-            assert time.monotonic() < deadline, "the held compute process was left behind"
-            time.sleep(0.1)
-        after = [httpx.post(f"{base}/v1/jobs", json=QUICK, timeout=60).json()["id"] for _ in range(3)]
-        assert [_wait(base, job_id, {"succeeded", "failed"})["status"] for job_id in after] == ["succeeded"] * 3
-        engine = create_engine(url)
-        try:
-            with engine.connect() as connection:
-                left = set(connection.execute(text("SELECT id FROM jobs")).scalars())
-        finally:
-            engine.dispose()
-        assert left == set(after)  # nothing of the deleted job came back
+        with engine.connect() as connection:
+            left = set(connection.execute(text("SELECT id FROM jobs")).scalars())
     finally:
-        server.stop()
+        engine.dispose()
+    assert left == set(after)  # nothing of the deleted job came back
 
 
 def _enqueue(settings, request) -> str:
@@ -363,7 +358,7 @@ def test_postgresql_going_away_gives_503s_and_everything_recovers_by_itself(tmp_
             "auth": "keyless",
         }
     finally:
-        server.stop()
+        server.stop()  # before the proxy goes: the server's workers are its clients
         proxy.close()
 
 
