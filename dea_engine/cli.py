@@ -110,7 +110,8 @@ def _write(result: dict, target: str | None, out: TextIO) -> None:
     text = json.dumps(result, allow_nan=False)
     if target is None or target == "-":
         out.write(text + "\n")
-    else:
+    else:  # into a folder that may not exist yet, as --png DIR does
+        Path(target).parent.mkdir(parents=True, exist_ok=True)
         Path(target).write_text(text + "\n", encoding="utf-8")
 
 

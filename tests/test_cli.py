@@ -32,6 +32,17 @@ def test_solve_file_to_file_and_summary(tmp_path):
     assert "converged after" in done.stdout and "force balance error" in done.stdout
 
 
+def test_solve_writes_into_a_folder_that_does_not_exist_yet(tmp_path):
+    """Found pasting the README: `-o out/stem.json` with no `out/` was a FileNotFoundError
+    traceback (`--png DIR` made its folder; `-o` did not)."""
+    request = tmp_path / "req.json"
+    request.write_text(json.dumps(footing_2d(6)))
+    out = tmp_path / "new" / "deeper" / "res.json"
+    done = dea("solve", str(request), "-o", str(out))
+    assert done.returncode == 0 and "Traceback" not in done.stderr, done.stderr
+    assert json.loads(out.read_text())["analysis"] == "rbsm"
+
+
 def test_solve_stdin_to_stdout():
     done = dea("solve", stdin=json.dumps(footing_2d(6)))
     assert done.returncode == 0, done.stderr

@@ -3,6 +3,7 @@ commands run, pasted into a fresh bash, against a live `dea serve --keyless`, fr
 folder that holds only the project's examples and its virtual environment. The blocks
 name 127.0.0.1:8000; here that is the test server's free port."""
 
+import json
 import re
 import shlex
 import subprocess
@@ -68,6 +69,18 @@ def test_the_readmes_curl_blocks_work_as_pasted(folder, live_server):
     preview = outputs[1].strip()
     assert f"It prints `{preview}`" in README  # what the README says it prints
     assert "Traceback" not in server.log()
+
+
+def test_the_readmes_command_block_works_as_pasted(folder):
+    """The block of `dea` commands, pasted with its `. .venv/bin/activate`."""
+    (block,) = [b for b in _blocks() if b.startswith(". .venv/bin/activate")]
+    done = _bash(block, folder)
+    assert done.returncode == 0, f"{block}\n{done.stdout[-2000:]}\n{done.stderr[-3000:]}"
+    assert "Traceback" not in done.stderr
+    assert json.loads((folder / "out" / "stem.json").read_text())["analysis"] == "rbsm"
+    assert json.loads((folder / "out" / "hip.json").read_text())["summary"]["cases"] == 101
+    assert (folder / "out" / "hip.glb").read_bytes()[:4] == b"glTF"
+    assert len(done.stdout) < 20_000  # summaries and descriptions, not a result dumped to the terminal
 
 
 @pytest.mark.parametrize("command", _inline_commands())
