@@ -8,6 +8,7 @@ from typing import Any
 from . import rbsm
 from .errors import InputError
 from .hip import analysis as hip
+from .hip import study
 
 #: ``progress(done, total)`` is called as load cases (frames) are solved.
 Progress = Callable[[int, int], None]
@@ -15,6 +16,7 @@ Progress = Callable[[int, int], None]
 ANALYSES: dict[str, tuple[Callable[..., dict], Callable[[dict], Any]]] = {
     "rbsm": (rbsm.run, rbsm.build_model),
     "hip_contact": (hip.run, hip.validate),
+    "hip_study": (study.run, study.validate),
 }
 
 
@@ -39,8 +41,8 @@ def validate(request: dict, max_elements: int | None = None) -> dict:
     that would make more elements (springs) is refused before it is meshed or turned into
     arrays: a service's bound on what one request may cost."""
     name = _analysis(request)
-    if name == "hip_contact":
-        return hip.validate(request, max_elements)
+    if name in ("hip_contact", "hip_study"):
+        return ANALYSES[name][1](request, max_elements)
     if max_elements is not None and (springs := rbsm.count_springs(request)) > max_elements:
         raise InputError.at("interfaces", f"{springs} springs; at most {max_elements} are allowed here")
     model = ANALYSES[name][1](request)

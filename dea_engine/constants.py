@@ -38,3 +38,6 @@ MAX_FREE_BODIES = 200
 
 #: Load cases at most in one request.
 MAX_CASES = 1000
+
+#: Variants at most in one hip_study (the product of its axes' lengths).
+MAX_VARIANTS = 400

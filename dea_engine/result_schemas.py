@@ -15,6 +15,8 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, RootModel
 
+from .schemas import Objective
+
 Status = Literal["converged", "not_converged", "unstable"]
 Region = Literal["lateral_roof", "anterior_horn", "medial_roof", "posterior_horn"]
 
@@ -24,6 +26,26 @@ class ResultModel(BaseModel):
 
 
 # ---------------------------------------------------------------- hip_contact
+
+
+class CorrectionResult(ResultModel):
+    lateral_deg: float
+    anterior_deg: float
+    anteversion_deg: float
+
+
+class CoverageIndices(ResultModel):
+    """Measured on the (corrected) socket's rim, degrees (``hip.indices``); null where
+    the rim does not cross the index's plane (a warning says so)."""
+
+    lateral_ce_deg: float | None = Field(description="frontal plane, from superior toward lateral (Wiberg)")
+    anterior_coverage_deg: float | None = Field(description="sagittal plane, from superior toward anterior")
+    posterior_coverage_deg: float | None = Field(description="sagittal plane, from superior toward posterior")
+    anterior_sector_deg: float | None = Field(description="transverse plane, from medial toward anterior (AASA)")
+    posterior_sector_deg: float | None = Field(description="transverse plane, from medial toward posterior (PASA)")
+    inclination_deg: float | None = Field(description="opening axis against inferior (Murray, anatomic)")
+    anteversion_deg: float | None = Field(description="atan2(n_x, n_z) of the opening axis n (Murray, anatomic)")
+    head_coverage_percent: float = Field(description="articular area / 2 pi R^2 x 100")
 
 
 class HipGeometryResult(ResultModel):
@@ -36,6 +58,8 @@ class HipGeometryResult(ResultModel):
     fit_rms_mm: float | None = Field(description="RMS residual of the head contour's circle fit")
     pole: list[float] = Field(description="unit vector: the socket's deepest direction")
     region_areas_mm2: dict[str, float]
+    correction: CorrectionResult | None = Field(None, description="the virtual osteotomy applied, if any")
+    indices: CoverageIndices | None = None
     warnings: list[str]
 
 
@@ -47,12 +71,20 @@ class HipMesh(ResultModel):
     centroids_mm: list[list[float]]
     areas_mm2: list[float]
     regions: list[Region]
+    exposure_mpa_s: list[float] | None = Field(
+        None, description="per element, the pressure's integral over the cycle (activity cycles only)"
+    )
+    overload_mpa_s: list[float] | None = Field(
+        None, description="per element, the integral of max(p - threshold, 0) (a cycle and a threshold)"
+    )
 
 
 class HipLoadsResult(ResultModel):
     activity: str | None
     body_weight_n: float | None
     posture_assumed: bool = Field(description="true when the posture is the engine's assumed one, not the client's")
+    cycle_duration_s: float | None = Field(None, description="one cycle of the activity (s)")
+    cycle_duration_assumed: bool = Field(False, description="true when it is the activity's assumed default")
 
 
 class PostureResult(ResultModel):
@@ -93,6 +125,13 @@ class HipSummary(ResultModel):
     contact_force_percent_bw: float | None
     cases_converged: int
     cases: int
+    mean_pressure_mpa: float | None = Field(None, description="area-weighted over the contact, at the peak case")
+    contact_area_mm2: float | None = Field(None, description="at the peak case")
+    peak_exposure_mpa_s: float | None = Field(None, description="the largest element exposure over the cycle")
+    mean_exposure_mpa_s: float | None = Field(None, description="area-weighted over the articular surface")
+    peak_overload_mpa_s: float | None = Field(None, description="with metrics.threshold_mpa, over a cycle")
+    overload_area_mm2: float | None = Field(None, description="elements ever above metrics.threshold_mpa")
+    threshold_mpa: float | None = None
 
 
 class HipResult(ResultModel):
@@ -105,6 +144,69 @@ class HipResult(ResultModel):
     loads: HipLoadsResult
     cases: list[HipCase]
     summary: HipSummary
+
+
+# ---------------------------------------------------------------- hip_study
+
+
+class StudyAxis(ResultModel):
+    path: str
+    values: list[float]
+
+
+class StudyVariant(ResultModel):
+    """One variant of the grid, in grid order (first axis slowest)."""
+
+    values: list[float] = Field(description="one value per axis")
+    status: Literal["converged", "not_converged"] = Field(description="converged: every case of it converged")
+    summary: HipSummary
+    indices: CoverageIndices
+    feasible: bool = Field(description="converged, with the objective's metric and every bound met")
+    violations: list[str] = Field(description="why it is not feasible")
+
+
+class StudyBest(ResultModel):
+    variant: int = Field(description="index into variants")
+    values: list[float]
+
+
+class StudySummary(ResultModel):
+    variants: int
+    converged: int
+    feasible: int
+    best_value: float | None = Field(description="the objective's metric at the best variant")
+    baseline_value: float | None = Field(description="the objective's metric at the baseline")
+
+
+class StudyRefined(ResultModel):
+    """What the bounded local search from the best variant found."""
+
+    values: list[float]
+    improved: bool = Field(description="true when it beats the grid's best (feasible)")
+    value: float | None
+    evaluations: int = Field(description="solves the search made")
+    search_message: str
+    status: Literal["converged", "not_converged"] | None = None
+    summary: HipSummary | None = None
+    indices: CoverageIndices | None = None
+    feasible: bool | None = None
+
+
+class HipStudyResult(ResultModel):
+    """``analysis: "hip_study"``: every variant's summary and indices, the best under the
+    bounds, and complete results of the baseline and the best (and the refined)."""
+
+    analysis: Literal["hip_study"]
+    engine_version: str
+    axes: list[StudyAxis]
+    objective: Objective | None = Field(description="the request's, echoed")
+    variants: list[StudyVariant]
+    best: StudyBest | None = Field(description="null without an objective or a feasible variant")
+    summary: StudySummary
+    refined: StudyRefined | None = Field(description="with objective.refine and a best variant")
+    baseline: HipResult = Field(description="the base request as given")
+    best_result: HipResult | None
+    refined_result: HipResult | None = Field(description="when the refinement improved on the grid's best")
 
 
 # ---------------------------------------------------------------- rbsm
@@ -160,8 +262,8 @@ class RbsmResult(ResultModel):
     cases: list[RbsmCase]
 
 
-Result = Annotated[HipResult | RbsmResult, Field(discriminator="analysis")]
+Result = Annotated[HipResult | HipStudyResult | RbsmResult, Field(discriminator="analysis")]
 
 
 class ContractResult(RootModel[Result]):
-    """A result of either analysis (``analysis`` tells which)."""
+    """A result of any analysis (``analysis`` tells which)."""

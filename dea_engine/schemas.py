@@ -203,8 +203,8 @@ def _request_path(loc: tuple[str | int, ...], unions: dict[str, set[str]]) -> tu
 def field_path(loc: tuple[str | int, ...]) -> str:
     """The JSON path of a Pydantic error location in a contract request. A leading
     analysis tag (from a union of request kinds, as the service's body) is dropped too."""
-    if loc and loc[0] in ("rbsm", "hip_contact"):
-        unions = _HIP_TAGGED_UNIONS if loc[0] == "hip_contact" else _TAGGED_UNIONS
+    if loc and loc[0] in ("rbsm", "hip_contact", "hip_study"):
+        unions = _TAGGED_UNIONS if loc[0] == "rbsm" else _HIP_TAGGED_UNIONS
         return json_path(_request_path(loc[1:], unions))
     return json_path(_request_path(loc, _TAGGED_UNIONS))
 
@@ -240,7 +240,7 @@ def parse(model: type[ContractModel], data: object) -> ContractModel:
     try:
         return model.model_validate(data)
     except ValidationError as exc:
-        unions = _HIP_TAGGED_UNIONS if model.__name__ == "HipRequest" else _TAGGED_UNIONS
+        unions = _HIP_TAGGED_UNIONS if model.__name__ in ("HipRequest", "HipStudyRequest") else _TAGGED_UNIONS
         raise problems_from_validation(exc, unions) from None
 
 
@@ -258,6 +258,16 @@ class Cone(ContractModel):
     half_angle_deg: Annotated[float, Field(ge=1, le=179)]
 
 
+class Correction(ContractModel):
+    """A virtual osteotomy: the socket turned rigidly about the head centre (degrees).
+    Its points p become ``R_y(anteversion) · R_z(−anterior) · R_x(lateral) · p`` in the
+    joint frame (``hip.correction``). Each angle left out is 0."""
+
+    lateral_deg: Annotated[float, Field(ge=-90, le=90)] = 0.0
+    anterior_deg: Annotated[float, Field(ge=-90, le=90)] = 0.0
+    anteversion_deg: Annotated[float, Field(ge=-90, le=90)] = 0.0
+
+
 class SphericalCapGeometry(ContractModel):
     """The articular surface is every point of the head sphere within ``half_angle_deg`` of
     ``axis`` (centre -> the socket's pole). ``radial_clearance_mm``: the socket's radius
@@ -271,6 +281,7 @@ class SphericalCapGeometry(ContractModel):
     half_angle_deg: Annotated[float, Field(ge=1, le=179)] = 90.0
     radial_clearance_mm: Annotated[float, Field(ge=0, le=100.0)] = 0.0
     fossa: Cone | None = None
+    correction: Correction | None = None
 
 
 class FemoralHead(ContractModel):
@@ -318,6 +329,7 @@ class RadiographGeometry(ContractModel):
     posterior_edge_px: Annotated[list[Point2], Field(min_length=1)] | None = None
     fossa_outline_mm: Annotated[list[Point2], Field(min_length=3)] | None = None
     fossa_outline_px: Annotated[list[Point2], Field(min_length=3)] | None = None
+    correction: Correction | None = None
 
     @model_validator(mode="after")
     def _units_agree(self) -> RadiographGeometry:
@@ -356,6 +368,7 @@ class MeshGeometry(ContractModel):
     faces: Annotated[list[list[Annotated[int, Field(ge=0)]]], Field(min_length=1)]
     head_center_mm: Point3
     head_radius_mm: Radius
+    correction: Correction | None = None
 
 
 HipGeometry = Annotated[SphericalCapGeometry | RadiographGeometry | MeshGeometry, Field(discriminator="kind")]
@@ -413,6 +426,9 @@ class ActivityLoads(ContractModel):
     frames: Literal["peak", "cycle"] = "peak"
     posture: Posture | None = None
     posture_curve: Annotated[list[PostureKeyframe], Field(min_length=2)] | None = None
+    cycle_duration_s: Annotated[float, Field(gt=0, le=600)] | None = Field(
+        None, description="s, one cycle; default: the activity's assumed duration (GET /v1/activities)"
+    )
 
     @model_validator(mode="after")
     def _one_posture(self) -> ActivityLoads:
@@ -437,6 +453,13 @@ HipLoads = Annotated[
 ]
 
 
+class Metrics(ContractModel):
+    """Optional exposure settings: ``threshold_mpa`` gives the overload, the time integral
+    of the pressure above it (MPa·s), and the area ever above it."""
+
+    threshold_mpa: Positive | None = None
+
+
 class HipRequest(ContractModel):
     """``analysis: "hip_contact"`` (seed section 4.2)."""
 
@@ -446,3 +469,85 @@ class HipRequest(ContractModel):
     mesh: MeshSettings = Field(default_factory=MeshSettings)
     loads: HipLoads
     solver: SolverSettings = Field(default_factory=SolverSettings)
+    metrics: Metrics = Field(default_factory=Metrics)
+
+
+# ---------------------------------------------------------------- analysis "hip_study"
+
+#: What a study may optimise or bound: a hip result's ``summary`` figures and its
+#: ``geometry.indices`` (CONTRACT.md, "Planning additions").
+SUMMARY_METRICS = (
+    "peak_pressure_mpa",
+    "mean_pressure_mpa",
+    "contact_area_mm2",
+    "contact_area_percent",
+    "peak_exposure_mpa_s",
+    "mean_exposure_mpa_s",
+    "peak_overload_mpa_s",
+    "overload_area_mm2",
+)
+INDEX_NAMES = (
+    "lateral_ce_deg",
+    "anterior_coverage_deg",
+    "posterior_coverage_deg",
+    "anterior_sector_deg",
+    "posterior_sector_deg",
+    "inclination_deg",
+    "anteversion_deg",
+    "head_coverage_percent",
+)
+SummaryMetric = Literal[SUMMARY_METRICS]  # type: ignore[valid-type]
+BoundMetric = Literal[SUMMARY_METRICS + INDEX_NAMES]  # type: ignore[valid-type]
+
+
+class VaryAxis(ContractModel):
+    """One axis of a study's grid: a dotted path into ``base`` (list positions as
+    numbers, e.g. ``geometry.correction.lateral_deg``) and the values it takes."""
+
+    path: Annotated[str, Field(min_length=1, max_length=200, pattern=r"^[A-Za-z0-9_]+(\.[A-Za-z0-9_]+)*$")]
+    values: Annotated[list[Number], Field(min_length=1, max_length=constants.MAX_VARIANTS)]
+
+
+class Bound(ContractModel):
+    """``min <= metric <= max`` (either may be left out)."""
+
+    metric: BoundMetric
+    min: Number | None = None
+    max: Number | None = None
+
+    @model_validator(mode="after")
+    def _a_bound(self) -> Bound:
+        if self.min is None and self.max is None:
+            raise ValueError("give min, max or both")
+        if self.min is not None and self.max is not None and self.min > self.max:
+            raise ValueError(f"min ({self.min:g}) is above max ({self.max:g})")
+        return self
+
+
+class Objective(ContractModel):
+    """``minimise`` or ``maximise`` one summary metric, ``subject_to`` bounds. ``refine``:
+    after the grid, a bounded local search (scipy) from the best variant."""
+
+    minimise: SummaryMetric | None = None
+    maximise: SummaryMetric | None = None
+    subject_to: Annotated[list[Bound], Field(max_length=20)] = []
+    refine: bool = False
+
+    @model_validator(mode="after")
+    def _one_goal(self) -> Objective:
+        if (self.minimise is None) == (self.maximise is None):
+            raise ValueError("give exactly one of: minimise, maximise")
+        return self
+
+    @property
+    def metric(self) -> str:
+        return self.minimise or self.maximise  # type: ignore[return-value]
+
+
+class HipStudyRequest(ContractModel):
+    """``analysis: "hip_study"``: a grid of variants of a ``hip_contact`` request."""
+
+    analysis: Literal["hip_study"]
+    base: HipRequest
+    vary: Annotated[list[VaryAxis], Field(min_length=1, max_length=4)]
+    objective: Objective | None = None

@@ -42,10 +42,12 @@ GAP_AT_NOTCH_DEG = 8.0
 BODY_WEIGHT_N = 750.0
 
 
-def rim_points() -> dict[str, np.ndarray]:
+def rim_points(
+    ce_deg: float = CE_ANGLE_DEG, anterior_deg: float = ANTERIOR_SECTOR_DEG, posterior_deg: float = POSTERIOR_SECTOR_DEG
+) -> dict[str, np.ndarray]:
     """Unit directions (joint frame: x anterior, y superior, z lateral) of the rim's
     defining points and the rim circle's axis and half-angle."""
-    ce, ant, post = np.radians([CE_ANGLE_DEG, ANTERIOR_SECTOR_DEG, POSTERIOR_SECTOR_DEG])
+    ce, ant, post = np.radians([ce_deg, anterior_deg, posterior_deg])
     lateral = np.array([0.0, np.cos(ce), np.sin(ce)])
     anterior = np.array([np.sin(ant), 0.0, -np.cos(ant)])  # from medial (−z) toward anterior (+x)
     posterior = np.array([-np.sin(post), 0.0, -np.cos(post)])
@@ -78,7 +80,22 @@ def _to_image(directions: np.ndarray) -> list[list[float]]:
 
 def typical_hip_request(loads: dict | None = None) -> dict:
     """The radiograph request; ``loads`` defaults to normal walking, whole cycle."""
-    rim = rim_points()
+    return radiograph_request(loads)
+
+
+def radiograph_request(
+    loads: dict | None = None,
+    ce_deg: float = CE_ANGLE_DEG,
+    anterior_deg: float = ANTERIOR_SECTOR_DEG,
+    posterior_deg: float = POSTERIOR_SECTOR_DEG,
+    gap_at_notch_deg: float = GAP_AT_NOTCH_DEG,
+    exact_meeting: bool = False,
+) -> dict:
+    """A hip digitised as the module docstring says, its rim through the lateral edge at
+    ``ce_deg`` and the rim at the head centre's level at the two sector angles; the
+    edges stop ``gap_at_notch_deg`` of rim arc short of where they meet: where the rim
+    crosses the silhouette again with ``exact_meeting``, else half-way round the rim."""
+    rim = rim_points(ce_deg, anterior_deg, posterior_deg)
     axis, lateral = rim["axis"], rim["lateral"]
     # The second crossing of the silhouette (x = 0) is where the anterior and posterior
     # edges meet inferiorly; each edge runs from the lateral edge toward it.
@@ -86,9 +103,14 @@ def typical_hip_request(loads: dict | None = None) -> dict:
     across = lateral - along
     turn = np.cross(axis, across)
     sign = 1.0 if turn[0] > 0 else -1.0  # anterior half first: x > 0
-    end = np.pi - np.radians(GAP_AT_NOTCH_DEG)
-    anterior = _rim_arc(lateral, axis, sign, 16, end)[1:]
-    posterior = _rim_arc(lateral, axis, -sign, 16, end)[1:]
+    # Where the rim crosses the silhouette again, turning anteriorly from the lateral
+    # edge: x(t) = along_x (1 − cos t) + sign · turn_x sin t = 0, tan(t/2) = −sign · turn_x / along_x.
+    # (The typical hip keeps the half-way split it was first written with, pi: its rim's
+    # axis lies almost in the radiograph plane, where the two agree within 0.2°.)
+    meet = np.pi if exact_meeting is False else float(np.mod(2 * np.arctan2(-sign * turn[0], along[0]), 2 * np.pi))
+    gap = np.radians(gap_at_notch_deg)
+    anterior = _rim_arc(lateral, axis, sign, 16, meet - gap)[1:]
+    posterior = _rim_arc(lateral, axis, -sign, 16, 2 * np.pi - meet - gap)[1:]
     rng = np.random.default_rng(2026)
     angles = np.radians(np.linspace(-150.0, 110.0, 24))  # the outline visible below the sourcil
     contour = IMAGE_CENTRE_MM + RADIUS_MM * np.stack([np.sin(angles), -np.cos(angles)], axis=1)

@@ -34,6 +34,7 @@ from ..solver import Solution, SolverOptions, SpringSystem, solve_linear_unilate
 from ..springs import SpringGroup
 from ..version import __version__
 from . import loads as hip_loads
+from .correction import corrected
 from .geometry import (
     REGIONS,
     Articulation,
@@ -42,6 +43,7 @@ from .geometry import (
     mesh_articulation,
     radiograph_articulation,
 )
+from .indices import coverage_indices
 from .results import hip_result
 
 FloatArray = NDArray[np.float64]
@@ -59,15 +61,28 @@ class Frames:
     posture_deg: FloatArray | None
     posture_assumed: bool
     activity: str | None
+    cycle_duration_s: float | None = None
+    cycle_duration_assumed: bool = False
+
+    @property
+    def is_cycle(self) -> bool:
+        """A whole activity cycle (its frames span time: exposure can be integrated)."""
+        return self.cycle_duration_s is not None and len(self.labels) > 1
 
 
 def articulation_for(request: HipRequest) -> Articulation:
-    """The articular surface of a checked request (meshed, regions labelled)."""
+    """The articular surface of a checked request (meshed, regions labelled, corrected)."""
     return articulation_of(request.geometry, request.mesh.element_area_mm2)
 
 
 def articulation_of(geometry: HipGeometry, area: float) -> Articulation:
-    """The articular surface of a checked geometry, meshed at ``area`` mm² an element."""
+    """The articular surface of a checked geometry, meshed at ``area`` mm² an element,
+    with its ``correction`` applied (``hip.correction``)."""
+    return corrected(uncorrected_articulation(geometry, area), geometry.correction)
+
+
+def uncorrected_articulation(geometry: HipGeometry, area: float) -> Articulation:
+    """The articular surface as described, before any correction turns it."""
     if isinstance(geometry, MeshGeometry):
         return mesh_articulation(geometry)
     if isinstance(geometry, SphericalCapGeometry):
@@ -108,6 +123,7 @@ def frames_for(request: HipRequest) -> Frames:
         posture = hip_loads.posture_at(hip_loads.TYPICAL_POSTURES[loads.activity], pct)
     forces = hip_loads.acetabulum_forces(measured, loads.body_weight_n, posture)
     chosen = np.arange(len(pct)) if loads.frames == "cycle" else np.array([measured.peak_index])
+    duration = loads.cycle_duration_s or hip_loads.CYCLE_DURATIONS_S[loads.activity]
     return Frames(
         tuple(f"{loads.activity} {pct[k]:g}%" for k in chosen),
         forces[chosen],
@@ -116,6 +132,8 @@ def frames_for(request: HipRequest) -> Frames:
         posture[chosen],
         loads.posture is None and loads.posture_curve is None,
         loads.activity,
+        duration,
+        loads.cycle_duration_s is None,
     )
 
 
@@ -168,11 +186,16 @@ def run(request: dict, progress=None) -> dict:
     is called after each frame."""
     req = parse(HipRequest, request)
     assert isinstance(req, HipRequest)
+    return solve_request(req, articulation_for(req), progress)
+
+
+def solve_request(req: HipRequest, articulation: Articulation, progress=None) -> dict:
+    """The result of a checked request on its (corrected) articulation."""
     frames = frames_for(req)
-    articulation = articulation_for(req)
     system = spring_system(articulation, req)
     options = SolverOptions(req.solver.tolerance, req.solver.max_iterations)
-    return hip_result(articulation, frames, solve_frames(system, frames.forces_n, options, progress), __version__)
+    solutions = solve_frames(system, frames.forces_n, options, progress)
+    return hip_result(articulation, frames, solutions, __version__, req.geometry.correction, req.metrics.threshold_mpa)
 
 
 def estimate_elements(geometry: HipGeometry, element_area_mm2: float) -> int:
@@ -214,6 +237,7 @@ def preview(geometry: HipGeometry, element_area_mm2: float, max_elements: int | 
         check_elements(geometry, element_area_mm2, max_elements)
     a = articulation_of(geometry, element_area_mm2)
     region_areas = np.bincount(a.regions, weights=a.areas_mm2, minlength=len(REGIONS))
+    indices, index_warnings = coverage_indices(a)
     return {
         "side": a.side,
         "head_center_mm": a.head_center_mm.tolist(),
@@ -223,7 +247,8 @@ def preview(geometry: HipGeometry, element_area_mm2: float, max_elements: int | 
         "articular_area_mm2": a.articular_area_mm2,
         "elements": len(a.areas_mm2),
         "region_areas_mm2": dict(zip(REGIONS, region_areas.tolist(), strict=True)),
-        "warnings": list(a.warnings),
+        "indices": indices,
+        "warnings": [*a.warnings, *index_warnings],
     }
 
 

@@ -95,6 +95,24 @@ TYPICAL_POSTURES: dict[str, dict[str, list[tuple[float, float]]]] = {
 
 POSTURE_ANGLES = ("flexion_deg", "adduction_deg", "rotation_deg")
 
+#: ASSUMED duration of one cycle of each activity (s), used to turn cycle percent into
+#: time for the exposure metrics (MPa·s). Not measured on NPA: the paper's tables give
+#: no durations. Walking: the activity's speed over a typical adult stride, in the range
+#: of adult cadences of 100–120 steps/min (Perry J, Burnfield JM (2010), Gait Analysis:
+#: Normal and Pathological Function, 2nd ed.). The stairs, chair and knee-bend values
+#: are round numbers for an unhurried adult, written for this engine. A client that
+#: timed its patient sends ``loads.cycle_duration_s``.
+CYCLE_DURATIONS_S: dict[str, float] = {
+    "slow_walking": 1.25,
+    "normal_walking": 1.1,
+    "fast_walking": 0.95,
+    "upstairs": 1.4,
+    "downstairs": 1.3,
+    "standing_up": 2.0,
+    "sitting_down": 2.5,
+    "knee_bend": 3.0,
+}
+
 
 @dataclass(frozen=True)
 class ActivityForces:
@@ -184,6 +202,8 @@ def describe_activities() -> list[dict]:
                 "posture_is": "assumed: typical adult kinematics, not measured on the data set's patient",
                 "posture_at_peak_deg": dict(zip(POSTURE_ANGLES, [float(v) for v in posture], strict=True)),
                 "posture_keyframes": TYPICAL_POSTURES[name],
+                "cycle_duration_s": CYCLE_DURATIONS_S[name],
+                "cycle_duration_is": "assumed: a typical adult's, not measured on the data set's patient",
             }
         )
     return out

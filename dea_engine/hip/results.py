@@ -11,8 +11,10 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
+from ..schemas import Correction
 from ..solver import Solution
 from .geometry import REGIONS, Articulation
+from .indices import coverage_indices
 
 if TYPE_CHECKING:  # the frames are made by analysis, which returns through this module
     from .analysis import Frames
@@ -32,8 +34,52 @@ def pressure_matrix(solutions: list[Solution], elements: int) -> tuple[FloatArra
     return pressure, converged
 
 
-def hip_result(articulation: Articulation, frames: Frames, solutions: list[Solution], version: str) -> dict:
-    """The contract result: geometry, mesh, one entry per case, and the summary."""
+def cycle_integral(values: FloatArray, cycle_percent: FloatArray, duration_s: float) -> FloatArray:
+    """(n,) the integral over one cycle of (k, n) ``values`` sampled at the frames' cycle
+    percents (k,), by the trapezoid rule with the cycle closed: the last frame joins the
+    first one a cycle later (a frame at 100 % repeats the one at 0 % and adds nothing).
+    Units: those of ``values`` times seconds."""
+    t = np.asarray(cycle_percent, dtype=np.float64) / 100.0 * duration_s
+    dt = np.diff(np.append(t, t[0] + duration_s))
+    return dt @ (0.5 * (values + np.roll(values, -1, axis=0)))
+
+
+def cycle_metrics(
+    pressure: FloatArray, converged: NDArray[np.bool_], areas: FloatArray, frames: Frames, threshold_mpa: float | None
+) -> tuple[dict, FloatArray | None, FloatArray | None]:
+    """Exposure (MPa·s) and overload summaries, and the per-element exposure and overload
+    maps (None where they do not apply). Exposure needs a whole cycle of converged frames
+    (a frame without an equilibrium has no pressure to integrate); the overload area
+    (elements ever above the threshold) needs only a threshold."""
+    summary: dict = dict.fromkeys(("peak_exposure_mpa_s", "mean_exposure_mpa_s", "peak_overload_mpa_s"))
+    summary["overload_area_mm2"] = None
+    exposure = overload = None
+    if threshold_mpa is not None and converged.any():
+        ever_above = (pressure[converged] > threshold_mpa).any(axis=0)
+        summary["overload_area_mm2"] = float(areas[ever_above].sum())
+    if frames.is_cycle and converged.all():
+        assert frames.cycle_percent is not None and frames.cycle_duration_s is not None
+        exposure = cycle_integral(pressure, frames.cycle_percent, frames.cycle_duration_s)
+        summary["peak_exposure_mpa_s"] = float(exposure.max())
+        summary["mean_exposure_mpa_s"] = float(exposure @ areas / areas.sum())
+        if threshold_mpa is not None:
+            overload = cycle_integral(
+                np.maximum(pressure - threshold_mpa, 0.0), frames.cycle_percent, frames.cycle_duration_s
+            )
+            summary["peak_overload_mpa_s"] = float(overload.max())
+    return summary, exposure, overload
+
+
+def hip_result(
+    articulation: Articulation,
+    frames: Frames,
+    solutions: list[Solution],
+    version: str,
+    correction: Correction | None = None,
+    threshold_mpa: float | None = None,
+) -> dict:
+    """The contract result: geometry (with the correction and the coverage indices),
+    mesh, one entry per case, the summary and the cycle metrics."""
     n = len(articulation.areas_mm2)
     pressure, converged = pressure_matrix(solutions, n)
     areas = articulation.areas_mm2
@@ -111,6 +157,7 @@ def hip_result(articulation: Articulation, frames: Frames, solutions: list[Solut
     )
     summary["cases_converged"] = int(converged.sum())
     summary["cases"] = len(solutions)
+    summary["mean_pressure_mpa"] = summary["contact_area_mm2"] = None
     if converged.any():
         best = int(np.flatnonzero(converged)[np.argmax(peak[converged])])
         summary |= {
@@ -121,9 +168,15 @@ def hip_result(articulation: Articulation, frames: Frames, solutions: list[Solut
                 "cycle_percent",
                 "contact_area_percent",
                 "contact_force_percent_bw",
+                "mean_pressure_mpa",
+                "contact_area_mm2",
             )
         }
         summary["peak_case"] = cases[best]["label"]
+    metrics, exposure, overload = cycle_metrics(pressure, converged, areas, frames, threshold_mpa)
+    summary |= metrics
+    summary["threshold_mpa"] = threshold_mpa
+    indices, index_warnings = coverage_indices(articulation)
     region_areas = np.bincount(articulation.regions, weights=areas, minlength=len(REGIONS))
     return {
         "analysis": "hip_contact",
@@ -138,7 +191,9 @@ def hip_result(articulation: Articulation, frames: Frames, solutions: list[Solut
             "fit_rms_mm": articulation.fit_rms_mm,
             "pole": articulation.pole.tolist(),
             "region_areas_mm2": dict(zip(REGIONS, region_areas.tolist(), strict=True)),
-            "warnings": list(articulation.warnings),
+            "correction": None if correction is None else correction.model_dump(),
+            "indices": indices,
+            "warnings": [*articulation.warnings, *index_warnings],
         },
         "mesh": {
             "vertices_mm": articulation.vertices_mm.tolist(),
@@ -146,11 +201,15 @@ def hip_result(articulation: Articulation, frames: Frames, solutions: list[Solut
             "centroids_mm": articulation.centroids_mm.tolist(),
             "areas_mm2": areas.tolist(),
             "regions": [REGIONS[r] for r in articulation.regions],
+            "exposure_mpa_s": None if exposure is None else exposure.tolist(),
+            "overload_mpa_s": None if overload is None else overload.tolist(),
         },
         "loads": {
             "activity": frames.activity,
             "body_weight_n": frames.body_weight_n,
             "posture_assumed": frames.posture_assumed,
+            "cycle_duration_s": frames.cycle_duration_s,
+            "cycle_duration_assumed": frames.cycle_duration_assumed,
         },
         "cases": cases,
         "summary": summary,

@@ -1,0 +1,401 @@
+"""The ``"hip_study"`` analysis: one request, a grid of variants of a ``hip_contact``
+request, and the best of them under bounds (CONTRACT.md, "Planning additions").
+
+request -> every variant built and checked (none solved before all are) -> each
+solved as a hip_contact request -> summaries, indices, feasibility -> the best (and,
+with ``objective.refine``, a bounded local search from it) -> the baseline's and the
+best's complete results.
+
+A study is built on the hip_contact analysis (``hip.analysis``), never the other way.
+Variants that differ only in their ``geometry.correction`` share one meshing: the
+correction turns the meshed socket (``hip.correction``), so a study over corrections
+meshes once.
+
+Refinement. The BGS searches a continuum, not a grid. With ``refine``, the axes of two
+or more values are searched by Nelder–Mead (scipy.optimize, derivative-free: the peak
+pressure is piecewise smooth in the correction, as the contact set changes), within the
+grid's bounds, from the best variant, its first simplex one grid step along each axis.
+An infeasible or unconverged point counts as +inf. It stops after ``REFINE_EVALUATIONS``
+solves at most, and its point replaces nothing: ``best`` stays the grid's, and
+``refined`` says what the search found and whether it improved on it.
+"""
+
+from __future__ import annotations
+
+import copy
+import itertools
+import json
+from collections.abc import Callable
+
+import numpy as np
+from scipy.optimize import minimize
+
+from .. import constants
+from ..errors import FieldProblem, InputError
+from ..schemas import HipRequest, HipStudyRequest, Objective, parse
+from ..version import __version__
+from . import analysis
+from .analysis import frames_for
+from .correction import corrected
+from .geometry import Articulation
+
+#: Solves at most in a refinement.
+REFINE_EVALUATIONS = 24
+#: Summary metrics that need a whole activity cycle, and those that need a threshold.
+CYCLE_METRICS = ("peak_exposure_mpa_s", "mean_exposure_mpa_s", "peak_overload_mpa_s")
+THRESHOLD_METRICS = ("peak_overload_mpa_s", "overload_area_mm2")
+
+Progress = Callable[[int, int], None]
+
+
+# ---------------------------------------------------------------- variants
+
+
+def set_path(document: dict, path: str, value: float, where: str) -> None:
+    """Put ``value`` at the dotted ``path`` of ``document`` (list positions as numbers).
+    Missing objects on the way are made (``geometry.correction`` need not be in the
+    base); a missing list position, or a path through a number, is an ``InputError``
+    at ``where``."""
+    parts = path.split(".")
+    node: object = document
+    for k, part in enumerate(parts):
+        last = k == len(parts) - 1
+        here = ".".join(parts[: k + 1])
+        if isinstance(node, list):
+            if not part.isdigit() or int(part) >= len(node):
+                raise InputError.at(where, f"{here}: the list has {len(node)} items; {part!r} is not a position in it")
+            if last:
+                node[int(part)] = value
+            else:
+                node = node[int(part)]
+        elif isinstance(node, dict):
+            if last:
+                if isinstance(node.get(part), (dict, list)):
+                    raise InputError.at(where, f"{here} is an object or a list, not a number")
+                node[part] = value
+            else:
+                node = node.setdefault(part, {})
+        else:
+            raise InputError.at(where, f"{here}: {'.'.join(parts[:k])} is a number, not an object or a list")
+
+
+def variant_request(base: dict, study: HipStudyRequest, values: tuple[float, ...], where: str) -> HipRequest:
+    """The checked hip_contact request of one variant (``InputError`` naming the axis,
+    its path and the value)."""
+    document = copy.deepcopy(base)
+    for i, (axis, value) in enumerate(zip(study.vary, values, strict=True)):
+        set_path(document, axis.path, value, f"vary[{i}].path")
+    try:
+        req = parse(HipRequest, document)
+    except InputError as error:
+        raise InputError([_blame(study, values, problem, where) for problem in error.problems]) from None
+    assert isinstance(req, HipRequest)
+    return req
+
+
+def _blame(study: HipStudyRequest, values: tuple[float, ...], problem: FieldProblem, where: str) -> FieldProblem:
+    """A problem of a variant, at the axis whose path it is under (else at ``where``)."""
+    for i, (axis, value) in enumerate(zip(study.vary, values, strict=True)):
+        if (
+            problem.field == axis.path
+            or problem.field.startswith(axis.path + ".")
+            or axis.path.startswith(problem.field + ".")
+        ):
+            j = study.vary[i].values.index(value) if value in study.vary[i].values else None
+            at = f"vary[{i}].values" + ("" if j is None else f"[{j}]")
+            return FieldProblem(at, f"{axis.path} = {value:g}: {problem.message}")
+    setting = ", ".join(f"{a.path} = {v:g}" for a, v in zip(study.vary, values, strict=True))
+    return FieldProblem(where, f"with {setting}: base.{problem.field}: {problem.message}")
+
+
+def grid(study: HipStudyRequest) -> list[tuple[float, ...]]:
+    """The variants' values, the Cartesian product of the axes (first axis slowest)."""
+    count = int(np.prod([len(a.values) for a in study.vary]))
+    if count > constants.MAX_VARIANTS:
+        raise InputError.at("vary", f"{count} variants; a study has at most {constants.MAX_VARIANTS}")
+    return list(itertools.product(*(a.values for a in study.vary)))
+
+
+def check_objective(study: HipStudyRequest) -> None:
+    """Refuse metrics the base request cannot have: exposure needs a cycle, overload a
+    threshold."""
+    objective = study.objective
+    if objective is None:
+        return
+    base = study.base
+    cycle = getattr(base.loads, "frames", None) == "cycle"
+    named = [("objective." + ("minimise" if objective.minimise else "maximise"), objective.metric)]
+    named += [(f"objective.subject_to[{k}].metric", b.metric) for k, b in enumerate(objective.subject_to)]
+    problems = []
+    for path, metric in named:
+        if metric in CYCLE_METRICS and not cycle:
+            problems.append(FieldProblem(path, f'{metric} needs a whole cycle: base.loads.frames = "cycle"'))
+        if metric in THRESHOLD_METRICS and base.metrics.threshold_mpa is None:
+            problems.append(FieldProblem(path, f"{metric} needs base.metrics.threshold_mpa"))
+    if problems:
+        raise InputError(problems)
+
+
+def _key(req: HipRequest) -> str:
+    """Requests with the same key have the same result (no correction = all zeros)."""
+    dumped = req.model_dump()
+    correction = dumped["geometry"].get("correction") or {}
+    dumped["geometry"]["correction"] = {
+        k: correction.get(k, 0.0) for k in ("lateral_deg", "anterior_deg", "anteversion_deg")
+    }
+    return json.dumps(dumped, sort_keys=True)
+
+
+class Articulations:
+    """Meshes each distinct uncorrected geometry once (the last few kept), turns it per
+    variant."""
+
+    def __init__(self, keep: int = 4) -> None:
+        self.keep = keep
+        self.meshed: dict[str, Articulation] = {}
+
+    def uncorrected(self, req: HipRequest) -> Articulation:
+        geometry = req.geometry.model_dump(exclude={"correction"})
+        key = json.dumps([geometry, req.mesh.element_area_mm2], sort_keys=True)
+        if key not in self.meshed:
+            if len(self.meshed) >= self.keep:
+                self.meshed.pop(next(iter(self.meshed)))
+            self.meshed[key] = analysis.uncorrected_articulation(req.geometry, req.mesh.element_area_mm2)
+        return self.meshed[key]
+
+    def __call__(self, req: HipRequest) -> Articulation:
+        return corrected(self.uncorrected(req), req.geometry.correction)
+
+
+def checked_variants(request: dict, max_elements: int | None = None):
+    """(study, base request, [(values, request)], meshes, the most elements of one) all
+    checked, meshed where they differ (``InputError`` on the first bad variant, naming
+    it), nothing solved."""
+    study = parse(HipStudyRequest, request)
+    assert isinstance(study, HipStudyRequest)
+    check_objective(study)
+    base = request["base"]
+    variants = []
+    for k, values in enumerate(grid(study)):
+        req = variant_request(base, study, values, f"vary (variant {k})")
+        variants.append((values, req))
+    meshes = Articulations()
+    elements = 0
+    for k, (values, req) in enumerate([(None, study.base), *variants]):
+        where = "base" if values is None else f"variant {k - 1} ({_setting(study, values)})"
+        try:
+            if max_elements is not None:
+                analysis.check_elements(req.geometry, req.mesh.element_area_mm2, max_elements)
+            frames_for(req)
+            elements = max(elements, len(meshes.uncorrected(req).areas_mm2))
+        except InputError as error:
+            raise InputError(
+                [FieldProblem(f"base.{p.field}", f"{where}: {p.message}") for p in error.problems]
+            ) from None
+    return study, study.base, variants, meshes, elements
+
+
+def _setting(study: HipStudyRequest, values) -> str:
+    return ", ".join(f"{a.path} = {v:g}" for a, v in zip(study.vary, values, strict=True))
+
+
+# ---------------------------------------------------------------- objective
+
+
+def _figure(result: dict, name: str) -> float | None:
+    value = result["summary"].get(name, result["geometry"]["indices"].get(name))
+    return None if value is None else float(value)
+
+
+def judge(result: dict, objective: Objective | None) -> tuple[str, bool, list[str]]:
+    """(status, feasible, violations) of a variant's result."""
+    summary = result["summary"]
+    status = "converged" if summary["cases_converged"] == summary["cases"] else "not_converged"
+    violations = (
+        [] if status == "converged" else [f"{summary['cases'] - summary['cases_converged']} cases did not converge"]
+    )
+    if objective is not None:
+        if _figure(result, objective.metric) is None:
+            violations.append(f"{objective.metric} is null")
+        for bound in objective.subject_to:
+            value = _figure(result, bound.metric)
+            if value is None:
+                violations.append(f"{bound.metric} is null")
+            elif bound.min is not None and value < bound.min:
+                violations.append(f"{bound.metric} = {value:.4g} < {bound.min:g}")
+            elif bound.max is not None and value > bound.max:
+                violations.append(f"{bound.metric} = {value:.4g} > {bound.max:g}")
+    return status, not violations, violations
+
+
+def entry(values, result: dict, objective: Objective | None) -> dict:
+    status, feasible, violations = judge(result, objective)
+    return {
+        "values": list(values),
+        "status": status,
+        "summary": result["summary"],
+        "indices": result["geometry"]["indices"],
+        "feasible": feasible,
+        "violations": violations,
+    }
+
+
+def _better(a: float, b: float | None, objective: Objective) -> bool:
+    return b is None or (a < b if objective.minimise else a > b)
+
+
+# ---------------------------------------------------------------- run
+
+
+def validate(request: dict, max_elements: int | None = None) -> dict:
+    """Check a study without solving: every variant built, checked and meshed. Its
+    ``cases`` are the progress units (variants, the baseline if it is not one of them, the
+    refinement's solves at most); ``result_values`` bounds the pressures its result holds
+    (the baseline's, the best's and the refined's complete results)."""
+    study, base, variants, _, elements = checked_variants(request, max_elements)
+    base_key = _key(base)
+    in_grid = any(_key(req) == base_key for _, req in variants)
+    refine = study.objective is not None and study.objective.refine
+    frames = max(len(frames_for(req).labels) for req in [base, *(r for _, r in variants)])
+    return {
+        "analysis": "hip_study",
+        "variants": len(variants),
+        "elements": elements,
+        "cases": len(variants) + (0 if in_grid else 1) + (REFINE_EVALUATIONS if refine else 0),
+        "result_values": elements * frames * (3 if refine else 2),
+    }
+
+
+def run(request: dict, progress: Progress | None = None) -> dict:
+    """Solve a hip_study request; the result per the contract. ``progress(done, total)``
+    counts variants solved (the baseline and the refinement's solves included)."""
+    study, base, variants, meshes, _ = checked_variants(request)
+    objective = study.objective
+    base_key = _key(base)
+    in_grid = any(_key(req) == base_key for _, req in variants)
+    refine = objective is not None and objective.refine
+    total = len(variants) + (0 if in_grid else 1) + (REFINE_EVALUATIONS if refine else 0)
+    done = 0
+
+    def solve(req: HipRequest) -> dict:
+        nonlocal done
+        result = analysis.solve_request(req, meshes(req))
+        done += 1
+        if progress is not None:
+            progress(min(done, total), total)
+        return result
+
+    entries, baseline, best_index, best_value, best_result = [], None, None, None, None
+    for k, (values, req) in enumerate(variants):
+        result = solve(req)
+        entries.append(entry(values, result, objective))
+        if _key(req) == base_key and baseline is None:
+            baseline = result
+        if objective is not None and entries[-1]["feasible"]:
+            value = _figure(result, objective.metric)
+            assert value is not None
+            if _better(value, best_value, objective):
+                best_index, best_value, best_result = k, value, result
+    if baseline is None:
+        baseline = solve(base)
+
+    refined = refined_result = None
+    if refine and best_index is not None:
+        assert objective is not None and best_value is not None
+        start = (entries[best_index], best_result)
+        refined, refined_result = refinement(study, request["base"], start, solve)
+    if progress is not None:
+        progress(total, total)
+    feasible = sum(e["feasible"] for e in entries)
+    return {
+        "analysis": "hip_study",
+        "engine_version": __version__,
+        "axes": [a.model_dump() for a in study.vary],
+        "objective": None if objective is None else objective.model_dump(),
+        "variants": entries,
+        "best": None if best_index is None else {"variant": best_index, "values": entries[best_index]["values"]},
+        "summary": {
+            "variants": len(entries),
+            "converged": sum(e["status"] == "converged" for e in entries),
+            "feasible": feasible,
+            "best_value": best_value,
+            "baseline_value": None if objective is None else _figure(baseline, objective.metric),
+        },
+        "refined": refined,
+        "baseline": baseline,
+        "best_result": best_result,
+        "refined_result": refined_result,
+    }
+
+
+def refinement(study: HipStudyRequest, base: dict, best: tuple[dict, dict], solve):
+    """Nelder–Mead within the grid's bounds from the best variant (``best``: its entry
+    and result), module docstring. Returns (``refined``, its result, or None when the
+    search found nothing better than the grid's best)."""
+    objective = study.objective
+    assert objective is not None
+    best_entry, best_result = best
+    start = tuple(best_entry["values"])
+    free = [i for i, a in enumerate(study.vary) if len(set(a.values)) > 1]
+    if not free:
+        return None, None
+    low = np.array([min(study.vary[i].values) for i in free])
+    high = np.array([max(study.vary[i].values) for i in free])
+    x0 = np.array([start[i] for i in free], dtype=np.float64)
+    sign = 1.0 if objective.minimise else -1.0
+    seen: dict[tuple[float, ...], tuple[float, dict | None, dict | None]] = {}
+
+    def values_at(x) -> tuple[float, ...]:
+        values = list(start)
+        for i, v in zip(free, np.clip(x, low, high), strict=True):
+            values[i] = float(v)
+        return tuple(values)
+
+    def cost(x) -> float:
+        values = values_at(x)
+        key = tuple(round(v, 9) for v in values)
+        if key not in seen:
+            if len(seen) > REFINE_EVALUATIONS:  # the start is in it
+                return np.inf
+            try:
+                req = variant_request(base, study, values, "vary")
+            except InputError:
+                seen[key] = (np.inf, None, None)
+            else:
+                result = solve(req)
+                item = entry(values, result, objective)
+                value = _figure(result, objective.metric)
+                seen[key] = (sign * value if item["feasible"] and value is not None else np.inf, item, result)
+        return seen[key][0]
+
+    simplex = [x0]
+    for j, i in enumerate(free):
+        steps = sorted({abs(b - a) for a, b in itertools.pairwise(sorted(set(study.vary[i].values)))})
+        step = np.zeros(len(free))
+        step[j] = steps[0] if x0[j] + steps[0] <= high[j] else -steps[0]
+        simplex.append(np.clip(x0 + step, low, high))
+    start_value = _figure(best_result, objective.metric)
+    assert start_value is not None
+    seen[tuple(round(v, 9) for v in start)] = (sign * start_value, best_entry, best_result)
+    fit = minimize(
+        cost,
+        x0,
+        method="Nelder-Mead",
+        bounds=list(zip(low, high, strict=True)),
+        options={"initial_simplex": np.array(simplex), "maxfev": 4 * REFINE_EVALUATIONS, "xatol": 0.05, "fatol": 1e-4},
+    )
+    best_key = min(seen, key=lambda k: seen[k][0])
+    value, item, result = seen[best_key]
+    improved = bool(value < sign * start_value)
+    refined = {
+        "values": list(best_key) if item is None else item["values"],
+        "improved": improved,
+        "value": None if not np.isfinite(value) else sign * value,
+        "evaluations": len(seen) - 1,
+        "search_message": f"stopped at the cap of {REFINE_EVALUATIONS} solves"
+        if len(seen) > REFINE_EVALUATIONS
+        else str(fit.message),
+    }
+    if item is not None:
+        refined |= {k: item[k] for k in ("status", "summary", "indices", "feasible")}
+    return refined, result if improved else None
