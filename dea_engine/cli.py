@@ -77,9 +77,26 @@ def _safe(label: str) -> str:
 
 
 def write_pictures(result: dict, png_dir: str | None, glb_file: str | None, case: str | None, every: bool) -> list[str]:
-    """Write the hip pictures asked for; returns the files written."""
+    """Write the hip pictures asked for; returns the files written. For a study: its
+    grid (``study.png``), and the baseline's and the best's pictures (and the refined
+    one's) in folders of those names; the GLB is the best's (the baseline's without one)."""
     from .hip import pictures
 
+    if result["analysis"] == "hip_study":
+        written = []
+        if png_dir is not None:
+            Path(png_dir).mkdir(parents=True, exist_ok=True)
+            target = Path(png_dir) / "study.png"
+            target.write_bytes(pictures.study_png(result))
+            written.append(str(target))
+        for which in pictures.STUDY_MEMBERS:
+            member = result[pictures.STUDY_MEMBERS[which]]
+            if member is not None and png_dir is not None:
+                written += write_pictures(member, str(Path(png_dir) / which), None, case, every)
+        if glb_file is not None:
+            member = result["best_result"] or result["baseline"]
+            written += write_pictures(member, None, glb_file, case, every)
+        return written
     written = []
     if png_dir is not None:
         folder = Path(png_dir)
@@ -120,6 +137,8 @@ def summary_lines(result: dict) -> list[str]:
     lines = [f"{result['analysis']} (engine {result['engine_version']})"]
     if result["analysis"] == "hip_contact":
         return lines + hip_summary_lines(result)
+    if result["analysis"] == "hip_study":
+        return lines + study_summary_lines(result)
     for case in result["cases"]:
         lines.append(f"case {case['label']!r}: {case['status']} after {case['iterations']} iterations")
         if case["status"] != "converged":
@@ -173,8 +192,80 @@ def hip_summary_lines(result: dict) -> list[str]:
         )
     else:
         lines.append(f"summary: no case converged ({s['cases']} cases)")
+    if s.get("peak_exposure_mpa_s") is not None:
+        lines.append(
+            f"exposure over the {result['loads']['cycle_duration_s']:g} s cycle: peak {s['peak_exposure_mpa_s']:.3f}, "
+            f"mean {s['mean_exposure_mpa_s']:.3f} MPa·s"
+            + (" (the duration is ASSUMED)" if result["loads"].get("cycle_duration_assumed") else "")
+        )
+    if s.get("threshold_mpa") is not None:
+        overload = "" if s["peak_overload_mpa_s"] is None else f"peak overload {s['peak_overload_mpa_s']:.3f} MPa·s, "
+        lines.append(f"above {s['threshold_mpa']:g} MPa: {overload}{s['overload_area_mm2']:.0f} mm² ever above")
+    indices = g.get("indices") or {}
+    if indices:
+        shown_indices = [
+            ("CE", "lateral_ce_deg"),
+            ("anterior coverage", "anterior_coverage_deg"),
+            ("AASA", "anterior_sector_deg"),
+            ("PASA", "posterior_sector_deg"),
+            ("inclination", "inclination_deg"),
+            ("anteversion", "anteversion_deg"),
+        ]
+        text = ", ".join(f"{name} {_deg(indices[key])}" for name, key in shown_indices)
+        lines.append(f"indices: {text}, head coverage {indices['head_coverage_percent']:.1f} %")
+    if g.get("correction"):
+        c = g["correction"]
+        lines.append(
+            f"correction: lateral {c['lateral_deg']:g}°, anterior {c['anterior_deg']:g}°, "
+            f"anteversion {c['anteversion_deg']:g}°"
+        )
     if result["loads"]["posture_assumed"]:
         lines.append("note: the hip posture is the engine's ASSUMED typical posture (see `dea activities`)")
+    return lines
+
+
+def _deg(value: float | None) -> str:
+    return "n/a" if value is None else f"{value:.1f}°"
+
+
+def _figure(entry: dict, name: str) -> float | None:
+    return entry["summary"].get(name, entry["indices"].get(name))
+
+
+def study_summary_lines(result: dict) -> list[str]:
+    """The variants as a table (values, status, the objective and the bounded figures,
+    feasible), then the best, the baseline and the refinement."""
+    objective = result["objective"]
+    metric = (objective["minimise"] or objective["maximise"]) if objective else "peak_pressure_mpa"
+    bounded = [b["metric"] for b in objective["subject_to"]] if objective else []
+    columns = [metric, *(m for m in dict.fromkeys(bounded) if m != metric)]
+    names = [a["path"].rsplit(".", 1)[-1] for a in result["axes"]]
+    lines = ["  ".join(f"{n:>14}" for n in names) + "  " + "  ".join(f"{c:>22}" for c in columns) + "  feasible"]
+    best = result["best"]["variant"] if result["best"] else None
+    for k, v in enumerate(result["variants"]):
+        figures = "  ".join(f"{'n/a' if _figure(v, c) is None else format(_figure(v, c), '.4g'):>22}" for c in columns)
+        mark = "yes" if v["feasible"] else "no"
+        lines.append(
+            "  ".join(f"{x:>14g}" for x in v["values"])
+            + "  "
+            + figures
+            + f"  {mark}"
+            + ("  <- best" if k == best else "")
+            + ("" if v["status"] == "converged" else f"  ({v['status']})")
+        )
+    s = result["summary"]
+    lines.append(f"{s['variants']} variants, {s['converged']} converged, {s['feasible']} feasible")
+    if result["best"] is not None:
+        values = ", ".join(f"{n} = {x:g}" for n, x in zip(names, result["best"]["values"], strict=True))
+        lines.append(f"best: {values}: {metric} {s['best_value']:.4g} (baseline {s['baseline_value']:.4g})")
+    elif objective is not None:
+        lines.append("best: none (no variant is feasible)")
+    refined = result["refined"]
+    if refined is not None:
+        values = ", ".join(f"{n} = {x:.3g}" for n, x in zip(names, refined["values"], strict=True))
+        found = f"{metric} {refined['value']:.4g}" if refined["value"] is not None else "nothing feasible"
+        verdict = "better than the grid's best" if refined["improved"] else "no better than the grid's best"
+        lines.append(f"refined ({refined['evaluations']} solves): {values}: {found}, {verdict}")
     return lines
 
 
@@ -249,8 +340,8 @@ def run_command(args: argparse.Namespace) -> int:
             return 0
         result = run(request)
         pictures = (args.png, args.glb, args.case, args.png_all)
-        if any(pictures[:2]) and result["analysis"] != "hip_contact":
-            raise InputError.at("", "--png and --glb draw hip_contact results only")
+        if any(pictures[:2]) and result["analysis"] not in ("hip_contact", "hip_study"):
+            raise InputError.at("", "--png and --glb draw hip_contact and hip_study results only")
         written = write_pictures(result, args.png, args.glb, args.case, args.png_all) if any(pictures[:2]) else []
     except InputError as exc:
         print("dea: bad input:", file=sys.stderr)

@@ -50,7 +50,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         title="DEA contact pressure service",
         version=__version__,
         description="Joint contact pressure by Discrete Element Analysis. Submit a request of the contract "
-        "(analysis `hip_contact` or `rbsm`), poll the job, fetch its result.",
+        "(analysis `hip_contact`, `hip_study` or `rbsm`), poll the job, fetch its result.",
         generate_unique_id_function=_operation_id,
     )
     app.state.settings = settings

@@ -58,7 +58,7 @@ def _initialise(progress, memory_mb: int | None, parent: int) -> None:
 
 
 def _solve(request_gz: bytes) -> tuple[str, object, int]:
-    """In the child: ("ok", result_gz, frames) | ("bad_input", message, 0) | ("error", message, 0)."""
+    """In the child: ("ok", result_gz, progress units) | ("bad_input", message, 0) | ("error", message, 0)."""
     from dea_engine import InputError, run
 
     from .store import pack, unpack
@@ -68,7 +68,8 @@ def _solve(request_gz: bytes) -> tuple[str, object, int]:
 
     try:
         result = run(unpack(request_gz), progress=report)
-        return "ok", pack(result), len(result["cases"])
+        # Progress units done: an analysis's cases, a study's (its last report's) variants.
+        return "ok", pack(result), len(result["cases"]) if "cases" in result else int(_progress[1])
     except InputError as exc:
         return "bad_input", str(exc), 0
     except MemoryError:

@@ -62,11 +62,18 @@ def check(request: dict, settings: Settings) -> int:
     on either, naming the field."""
     described = validate(request, max_elements=settings.max_elements)
     elements, frames = described.get("elements", described.get("springs", 0)), described["cases"]
-    if elements * frames > settings.max_result_values:
+    values = described.get("result_values", elements * frames)
+    if values > settings.max_result_values:
+        field = {"hip_contact": "loads", "hip_study": "base.loads"}.get(request["analysis"], "loads.cases")
+        held = (
+            f"{elements} elements x {frames} frames = {values} values"
+            if "result_values" not in described
+            else f"{values} values in the baseline's, the best's and the refined's maps of {elements} elements"
+        )
         raise InputError.at(
-            "loads" if request["analysis"] == "hip_contact" else "loads.cases",
-            f"{elements} elements x {frames} frames = {elements * frames} values; this service takes at most "
-            f"{settings.max_result_values} (DEA_MAX_RESULT_VALUES): fewer frames or larger elements",
+            field,
+            f"{held}; this service takes at most {settings.max_result_values} (DEA_MAX_RESULT_VALUES): "
+            "fewer frames or larger elements",
         )
     return frames
 

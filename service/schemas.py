@@ -8,9 +8,10 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from dea_engine.schemas import HipGeometry, HipRequest, MeshSettings, RbsmRequest
+from dea_engine.result_schemas import CoverageIndices
+from dea_engine.schemas import HipGeometry, HipRequest, HipStudyRequest, MeshSettings, RbsmRequest
 
-ContractRequest = Annotated[RbsmRequest | HipRequest, Field(discriminator="analysis")]
+ContractRequest = Annotated[RbsmRequest | HipRequest | HipStudyRequest, Field(discriminator="analysis")]
 
 JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
 
@@ -34,8 +35,11 @@ EXAMPLE_REQUEST = {
 
 
 class Progress(BaseModel):
-    done: int = Field(description="frames (load cases) solved")
-    total: int = Field(description="frames (load cases) in the job, known from its submission")
+    done: int = Field(description="frames (load cases) solved; for a hip_study, variants solved")
+    total: int = Field(
+        description="frames (load cases) in the job, or a hip_study's variants (with its baseline and its "
+        "refinement's solves at most), known from its submission"
+    )
 
 
 class JobLinks(BaseModel):
@@ -122,6 +126,7 @@ class Preview(BaseModel):
     articular_area_mm2: float
     elements: int
     region_areas_mm2: dict[str, float]
+    indices: CoverageIndices = Field(description="coverage indices of the (corrected) socket")
     warnings: list[str]
 
 

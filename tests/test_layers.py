@@ -11,6 +11,9 @@ ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = ("dea_engine", "service")
 #: The analyses: each depends on shared lower modules, never on another analysis.
 ANALYSES = ("dea_engine.rbsm", "dea_engine.hip.analysis")
+#: A study is built on one analysis (hip_study varies hip_contact requests): it may
+#: import that analysis, never the others, and nothing below it imports the study.
+STUDIES = {"dea_engine.hip.study": "dea_engine.hip.analysis"}
 
 
 def _modules() -> dict[str, Path]:
@@ -112,3 +115,12 @@ def test_the_walker_sees_a_cycle_and_a_wrong_way_import():
     graph = {"dea_engine.a": {"dea_engine.b"}, "dea_engine.b": {"dea_engine.a", "service.x"}, "service.x": set()}
     assert _cycle_from(graph, "dea_engine.a") == ["dea_engine.a", "dea_engine.b", "dea_engine.a"]
     assert "service.x" in _reachable(graph, "dea_engine.a")
+
+
+def test_a_study_stands_on_its_analysis_alone():
+    graph = import_graph()
+    for study, analysis in STUDIES.items():
+        assert analysis in _reachable(graph, study)
+        assert not (_reachable(graph, study) & (set(ANALYSES) - {analysis})), f"{study} reaches another analysis"
+        users = {m for m in graph if study in graph[m]}
+        assert users <= {"dea_engine.api"}, f"{study} is imported from below: {users}"

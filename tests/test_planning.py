@@ -77,7 +77,7 @@ def mesh_geometry() -> dict:
     axis = np.array([0.0, np.cos(b), -np.sin(b)])
     cos = (sphere.triangles_center / R) @ axis
     keep = (cos >= np.cos(np.radians(ALPHA))) & (cos < np.cos(np.radians(20.0)))
-    socket = trimesh.Trimesh(sphere.vertices + [3.0, -2.0, 1.0], sphere.faces[keep])
+    socket = trimesh.Trimesh(sphere.vertices + np.array([3.0, -2.0, 1.0]), sphere.faces[keep])
     socket.remove_unreferenced_vertices()
     return {
         "kind": "mesh",

@@ -45,7 +45,24 @@ REQUESTS = {
     "rbsm 2D with shear": footing_2d(8, shear=10.0),
     "rbsm 3D": plate_3d(3, 2),
     "stem, zones": json.loads((ROOT / "examples" / "stem_interface_2d.json").read_text()),
+    "radiograph cycle, corrected, with a threshold": json.loads(
+        (ROOT / "examples" / "dysplastic_hip_radiograph.json").read_text()
+    )
+    | {"metrics": {"threshold_mpa": 2.0}},
+    "study, refined": json.loads((ROOT / "examples" / "pao_plan.json").read_text())
+    | {
+        "vary": [
+            {"path": "geometry.correction.lateral_deg", "values": [10, 25]},
+            {"path": "geometry.correction.anterior_deg", "values": [0, 10]},
+        ],
+        "objective": {
+            "minimise": "peak_exposure_mpa_s",
+            "subject_to": [{"metric": "lateral_ce_deg", "min": 25}],
+            "refine": True,
+        },
+    },
 }
+REQUESTS["radiograph cycle, corrected, with a threshold"]["geometry"]["correction"] = {"lateral_deg": 15}
 
 
 def _undeclared(value, path: str = "") -> list[str]:
@@ -68,6 +85,9 @@ def test_results_are_what_the_published_models_say(name):
     # Nothing the engine wrote is left out of the models, nor added by them.
     assert typed.model_dump(mode="json", exclude_unset=True) == result
     assert _undeclared(typed.root) == [], "fields the models do not declare"
+    if name.startswith("study"):
+        assert result["refined"]["improved"] in (True, False) and result["best"] is not None
+        return
     statuses = {c["status"] for c in result["cases"]}
     if name.startswith("cap"):
         assert statuses == {"unstable", "converged"}

@@ -16,7 +16,7 @@ import io
 
 import numpy as np
 import trimesh
-from matplotlib import colormaps
+from matplotlib import colormaps, patheffects
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
@@ -180,3 +180,126 @@ def pressure_glb(result: dict, label: str | None = None) -> bytes:
     colours = (colormaps[COLORMAP](vertex_pressure / scale) * 255).astype(np.uint8)
     mesh = trimesh.Trimesh(vertices, faces, vertex_colors=colours, process=False)
     return mesh.export(file_type="glb")
+
+
+# ---------------------------------------------------------------- studies
+
+#: What ``variant=`` may name in a study's pictures, and the result each one is.
+STUDY_MEMBERS = {"baseline": "baseline", "best": "best_result", "refined": "refined_result"}
+
+
+def study_member(result: dict, variant: str) -> dict:
+    """The complete hip_contact result of a study's ``baseline``, ``best`` or ``refined``."""
+    if variant not in STUDY_MEMBERS:
+        raise InputError.at("variant", f"{variant!r} is not one of {sorted(STUDY_MEMBERS)}")
+    member = result.get(STUDY_MEMBERS[variant])
+    if member is None:
+        why = {
+            "best": "the study has no best variant (no objective, or no feasible variant)",
+            "refined": "the study was not refined, or its refinement found nothing better than the grid's best",
+        }.get(variant, "")
+        raise InputError.at("variant", why)
+    return member
+
+
+def study_png(result: dict) -> bytes:
+    """PNG of a study's objective (or, without one, the peak pressure) over its grid: a
+    heat map over the first two axes, or a line over a single one. Infeasible variants
+    are crossed out, the best is starred. With more than two axes, the others are held
+    at the best variant's values (or their first ones)."""
+    objective = result["objective"]
+    metric = (objective["minimise"] or objective["maximise"]) if objective else "peak_pressure_mpa"
+    axes_in = result["axes"]
+    variants = result["variants"]
+    best = result["best"]
+    held = best["values"] if best else [a["values"][0] for a in axes_in]
+    shown = [(k, v) for k, v in enumerate(variants) if all(v["values"][i] == held[i] for i in range(2, len(axes_in)))]
+    value = np.array([np.nan if v["summary"].get(metric) is None else v["summary"][metric] for _, v in shown])
+    feasible = np.array([v["feasible"] for _, v in shown])
+    figure = Figure(figsize=(6.8, 5.0), dpi=110)
+    axes = figure.add_subplot()
+    first = np.array([v["values"][0] for _, v in shown], dtype=np.float64)
+    label = metric
+    best_k = best["variant"] if best else None
+    if len(axes_in) == 1:
+        order = np.argsort(first)
+        axes.plot(first[order], value[order], color="tab:red", marker="o", label="variants")
+        axes.plot(
+            first[~feasible],
+            value[~feasible],
+            "kx",
+            markersize=10,
+            label="infeasible (outside a bound, or not converged)",
+        )
+        axes.set_xlabel(axes_in[0]["path"])
+        axes.set_ylabel(label)
+        axes.grid(alpha=0.3)
+        for k, (index, _) in enumerate(shown):
+            if index == best_k:
+                axes.plot(
+                    first[k], value[k], marker="*", color="gold", markeredgecolor="black", markersize=18, label="best"
+                )
+        axes.legend(fontsize=8)
+    else:
+        second = np.array([v["values"][1] for _, v in shown], dtype=np.float64)
+        xs, ys = np.unique(first), np.unique(second)
+        grid = np.full((len(ys), len(xs)), np.nan)
+        grid[np.searchsorted(ys, second), np.searchsorted(xs, first)] = value
+        image = axes.pcolormesh(
+            _edges(xs),
+            _edges(ys),
+            grid,
+            cmap="viridis_r" if objective is None or objective["minimise"] else "viridis",
+            shading="flat",
+        )
+        figure.colorbar(image, ax=axes, shrink=0.85).set_label(label)
+        axes.plot(
+            first[~feasible],
+            second[~feasible],
+            "x",
+            color="white",
+            markersize=11,
+            markeredgewidth=2.0,
+            path_effects=[patheffects.withStroke(linewidth=3.5, foreground="black")],
+            label="infeasible (outside a bound, or not converged)",
+        )
+        for k, (index, _) in enumerate(shown):
+            axes.annotate(
+                f"{value[k]:.3g}",
+                (first[k], second[k]),
+                ha="center",
+                va="bottom",
+                fontsize=7,
+                xytext=(0, 7),
+                textcoords="offset points",
+                color="black",
+                path_effects=[patheffects.withStroke(linewidth=2, foreground="white")],
+            )
+            if index == best_k:
+                axes.plot(
+                    first[k], second[k], marker="*", color="gold", markeredgecolor="black", markersize=18, label="best"
+                )
+        axes.set_xlabel(axes_in[0]["path"])
+        axes.set_ylabel(axes_in[1]["path"])
+        axes.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, frameon=False)
+    goal = ("minimise" if objective["minimise"] else "maximise") if objective else "no objective: shown"
+    bounds = [
+        (f"{b['min']:g} ≤ " if b["min"] is not None else "")
+        + b["metric"]
+        + (f" ≤ {b['max']:g}" if b["max"] is not None else "")
+        for b in (objective["subject_to"] if objective else [])
+    ]
+    title = f"{goal} {label}" + (f" subject to {', '.join(bounds)}" if bounds else "")
+    if len(axes_in) > 2:
+        title += "\n(" + ", ".join(f"{a['path']} = {held[i]:g}" for i, a in enumerate(axes_in) if i >= 2) + ")"
+    axes.set_title(title, fontsize=9, parse_math=False)
+    figure.tight_layout()
+    return _png(figure)
+
+
+def _edges(centres: FloatArray) -> FloatArray:
+    """Cell edges around sorted cell centres (half-way between; one unit wide alone)."""
+    if len(centres) == 1:
+        return np.array([centres[0] - 0.5, centres[0] + 0.5])
+    mid = 0.5 * (centres[1:] + centres[:-1])
+    return np.concatenate([[2 * centres[0] - mid[0]], mid, [2 * centres[-1] - mid[-1]]])

@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import zlib
 from collections.abc import Iterator
-from typing import Annotated
+from typing import Annotated, Literal
 
 from fastapi import APIRouter, Query, Request, Response
 from fastapi.responses import StreamingResponse
 
+from dea_engine import InputError
 from dea_engine.result_schemas import ContractResult
 
 from .. import jobs
@@ -22,10 +23,20 @@ router = APIRouter(prefix="/v1/jobs/{job_id}", tags=["jobs"])
 
 NOT_READY = documented("the job has not succeeded: not finished, failed or cancelled")
 NOT_DRAWN = documented(
-    "the job has not succeeded, is not a hip_contact result, or has more elements than DEA_MAX_PICTURE_ELEMENTS"
+    "the job has not succeeded, is not a hip_contact or hip_study result, or has more elements than "
+    "DEA_MAX_PICTURE_ELEMENTS"
 )
 #: A case label, as the contract's ``Name`` (1 to 200 characters).
 CaseLabel = Annotated[str | None, Query(min_length=1, max_length=200, description="a case label (default: the peak)")]
+#: Which complete result of a hip_study to draw.
+StudyVariant = Annotated[
+    Literal["baseline", "best", "refined"] | None,
+    Query(
+        description="a hip_study's baseline, best or refined variant. Without it, result.png of a study is "
+        "its grid (the objective over the first two axes), and result.glb is the best's (the baseline's "
+        "without one)"
+    ),
+]
 
 
 def _binary(media_type: str, description: str) -> dict:
@@ -54,12 +65,20 @@ def get_result(job_id: str, request: Request, client_id: ClientDep, database: Da
     responses=ERRORS | {200: _binary("image/png", "pressure map"), 409: NOT_DRAWN},
 )
 def get_result_png(
-    job_id: str, client_id: ClientDep, database: DatabaseDep, settings: SettingsDep, case: CaseLabel = None
+    job_id: str,
+    client_id: ClientDep,
+    database: DatabaseDep,
+    settings: SettingsDep,
+    case: CaseLabel = None,
+    variant: StudyVariant = None,
 ) -> Response:
-    """A hip case's pressure map (the peak case unless ``case`` names one)."""
-    from dea_engine.hip.pictures import pressure_map_png  # matplotlib: loaded when first drawn
+    """A hip case's pressure map (the peak case unless ``case`` names one); a study's
+    grid, or with ``variant`` the pressure map of its baseline, best or refined result."""
+    from dea_engine.hip.pictures import pressure_map_png, study_png  # matplotlib: loaded when first drawn
 
-    result = _drawable_result(database, settings, job_id, client_id)
+    result = _drawable_result(database, settings, job_id, client_id, variant)
+    if result["analysis"] == "hip_study":
+        return Response(study_png(result), media_type="image/png")
     return Response(pressure_map_png(result, case), media_type="image/png")
 
 
@@ -69,23 +88,48 @@ def get_result_png(
     responses=ERRORS | {200: _binary("model/gltf-binary", "3D model"), 409: NOT_DRAWN},
 )
 def get_result_glb(
-    job_id: str, client_id: ClientDep, database: DatabaseDep, settings: SettingsDep, case: CaseLabel = None
+    job_id: str,
+    client_id: ClientDep,
+    database: DatabaseDep,
+    settings: SettingsDep,
+    case: CaseLabel = None,
+    variant: StudyVariant = None,
 ) -> Response:
-    """The acetabulum with a case's pressure as vertex colours (binary glTF)."""
+    """The acetabulum with a case's pressure as vertex colours (binary glTF); for a
+    study, its ``variant``'s (default: the best, else the baseline)."""
     from dea_engine.hip.pictures import pressure_glb
 
-    result = _drawable_result(database, settings, job_id, client_id)
+    result = _drawable_result(database, settings, job_id, client_id, variant, whole_study=False)
     return Response(pressure_glb(result, case), media_type="model/gltf-binary")
 
 
-def _drawable_result(database: Database, settings: Settings, job_id: str, client_id: str | None) -> dict:
-    """The stored hip result, if it is small enough to draw here, read in a transaction
-    of its own (drawing it takes none)."""
+def _drawable_result(
+    database: Database,
+    settings: Settings,
+    job_id: str,
+    client_id: str | None,
+    variant: str | None = None,
+    whole_study: bool = True,
+) -> dict:
+    """The stored hip result (or, with ``variant``, that member of a study; without one
+    and not ``whole_study``, the study's best, else its baseline), if it is small enough
+    to draw here, read in a transaction of its own (drawing it takes none)."""
+    from dea_engine.hip.pictures import study_member
+
     with database.reading() as s:
         blob = jobs.result_blob(s, job_id, client_id)
     result = unpack(blob)
-    if result.get("analysis") != "hip_contact":
-        raise jobs.Conflict("pictures are drawn for hip_contact results only")
+    if result.get("analysis") not in ("hip_contact", "hip_study"):
+        raise jobs.Conflict("pictures are drawn for hip_contact and hip_study results only")
+    if variant is not None and result["analysis"] != "hip_study":
+        raise jobs.Conflict("variant= names a member of a hip_study; this is a hip_contact result")
+    if result["analysis"] == "hip_study":
+        if variant is None and whole_study:
+            return result  # the grid's picture: one marker a variant, no mesh
+        try:
+            result = study_member(result, variant or ("best" if result["best_result"] else "baseline"))
+        except InputError as exc:  # the study has no such member: its state, not the client's mistake
+            raise jobs.Conflict(exc.problems[0].message) from None
     elements = len(result["mesh"]["faces"])
     if elements > settings.max_picture_elements:
         raise jobs.Conflict(

@@ -17,6 +17,14 @@ from tests.service.conftest import POSTGRES_URL, assert_results_close, reset_pos
 
 ROOT = Path(__file__).resolve().parents[2]
 HIP = json.loads((ROOT / "examples" / "typical_hip_radiograph.json").read_text())
+#: The bundled PAO plan on walking's peak frame, a 3 x 2 grid, refined: a study in seconds.
+STUDY = json.loads((ROOT / "examples" / "pao_plan.json").read_text())
+STUDY["base"]["loads"]["frames"] = "peak"
+STUDY["vary"] = [
+    {"path": "geometry.correction.lateral_deg", "values": [0, 15, 30]},
+    {"path": "geometry.correction.anterior_deg", "values": [0, 10]},
+]
+STUDY["objective"]["refine"] = True
 
 
 @pytest.fixture(params=["sqlite", "postgresql"])
@@ -50,6 +58,39 @@ def test_typical_hip_through_the_live_service(server):
     assert_results_close(result, json.loads(json.dumps(run(HIP))))
     bad = httpx.post(f"{server}/v1/jobs", json={**HIP, "mesh": {"element_area_mm2": -1}})
     assert bad.status_code == 422 and bad.json()["errors"][0]["field"] == "mesh.element_area_mm2"
+
+
+def test_a_study_through_the_live_service(server):
+    """A hip_study as a job: its progress counts variants from the start, its result is
+    the engine's, and its pictures are the grid and, by ``variant``, its members' maps."""
+    response = httpx.post(f"{server}/v1/jobs", json=STUDY)
+    assert response.status_code == 202
+    first = response.json()
+    assert first["analysis"] == "hip_study" and first["progress"] == {"done": 0, "total": 30}
+    job = wait_for(server, first["id"])
+    assert job["status"] == "succeeded" and job["progress"] == {"done": 30, "total": 30}, job["error"]
+    result = httpx.get(f"{server}{job['links']['result']}").json()
+    expected = json.loads(json.dumps(run(STUDY)))
+    assert result["best"] == expected["best"] and result["refined"]["values"] == expected["refined"]["values"]
+    assert_results_close(result["best_result"], expected["best_result"])
+    pictures = {}
+    for variant in (None, "baseline", "best", "refined"):
+        query = {} if variant is None else {"variant": variant}
+        png = httpx.get(f"{server}/v1/jobs/{job['id']}/result.png", params=query)
+        assert png.status_code == 200 and png.content[:8] == b"\x89PNG\r\n\x1a\n", (variant, png.text[:200])
+        pictures[variant] = png.content
+    assert len(set(pictures.values())) == 4  # four different pictures
+    glb = httpx.get(f"{server}/v1/jobs/{job['id']}/result.glb", params={"variant": "baseline"})
+    assert glb.status_code == 200 and glb.content[:4] == b"glTF"
+    wrong = httpx.get(f"{server}/v1/jobs/{job['id']}/result.png", params={"variant": "worst"})
+    assert wrong.status_code == 422 and wrong.json()["errors"][0]["field"] == "variant"
+    plain = dict(STUDY, objective=None)
+    unrefined = wait_for(server, httpx.post(f"{server}/v1/jobs", json=plain).json()["id"])
+    missing = httpx.get(f"{server}/v1/jobs/{unrefined['id']}/result.png", params={"variant": "best"})
+    assert missing.status_code == 409 and "no best variant" in missing.json()["detail"]
+    bad = httpx.post(f"{server}/v1/jobs", json=dict(STUDY, vary=[{"path": "geometry.correction.lateral_deg",
+                                                                   "values": [0, 120]}]))  # fmt: skip
+    assert bad.status_code == 422 and bad.json()["errors"][0]["field"] == "vary[0].values[1]"
 
 
 def test_many_jobs_across_both_workers(server):
@@ -97,7 +138,8 @@ from {package.name} import Client
 from {package.name}.api.jobs import (
     jobs_submit, jobs_get_job, jobs_get_result, jobs_get_result_png, jobs_get_result_glb,
 )
-from {package.name}.models import HipRequest, HipResult
+from {package.name}.models import HipRequest, HipResult, HipStudyRequest, HipStudyResult
+from {package.name}.models import JobsGetResultPngVariantType0
 from {package.name}.types import File
 client = Client(base_url={server!r})
 request = json.loads({json.dumps(json.dumps(HIP))})
@@ -116,6 +158,19 @@ glb = jobs_get_result_glb.sync(job_id, client=client)
 assert isinstance(png, File) and isinstance(glb, File), (type(png), type(glb))
 bad = dict(request, mesh={{"element_area_mm2": -1}})
 refused = client.get_httpx_client().post("/v1/jobs", json=bad)
+study = json.loads({json.dumps(json.dumps(STUDY))})
+submitted = jobs_submit.sync_detailed(client=client, body=HipStudyRequest.from_dict(study))
+assert submitted.status_code == 202, submitted
+study_id = submitted.parsed.id
+for _ in range(3000):
+    job = jobs_get_job.sync(study_id, client=client)
+    if job.status.value == "succeeded":
+        break
+    time.sleep(0.02)
+studied = jobs_get_result.sync(study_id, client=client)
+assert isinstance(studied, HipStudyResult), type(studied)
+best_png = jobs_get_result_png.sync(study_id, client=client, variant=JobsGetResultPngVariantType0.BEST)
+assert isinstance(best_png, File), type(best_png)
 print(json.dumps({{
     "summary": result.summary.to_dict(),
     "first_case": {{"label": result.cases[0].label, "peak": result.cases[0].peak_pressure_mpa,
@@ -124,6 +179,11 @@ print(json.dumps({{
     "png": png.payload.read(8).hex(),
     "glb": glb.payload.read(4).decode(),
     "bad": refused.status_code,
+    "study": {{"best": studied.best.to_dict(), "variants": len(studied.variants),
+               "ce": [v.indices.lateral_ce_deg for v in studied.variants],
+               "best_peak": studied.best_result.summary.peak_pressure_mpa,
+               "progress": [job.progress.done, job.progress.total],
+               "refined": studied.refined.improved, "png": best_png.payload.read(8).hex()}},
 }}))
 """
     done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)
@@ -135,6 +195,14 @@ print(json.dumps({{
     assert out["first_case"]["pressures"] == out["elements"] == expected["geometry"]["elements"]
     assert out["png"] == b"\x89PNG\r\n\x1a\n".hex() and out["glb"] == "glTF"
     assert out["bad"] == 422
+    studied = run(STUDY)
+    assert out["study"]["best"] == studied["best"] and out["study"]["variants"] == 6
+    assert out["study"]["ce"] == [v["indices"]["lateral_ce_deg"] for v in studied["variants"]]
+    assert out["study"]["best_peak"] == studied["best_result"]["summary"]["peak_pressure_mpa"]
+    assert out["study"]["refined"] == studied["refined"]["improved"]
+    assert out["study"]["png"] == b"\x89PNG\r\n\x1a\n".hex()
+    total = 6 + 24  # the variants (the baseline is one) and the refinement's solves at most
+    assert out["study"]["progress"] == [total, total]
 
 
 def test_stopping_dea_serve_stops_its_workers(live_server):

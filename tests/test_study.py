@@ -1,0 +1,205 @@
+"""``analysis: "hip_study"``: the grid, its checking, the best under bounds, the
+refinement, and the complete results, each checked against hip_contact runs of the
+same variants (a study is only ever its variants, solved as the engine solves them)."""
+
+from __future__ import annotations
+
+import copy
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from dea_engine import run, validate
+from dea_engine.errors import InputError
+from dea_engine.hip.study import REFINE_EVALUATIONS, set_path
+
+ROOT = Path(__file__).resolve().parents[1]
+PLAN = json.loads((ROOT / "examples" / "pao_plan.json").read_text())
+DYSPLASTIC = json.loads((ROOT / "examples" / "dysplastic_hip_radiograph.json").read_text())
+
+
+def peak_plan(**objective) -> dict:
+    """The PAO plan on the peak frame of walking (fast: one frame a variant), 3 x 2."""
+    plan = copy.deepcopy(PLAN)
+    plan["base"]["loads"]["frames"] = "peak"
+    plan["vary"] = [
+        {"path": "geometry.correction.lateral_deg", "values": [0, 15, 30]},
+        {"path": "geometry.correction.anterior_deg", "values": [0, 10]},
+    ]
+    plan["objective"] = objective or {
+        "minimise": "peak_pressure_mpa",
+        "subject_to": [{"metric": "lateral_ce_deg", "min": 25, "max": 40}],
+    }
+    return plan
+
+
+def variant(plan: dict, values) -> dict:
+    request = copy.deepcopy(plan["base"])
+    for axis, value in zip(plan["vary"], values, strict=True):
+        set_path(request, axis["path"], value, "vary")
+    return request
+
+
+def _strip_version(result: dict) -> str:
+    return json.dumps(result, sort_keys=True)
+
+
+def test_the_grid_is_the_product_first_axis_slowest_and_each_variant_is_its_hip_contact():
+    plan = peak_plan()
+    result = run(plan)
+    assert [v["values"] for v in result["variants"]] == [
+        [0, 0], [0, 10], [15, 0], [15, 10], [30, 0], [30, 10]
+    ]  # fmt: skip
+    assert result["axes"] == plan["vary"]
+    for entry in result["variants"]:
+        alone = run(variant(plan, entry["values"]))
+        assert entry["summary"] == alone["summary"]
+        assert entry["indices"] == alone["geometry"]["indices"]
+
+
+def test_the_best_is_the_lowest_feasible_and_its_result_is_complete():
+    plan = peak_plan()
+    result = run(plan)
+    feasible = []
+    for k, entry in enumerate(result["variants"]):
+        ce = entry["indices"]["lateral_ce_deg"]
+        assert entry["feasible"] == (25 <= ce <= 40 and entry["status"] == "converged"), entry
+        assert entry["feasible"] == (entry["violations"] == [])
+        if entry["feasible"]:
+            feasible.append((entry["summary"]["peak_pressure_mpa"], k))
+    assert len(feasible) >= 2  # the bound excludes some: the test is about choosing
+    value, k = min(feasible)
+    assert result["best"] == {"variant": k, "values": result["variants"][k]["values"]}
+    assert result["summary"]["best_value"] == value
+    assert result["summary"]["feasible"] == len(feasible)
+    best = run(variant(plan, result["best"]["values"]))
+    assert _strip_version(result["best_result"]) == _strip_version(best)
+    baseline = run(plan["base"])
+    baseline["geometry"]["correction"] = result["baseline"]["geometry"]["correction"]  # the grid's [0, 0] twin
+    assert result["baseline"]["summary"] == baseline["summary"]
+    assert result["summary"]["baseline_value"] == baseline["summary"]["peak_pressure_mpa"]
+    # Conservation on the complete results: the springs carry the load.
+    for complete in (result["baseline"], result["best_result"]):
+        for case in complete["cases"]:
+            assert case["force_balance_error_n"] < 1e-6 * np.linalg.norm(case["force_n"])
+
+
+def test_maximise_and_no_objective():
+    result = run(peak_plan(maximise="contact_area_mm2"))
+    areas = [v["summary"]["contact_area_mm2"] for v in result["variants"]]
+    assert result["best"]["variant"] == int(np.argmax(areas))
+    plain = peak_plan()
+    del plain["objective"]
+    result = run(plain)
+    assert result["best"] is None and result["best_result"] is None and result["refined"] is None
+    assert all(v["feasible"] for v in result["variants"])
+
+
+def test_no_feasible_variant_gives_no_best():
+    plan = peak_plan(minimise="peak_pressure_mpa", subject_to=[{"metric": "lateral_ce_deg", "min": 80}])
+    result = run(plan)
+    assert result["best"] is None and result["best_result"] is None
+    assert all("lateral_ce_deg" in v["violations"][0] for v in result["variants"])
+
+
+def test_a_baseline_off_the_grid_is_solved_on_its_own():
+    plan = peak_plan()
+    plan["base"]["geometry"]["correction"] = {"lateral_deg": 5}
+    result = run(plan)
+    assert result["baseline"]["geometry"]["correction"]["lateral_deg"] == 5
+    assert result["baseline"]["summary"] == run(plan["base"])["summary"]
+
+
+def test_progress_counts_variants_and_its_total_is_known_before():
+    plan = peak_plan()
+    seen = []
+    run(plan, progress=lambda done, total: seen.append((done, total)))
+    total = validate(plan)["cases"]
+    assert total == 6  # the baseline is the grid's [0, 0]
+    assert [d for d, _ in seen] == sorted(d for d, _ in seen) and seen[-1] == (total, total)
+    assert {t for _, t in seen} == {total}
+
+
+def test_refinement_searches_within_the_grid_bounds_and_reports_honestly():
+    plan = copy.deepcopy(PLAN)
+    plan["base"]["loads"]["frames"] = "peak"
+    plan["objective"]["refine"] = True
+    result = run(plan)
+    best = result["variants"][result["best"]["variant"]]
+    refined = result["refined"]
+    assert 1 <= refined["evaluations"] <= REFINE_EVALUATIONS
+    for value, axis in zip(refined["values"], plan["vary"], strict=True):
+        assert min(axis["values"]) <= value <= max(axis["values"])
+    if refined["improved"]:
+        assert refined["feasible"] and refined["value"] < best["summary"]["peak_pressure_mpa"]
+        alone = run(variant(plan, refined["values"]))
+        assert _strip_version(result["refined_result"]) == _strip_version(alone)
+        assert refined["summary"] == alone["summary"]
+    else:
+        assert result["refined_result"] is None
+    # On this plan it does improve (measured: 25/10 on the grid -> about 26/9).
+    assert refined["improved"]
+
+
+# ---------------------------------------------------------------- bad studies
+
+
+def _refused(plan: dict) -> list:
+    with pytest.raises(InputError) as error:
+        validate(plan)
+    with pytest.raises(InputError) as again:
+        run(plan)
+    assert [(p.field, p.message) for p in error.value.problems] == [(p.field, p.message) for p in again.value.problems]
+    return error.value.problems
+
+
+def test_a_bad_variant_is_refused_naming_its_axis_path_and_value_before_anything_is_solved():
+    plan = peak_plan()
+    plan["vary"][0]["values"] = [0, 15, 95]
+    (problem,) = _refused(plan)
+    assert problem.field == "vary[0].values[2]"
+    assert "geometry.correction.lateral_deg = 95" in problem.message
+
+
+def test_paths_that_name_no_number_are_refused():
+    plan = peak_plan()
+    plan["vary"][1]["path"] = "geometry.femoral_head.contour_mm.99.0"
+    (problem,) = _refused(plan)
+    assert problem.field == "vary[1].path" and "not a position" in problem.message
+    plan["vary"][1]["path"] = "geometry.femoral_head"
+    (problem,) = _refused(plan)
+    assert problem.field == "vary[1].path" and "not a number" in problem.message
+
+
+def test_a_variant_that_cannot_be_meshed_is_named():
+    """The lateral edge moved down to the head centre's level: that variant's rim bounds
+    no socket. Every variant is meshed before any is solved, and the bad one is named."""
+    plan = peak_plan()
+    centre = DYSPLASTIC["geometry"]["lateral_edge_mm"]
+    plan["vary"] = [{"path": "geometry.lateral_edge_mm.1", "values": [centre[1], 86.0]}]
+    plan["base"]["geometry"]["lateral_edge_mm"] = [112.0, centre[1]]
+    problems = _refused(plan)
+    assert problems[0].field.startswith("base.geometry")
+    assert "variant 1" in problems[0].message and "lateral_edge_mm.1 = 86" in problems[0].message
+
+
+def test_metrics_the_base_cannot_have_are_refused():
+    (problem,) = _refused(peak_plan(minimise="peak_exposure_mpa_s"))
+    assert problem.field == "objective.minimise" and "cycle" in problem.message
+    plan = peak_plan(minimise="peak_pressure_mpa", subject_to=[{"metric": "overload_area_mm2", "max": 10}])
+    (problem,) = _refused(plan)
+    assert problem.field == "objective.subject_to[0].metric" and "threshold" in problem.message
+    (problem,) = _refused(peak_plan(minimise="lateral_ce_deg"))
+    assert problem.field == "objective.minimise"
+    (problem,) = _refused(peak_plan(minimise="peak_pressure_mpa", maximise="contact_area_mm2"))
+    assert problem.field == "objective"
+
+
+def test_too_many_variants_are_refused_before_they_are_built():
+    plan = peak_plan()
+    plan["vary"] = [{"path": f"geometry.correction.{name}", "values": list(range(-8, 8))}
+                    for name in ("lateral_deg", "anterior_deg", "anteversion_deg")]  # fmt: skip
+    (problem,) = _refused(plan)
+    assert problem.field == "vary" and "4096 variants" in problem.message
