@@ -62,3 +62,41 @@ def test_stem_shear_springs_carry_part_of_the_load(stem_results):
     assert np.max(np.abs(springs["shear_stress_mpa"])) > 0
     zero = stem_results[0.0]["cases"][0]["springs"][0]
     assert np.all(np.array(zero["shear_stress_mpa"]) == 0)
+
+
+@pytest.fixture(scope="module")
+def dysplastic():
+    import sys
+
+    sys.path.insert(0, str(EXAMPLES))  # it builds on typical_hip_radiograph.py, beside it
+    try:
+        return _module("dysplastic_hip_radiograph")
+    finally:
+        sys.path.remove(str(EXAMPLES))
+
+
+def test_dysplastic_and_plan_json_are_what_the_script_writes(dysplastic):
+    assert json.loads(dysplastic.REQUEST_FILE.read_text()) == json.loads(
+        json.dumps(dysplastic.dysplastic_hip_request())
+    )
+    assert json.loads(dysplastic.PLAN_FILE.read_text()) == json.loads(json.dumps(dysplastic.pao_plan()))
+
+
+def test_the_dysplastic_hip_is_what_it_was_built_to(dysplastic):
+    """Built through CE 12°, AASA 50°, PASA 92° (examples/dysplastic_hip_radiograph.py)."""
+    request = json.loads(dysplastic.REQUEST_FILE.read_text())
+    request["loads"]["frames"] = "peak"
+    indices = run(request)["geometry"]["indices"]
+    assert indices["lateral_ce_deg"] == pytest.approx(12.0, abs=0.5)
+    assert indices["anterior_sector_deg"] == pytest.approx(50.0, abs=0.5)
+    assert indices["posterior_sector_deg"] == pytest.approx(92.0, abs=0.5)
+
+
+def test_the_pao_plan_finds_a_correction_that_unloads_the_dysplastic_hip(dysplastic):
+    """docs/planning.md's study: measured peak 5.18 -> 1.66 MPa at lateral 25°, anterior 10°."""
+    study = run(json.loads(dysplastic.PLAN_FILE.read_text()))
+    best = study["variants"][study["best"]["variant"]]
+    assert best["feasible"] and 25 <= best["indices"]["lateral_ce_deg"] <= 40
+    assert best["indices"]["anterior_coverage_deg"] <= 65
+    assert study["summary"]["best_value"] < 0.5 * study["summary"]["baseline_value"]
+    assert study["best_result"]["summary"]["contact_area_mm2"] > 2 * study["baseline"]["summary"]["contact_area_mm2"]

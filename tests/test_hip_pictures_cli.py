@@ -121,3 +121,45 @@ def test_cli_activities_say_measured_and_assumed():
     assert "MEASURED" in done.stdout and "ASSUMED" in done.stdout and "sitting_down" in done.stdout
     listed = json.loads(dea("activities", "--json").stdout)
     assert len(listed) == 8
+
+
+def _study(refine: bool = False) -> dict:
+    plan = json.loads((ROOT / "examples" / "pao_plan.json").read_text())
+    plan["base"]["loads"]["frames"] = "peak"
+    plan["objective"]["refine"] = refine
+    return plan
+
+
+def test_study_grid_marks_the_best_and_the_infeasible():
+    """The heat map: a gold star at the best cell, white crosses on the infeasible ones;
+    over one axis, a line. Without a best, the 'best' maps are refused by name."""
+    study = run(_study())
+    image = _image(pictures.study_png(study))
+    gold = (image[..., 0] > 0.9) & (image[..., 1] > 0.75) & (image[..., 2] < 0.2)
+    assert gold.sum() > 50  # the star (and its legend entry)
+    one_axis = json.loads(json.dumps(study))
+    one_axis["axes"] = one_axis["axes"][:1]
+    one_axis["variants"] = [v | {"values": v["values"][:1]} for v in one_axis["variants"] if v["values"][1] == 10]
+    one_axis["best"] = {"variant": 5, "values": [25.0]}
+    _image(pictures.study_png(one_axis))
+    assert pictures.study_member(study, "baseline") is study["baseline"]
+    with pytest.raises(InputError) as error:
+        pictures.study_member(study, "refined")
+    assert error.value.problems[0].field == "variant" and "not refined" in error.value.problems[0].message
+
+
+def test_cli_solves_a_study_prints_its_table_and_draws_its_members(tmp_path):
+    (tmp_path / "plan.json").write_text(json.dumps(_study(refine=True)))
+    done = dea("solve", str(tmp_path / "plan.json"), "-o", str(tmp_path / "r.json"), "--summary",
+               "--png", str(tmp_path / "png"), "--glb", str(tmp_path / "best.glb"))  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    result = json.loads((tmp_path / "r.json").read_text())
+    lines = done.stdout.splitlines()
+    assert sum("<- best" in line for line in lines) == 1
+    best_line = next(line for line in lines if "<- best" in line)
+    assert best_line.split()[:2] == [f"{v:g}" for v in result["best"]["values"]]
+    assert "28 variants, 28 converged" in done.stdout and "refined (" in done.stdout
+    assert (tmp_path / "png" / "study.png").stat().st_size > 10_000
+    for member in ("baseline", "best", "refined"):
+        assert len(list((tmp_path / "png" / member).glob("pressure_*.png"))) == 1, member
+    assert (tmp_path / "best.glb").read_bytes()[:4] == b"glTF"

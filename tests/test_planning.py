@@ -129,6 +129,7 @@ def test_each_correction_turns_its_own_index_by_exactly_its_angle(kind):
         version = run(hip(_with_correction(geometry, anteversion_deg=angle)))["geometry"]["indices"]
         assert lateral["lateral_ce_deg"] == pytest.approx(before["lateral_ce_deg"] + angle, abs=1e-9)
         assert anterior["anterior_coverage_deg"] == pytest.approx(before["anterior_coverage_deg"] + angle, abs=1e-9)
+        assert anterior["posterior_coverage_deg"] == pytest.approx(before["posterior_coverage_deg"] - angle, abs=1e-9)
         assert version["anterior_sector_deg"] == pytest.approx(before["anterior_sector_deg"] - angle, abs=1e-9)
         assert version["posterior_sector_deg"] == pytest.approx(before["posterior_sector_deg"] + angle, abs=1e-9)
         assert version["anteversion_deg"] == pytest.approx(before["anteversion_deg"] + angle, abs=1e-9)

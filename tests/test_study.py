@@ -203,3 +203,14 @@ def test_too_many_variants_are_refused_before_they_are_built():
                     for name in ("lateral_deg", "anterior_deg", "anteversion_deg")]  # fmt: skip
     (problem,) = _refused(plan)
     assert problem.field == "vary" and "4096 variants" in problem.message
+
+
+def test_a_service_bound_limits_the_meshing_a_study_asks_for():
+    """With max_elements (a service's DEA_MAX_ELEMENTS), the distinct geometries together
+    may not exceed it; corrections share one meshing."""
+    plan = peak_plan()
+    assert validate(plan, max_elements=10_000)["variants"] == 6  # one geometry, about 7,900 estimated
+    plan["vary"].append({"path": "geometry.lateral_edge_mm.0", "values": [124.0, 124.5]})
+    with pytest.raises(InputError) as error:
+        validate(plan, max_elements=10_000)
+    assert error.value.problems[0].field == "vary" and "3 distinct geometries" in error.value.problems[0].message

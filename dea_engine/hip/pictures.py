@@ -77,8 +77,9 @@ def _png(figure: Figure) -> bytes:
     return buffer.getvalue()
 
 
-def pressure_map_png(result: dict, label: str | None = None) -> bytes:
-    """PNG of one case's pressure map (the peak case by default)."""
+def pressure_map_png(result: dict, label: str | None = None, vmax_mpa: float | None = None) -> bytes:
+    """PNG of one case's pressure map (the peak case by default); its colour scale runs
+    from 0 to the case's peak, or to ``vmax_mpa`` (to compare two maps on one scale)."""
     case = _case(result, label)
     vertices = np.asarray(result["mesh"]["vertices_mm"], dtype=np.float64)
     faces = np.asarray(result["mesh"]["faces"], dtype=np.intp)
@@ -95,7 +96,7 @@ def pressure_map_png(result: dict, label: str | None = None) -> bytes:
         facecolors=pressure,
         cmap=COLORMAP,
         vmin=0.0,
-        vmax=max(float(pressure.max()), 1e-12),
+        vmax=vmax_mpa if vmax_mpa is not None else max(float(pressure.max()), 1e-12),
         edgecolors="none",
     )
     borders = _region_borders(faces, result["mesh"]["regions"])

@@ -154,9 +154,14 @@ class Articulations:
         self.keep = keep
         self.meshed: dict[str, Articulation] = {}
 
-    def uncorrected(self, req: HipRequest) -> Articulation:
+    @staticmethod
+    def key(req: HipRequest) -> str:
+        """Requests with the same key have the same uncorrected articulation."""
         geometry = req.geometry.model_dump(exclude={"correction"})
-        key = json.dumps([geometry, req.mesh.element_area_mm2], sort_keys=True)
+        return json.dumps([geometry, req.mesh.element_area_mm2], sort_keys=True)
+
+    def uncorrected(self, req: HipRequest) -> Articulation:
+        key = self.key(req)
         if key not in self.meshed:
             if len(self.meshed) >= self.keep:
                 self.meshed.pop(next(iter(self.meshed)))
@@ -179,6 +184,8 @@ def checked_variants(request: dict, max_elements: int | None = None):
     for k, values in enumerate(grid(study)):
         req = variant_request(base, study, values, f"vary (variant {k})")
         variants.append((values, req))
+    if max_elements is not None:
+        check_meshing(study.base, [req for _, req in variants], max_elements)
     meshes = Articulations()
     elements = 0
     for k, (values, req) in enumerate([(None, study.base), *variants]):
@@ -193,6 +200,21 @@ def checked_variants(request: dict, max_elements: int | None = None):
                 [FieldProblem(f"base.{p.field}", f"{where}: {p.message}") for p in error.problems]
             ) from None
     return study, study.base, variants, meshes, elements
+
+
+def check_meshing(base: HipRequest, variants: list[HipRequest], max_elements: int) -> None:
+    """A service's bound: checking a study meshes each distinct geometry once (a
+    correction does not make one), so their estimated elements together (no meshing)
+    may not exceed what one request may have."""
+    distinct = {Articulations.key(req): req for req in [base, *variants]}
+    total = sum(analysis.estimate_elements(r.geometry, r.mesh.element_area_mm2) for r in distinct.values())
+    if total > max_elements:
+        raise InputError.at(
+            "vary",
+            f"the variants have {len(distinct)} distinct geometries (a correction does not make one), about "
+            f"{total} elements to mesh in all; at most {max_elements} are allowed here: vary fewer geometry "
+            "values, or the correction instead",
+        )
 
 
 def _setting(study: HipStudyRequest, values) -> str:
