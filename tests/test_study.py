@@ -214,3 +214,28 @@ def test_a_service_bound_limits_the_meshing_a_study_asks_for():
     with pytest.raises(InputError) as error:
         validate(plan, max_elements=10_000)
     assert error.value.problems[0].field == "vary" and "3 distinct geometries" in error.value.problems[0].message
+
+
+def test_copies_of_a_large_base_are_bounded_and_a_plan_makes_none():
+    """A CT mesh of 20,480 faces (about 1.6 MB of JSON): 400 variants of its head radius
+    would be 400 copies, refused; 400 corrections of it share the one parsed base."""
+    import trimesh
+
+    sphere = trimesh.creation.icosphere(subdivisions=5, radius=25.0)
+    base = {
+        "analysis": "hip_contact",
+        "geometry": {"kind": "mesh", "vertices_mm": sphere.vertices.tolist(), "faces": sphere.faces.tolist(),
+                     "head_center_mm": [0, 0, 0], "head_radius_mm": 24.0},
+        "loads": {"cases": [{"label": "a", "force_n": [0, 1000, 0]}]},
+    }  # fmt: skip
+    copies = {"analysis": "hip_study", "base": base,
+              "vary": [{"path": "geometry.head_radius_mm", "values": [20 + k / 100 for k in range(400)]}]}  # fmt: skip
+    with pytest.raises(InputError) as error:
+        validate(copies)
+    assert error.value.problems[0].field == "vary" and "copy" in error.value.problems[0].message
+    plan = copies | {"vary": [{"path": "geometry.correction.lateral_deg", "values": [k / 10 for k in range(400)]}]}
+    from dea_engine.hip.study import checked_variants
+
+    _, _, variants, _, elements = checked_variants(plan)
+    assert len(variants) == 400 and elements == 20_480
+    assert all(req.geometry.vertices_mm is variants[0][1].geometry.vertices_mm for _, req in variants)

@@ -32,7 +32,7 @@ from scipy.optimize import minimize
 
 from .. import constants
 from ..errors import FieldProblem, InputError
-from ..schemas import HipRequest, HipStudyRequest, Objective, parse
+from ..schemas import Correction, HipRequest, HipStudyRequest, Objective, parse
 from ..version import __version__
 from . import analysis
 from .analysis import frames_for
@@ -41,6 +41,9 @@ from .geometry import Articulation
 
 #: Solves at most in a refinement.
 REFINE_EVALUATIONS = 24
+#: A study whose axes reach outside ``geometry.correction`` copies its base per variant:
+#: the copies' JSON size together at most (the API checks every variant at submission).
+MAX_COPIED_BYTES = 64_000_000
 #: Summary metrics that need a whole activity cycle, and those that need a threshold.
 CYCLE_METRICS = ("peak_exposure_mpa_s", "mean_exposure_mpa_s", "peak_overload_mpa_s")
 THRESHOLD_METRICS = ("peak_overload_mpa_s", "overload_area_mm2")
@@ -81,7 +84,7 @@ def set_path(document: dict, path: str, value: float, where: str) -> None:
 
 def variant_request(base: dict, study: HipStudyRequest, values: tuple[float, ...], where: str) -> HipRequest:
     """The checked hip_contact request of one variant (``InputError`` naming the axis,
-    its path and the value)."""
+    its path and the value): the base with the values put at their paths, parsed whole."""
     document = copy.deepcopy(base)
     for i, (axis, value) in enumerate(zip(study.vary, values, strict=True)):
         set_path(document, axis.path, value, f"vary[{i}].path")
@@ -91,6 +94,60 @@ def variant_request(base: dict, study: HipStudyRequest, values: tuple[float, ...
         raise InputError([_blame(study, values, problem, where) for problem in error.problems]) from None
     assert isinstance(req, HipRequest)
     return req
+
+
+class Variants:
+    """Builds a study's variants. When every axis is an angle of ``geometry.correction``
+    (a plan), a variant is the parsed base with only its correction parsed anew and
+    replaced: it shares the base's geometry (a CT mesh is not copied 400 times) and its
+    meshing. Otherwise each variant is the base copied, changed and parsed whole; those
+    copies together are bounded by ``MAX_COPIED_BYTES``."""
+
+    CORRECTION = "geometry.correction."
+
+    def __init__(self, study: HipStudyRequest, base: dict) -> None:
+        self.study, self.base = study, base
+        self.only_correction = all(a.path.startswith(self.CORRECTION) for a in study.vary)
+        if not self.only_correction:
+            size = len(json.dumps(base))
+            count = int(np.prod([len(a.values) for a in study.vary]))
+            if size * count > MAX_COPIED_BYTES:
+                raise InputError.at(
+                    "vary",
+                    f"{count} variants of a {size / 1e6:.2g} MB base: each is a copy when an axis is outside "
+                    f"geometry.correction, {size * count / 1e6:.0f} MB in all; at most {MAX_COPIED_BYTES / 1e6:.0f} "
+                    "MB: fewer variants, or a smaller base",
+                )
+
+    def build(self, values: tuple[float, ...], where: str) -> HipRequest:
+        if not self.only_correction:
+            return variant_request(self.base, self.study, values, where)
+        base = self.study.base
+        current = base.geometry.correction
+        angles = {} if current is None else current.model_dump()
+        for i, (axis, value) in enumerate(zip(self.study.vary, values, strict=True)):
+            name = axis.path.removeprefix(self.CORRECTION)
+            if "." in name:
+                raise InputError.at(f"vary[{i}].path", f"{axis.path}: the correction's angles are numbers")
+            angles[name] = value
+        try:
+            correction = parse(Correction, angles)
+        except InputError as error:
+            problems = [FieldProblem(f"geometry.correction.{p.field}", p.message) for p in error.problems]
+            raise InputError([_blame(self.study, values, p, where) for p in problems]) from None
+        geometry = base.geometry.model_copy(update={"correction": correction})
+        return base.model_copy(update={"geometry": geometry})
+
+    def geometry_key(self, req: HipRequest) -> str:
+        """Requests with the same key have the same uncorrected articulation."""
+        return "base" if self.only_correction else Articulations.key(req)
+
+    def result_key(self, req: HipRequest) -> str:
+        """Requests with the same key have the same result (no correction = all zeros)."""
+        if not self.only_correction:
+            return _key(req)
+        c = req.geometry.correction
+        return json.dumps([0.0, 0.0, 0.0] if c is None else [c.lateral_deg, c.anterior_deg, c.anteversion_deg])
 
 
 def _blame(study: HipStudyRequest, values: tuple[float, ...], problem: FieldProblem, where: str) -> FieldProblem:
@@ -150,8 +207,8 @@ class Articulations:
     """Meshes each distinct uncorrected geometry once (the last few kept), turns it per
     variant."""
 
-    def __init__(self, keep: int = 4) -> None:
-        self.keep = keep
+    def __init__(self, variants: Variants, keep: int = 4) -> None:
+        self.variants, self.keep = variants, keep
         self.meshed: dict[str, Articulation] = {}
 
     @staticmethod
@@ -161,7 +218,7 @@ class Articulations:
         return json.dumps([geometry, req.mesh.element_area_mm2], sort_keys=True)
 
     def uncorrected(self, req: HipRequest) -> Articulation:
-        key = self.key(req)
+        key = self.variants.geometry_key(req)
         if key not in self.meshed:
             if len(self.meshed) >= self.keep:
                 self.meshed.pop(next(iter(self.meshed)))
@@ -173,23 +230,22 @@ class Articulations:
 
 
 def checked_variants(request: dict, max_elements: int | None = None):
-    """(study, base request, [(values, request)], meshes, the most elements of one) all
-    checked, meshed where they differ (``InputError`` on the first bad variant, naming
-    it), nothing solved."""
+    """(study, variants builder, [(values, request)], meshes, the most elements of one)
+    all checked, meshed where they differ (``InputError`` on the first bad variant,
+    naming it), nothing solved."""
     study = parse(HipStudyRequest, request)
     assert isinstance(study, HipStudyRequest)
     check_objective(study)
-    base = request["base"]
-    variants = []
-    for k, values in enumerate(grid(study)):
-        req = variant_request(base, study, values, f"vary (variant {k})")
-        variants.append((values, req))
+    values_of = grid(study)
+    builder = Variants(study, request["base"])
+    variants = [(values, builder.build(values, f"vary (variant {k})")) for k, values in enumerate(values_of)]
+    distinct = {builder.geometry_key(req): req for req in [study.base, *(r for _, r in variants)]}
     if max_elements is not None:
-        check_meshing(study.base, [req for _, req in variants], max_elements)
-    meshes = Articulations()
+        check_meshing(list(distinct.values()), max_elements)
+    meshes = Articulations(builder)
     elements = 0
-    for k, (values, req) in enumerate([(None, study.base), *variants]):
-        where = "base" if values is None else f"variant {k - 1} ({_setting(study, values)})"
+    for req in distinct.values():
+        where = "the base" if req is study.base else f"variant {_index(study, variants, req)}"
         try:
             if max_elements is not None:
                 analysis.check_elements(req.geometry, req.mesh.element_area_mm2, max_elements)
@@ -199,15 +255,19 @@ def checked_variants(request: dict, max_elements: int | None = None):
             raise InputError(
                 [FieldProblem(f"base.{p.field}", f"{where}: {p.message}") for p in error.problems]
             ) from None
-    return study, study.base, variants, meshes, elements
+    return study, builder, variants, meshes, elements
 
 
-def check_meshing(base: HipRequest, variants: list[HipRequest], max_elements: int) -> None:
+def _index(study: HipStudyRequest, variants, req: HipRequest) -> str:
+    k = next(k for k, (_, r) in enumerate(variants) if r is req)
+    return f"{k} ({_setting(study, variants[k][0])})"
+
+
+def check_meshing(distinct: list[HipRequest], max_elements: int) -> None:
     """A service's bound: checking a study meshes each distinct geometry once (a
     correction does not make one), so their estimated elements together (no meshing)
     may not exceed what one request may have."""
-    distinct = {Articulations.key(req): req for req in [base, *variants]}
-    total = sum(analysis.estimate_elements(r.geometry, r.mesh.element_area_mm2) for r in distinct.values())
+    total = sum(analysis.estimate_elements(r.geometry, r.mesh.element_area_mm2) for r in distinct)
     if total > max_elements:
         raise InputError.at(
             "vary",
@@ -274,9 +334,10 @@ def validate(request: dict, max_elements: int | None = None) -> dict:
     ``cases`` are the progress units (variants, the baseline if it is not one of them, the
     refinement's solves at most); ``result_values`` bounds the pressures its result holds
     (the baseline's, the best's and the refined's complete results)."""
-    study, base, variants, _, elements = checked_variants(request, max_elements)
-    base_key = _key(base)
-    in_grid = any(_key(req) == base_key for _, req in variants)
+    study, builder, variants, _, elements = checked_variants(request, max_elements)
+    base = study.base
+    base_key = builder.result_key(base)
+    in_grid = any(builder.result_key(req) == base_key for _, req in variants)
     refine = study.objective is not None and study.objective.refine
     frames = max(len(frames_for(req).labels) for req in [base, *(r for _, r in variants)])
     return {
@@ -291,10 +352,10 @@ def validate(request: dict, max_elements: int | None = None) -> dict:
 def run(request: dict, progress: Progress | None = None) -> dict:
     """Solve a hip_study request; the result per the contract. ``progress(done, total)``
     counts variants solved (the baseline and the refinement's solves included)."""
-    study, base, variants, meshes, _ = checked_variants(request)
-    objective = study.objective
-    base_key = _key(base)
-    in_grid = any(_key(req) == base_key for _, req in variants)
+    study, builder, variants, meshes, _ = checked_variants(request)
+    base, objective = study.base, study.objective
+    base_key = builder.result_key(base)
+    in_grid = any(builder.result_key(req) == base_key for _, req in variants)
     refine = objective is not None and objective.refine
     total = len(variants) + (0 if in_grid else 1) + (REFINE_EVALUATIONS if refine else 0)
     done = 0
@@ -311,7 +372,7 @@ def run(request: dict, progress: Progress | None = None) -> dict:
     for k, (values, req) in enumerate(variants):
         result = solve(req)
         entries.append(entry(values, result, objective))
-        if _key(req) == base_key and baseline is None:
+        if builder.result_key(req) == base_key and baseline is None:
             baseline = result
         if objective is not None and entries[-1]["feasible"]:
             value = _figure(result, objective.metric)
@@ -325,7 +386,7 @@ def run(request: dict, progress: Progress | None = None) -> dict:
     if refine and best_index is not None:
         assert objective is not None and best_value is not None
         start = (entries[best_index], best_result)
-        refined, refined_result = refinement(study, request["base"], start, solve)
+        refined, refined_result = refinement(study, builder, start, solve)
     if progress is not None:
         progress(total, total)
     feasible = sum(e["feasible"] for e in entries)
@@ -350,7 +411,7 @@ def run(request: dict, progress: Progress | None = None) -> dict:
     }
 
 
-def refinement(study: HipStudyRequest, base: dict, best: tuple[dict, dict], solve):
+def refinement(study: HipStudyRequest, builder: Variants, best: tuple[dict, dict], solve):
     """Nelder–Mead within the grid's bounds from the best variant (``best``: its entry
     and result), module docstring. Returns (``refined``, its result, or None when the
     search found nothing better than the grid's best)."""
@@ -380,7 +441,7 @@ def refinement(study: HipStudyRequest, base: dict, best: tuple[dict, dict], solv
             if len(seen) > REFINE_EVALUATIONS:  # the start is in it
                 return np.inf
             try:
-                req = variant_request(base, study, values, "vary")
+                req = builder.build(values, "vary")
             except InputError:
                 seen[key] = (np.inf, None, None)
             else:

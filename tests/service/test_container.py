@@ -53,7 +53,7 @@ def test_dockerfile_is_what_the_issue_asks():
     assert parts["env"]["DEA_HOST"] == "0.0.0.0" and parts["env"]["DEA_DATABASE_URL"].startswith("sqlite:////data/")
 
 
-@pytest.mark.slow
+@pytest.mark.soak  # 30 s: a wheel built and installed whole; test_image.py does it again inside the image
 def test_the_images_command_runs_from_a_fresh_virtualenv(tmp_path):
     venv = tmp_path / "venv"
     subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True, timeout=120)

@@ -69,7 +69,8 @@ def _wait(base: str, job_id: str, wanted: set[str], timeout: float = 120.0) -> d
     raise AssertionError(f"job {job_id} never reached {wanted}: {job}")
 
 
-@pytest.mark.parametrize("kind", ["sqlite", "postgresql"])
+# PostgreSQL's run is a soak (11 s): its lease and reclaim are also under test_queue.py and the chaos soak.
+@pytest.mark.parametrize("kind", ["sqlite", pytest.param("postgresql", marks=pytest.mark.soak)])
 def test_worker_killed_mid_job_is_replaced_and_the_job_finishes_once(kind, tmp_path, live_server):
     url = _database(kind, tmp_path)
     server = _start(live_server, url, lease=2.0)
@@ -98,7 +99,8 @@ def test_worker_killed_mid_job_is_replaced_and_the_job_finishes_once(kind, tmp_p
     assert computing and not any(Path(f"/proc/{pid}").exists() for pid in computing)
 
 
-@pytest.mark.parametrize("kind", ["sqlite", "postgresql"])
+# PostgreSQL's run is a soak (16 s, the lease and a restart); SQLite's stays in the quick suite.
+@pytest.mark.parametrize("kind", ["sqlite", pytest.param("postgresql", marks=pytest.mark.soak)])
 def test_everything_killed_and_restarted_finishes_every_job(kind, tmp_path, live_server):
     url = _database(kind, tmp_path)
     server = _start(live_server, url, lease=2.0)
