@@ -41,3 +41,6 @@ MAX_CASES = 1000
 
 #: Variants at most in one hip_study (the product of its axes' lengths).
 MAX_VARIANTS = 400
+
+#: Frames at most in one hip_study, over all its variants (400 whole cycles are 40,400).
+MAX_STUDY_FRAMES = 50_000

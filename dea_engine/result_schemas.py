@@ -163,6 +163,7 @@ class StudyVariant(ResultModel):
     indices: CoverageIndices
     feasible: bool = Field(description="converged, with the objective's metric and every bound met")
     violations: list[str] = Field(description="why it is not feasible")
+    message: str | None = Field(description="for a variant without an equilibrium in some case: which, and why")
 
 
 class StudyBest(ResultModel):

@@ -305,3 +305,69 @@ def test_a_single_frame_has_no_exposure_but_has_its_overload_area():
     assert summary["peak_exposure_mpa_s"] is None and result["mesh"]["exposure_mpa_s"] is None
     assert summary["peak_overload_mpa_s"] is None
     assert summary["overload_area_mm2"] > 0
+
+
+def test_a_corrected_cap_is_the_cap_meshed_already_turned():
+    """A cap about superior turned 20° laterally is the cap about (0, cos 20°, sin 20°):
+    the same peak, contact area and head displacement (the mesher builds its lattice on the
+    cap's axis, so here the two meshes agree to round-off, closer than mesh noise)."""
+    t = np.radians(20.0)
+    for area in (2.0, 0.5):
+        turned = run(hip(cap_geometry(80.0, 0.0) | {"correction": {"lateral_deg": 20}}, area=area))["cases"][0]
+        built = run(hip(cap_geometry(80.0, 0.0) | {"axis": [0.0, np.cos(t), np.sin(t)]}, area=area))["cases"][0]
+        assert turned["peak_pressure_mpa"] == pytest.approx(built["peak_pressure_mpa"], rel=1e-6)
+        assert turned["contact_area_mm2"] == pytest.approx(built["contact_area_mm2"], rel=1e-6)
+        assert np.allclose(turned["head_displacement_mm"], built["head_displacement_mm"], rtol=1e-6, atol=1e-12)
+
+
+def _radiograph_of_a_cap(inclination: float, anteversion: float, alpha: float = 80.0) -> dict:
+    """A cap whose opening axis has the given anatomic inclination and anteversion,
+    'digitised' on an AP radiograph: the lateral edge where its rim meets the silhouette
+    on the lateral side, the anterior and posterior edges as the rim's front and back
+    halves projected (lateral to inferior, stopped 6° short of the other silhouette
+    crossing), the head as its centre and radius. Image = (z, y) + (100, 80) mm."""
+    i, a = np.radians([inclination, anteversion])
+    n = np.array([np.sin(i) * np.sin(a), -np.cos(i), np.sin(i) * np.cos(a)])  # out of the socket
+    axis = -n
+    u = np.cross(axis, [1.0, 0.0, 0.0])
+    u /= np.linalg.norm(u)
+    v = np.cross(axis, u)
+    c, s = np.cos(np.radians(alpha)), np.sin(np.radians(alpha))
+    t = np.radians(np.arange(0.0, 360.0, 0.25))
+    rim = c * axis + s * (np.cos(t)[:, None] * u + np.sin(t)[:, None] * v)
+    # The silhouette crossings (x = 0): u has no x component, so they are at sin t = -c axis_x / (s v_x).
+    base = np.arcsin(np.clip(-c * axis[0] / (s * v[0]), -1, 1))
+    crossings = [base, np.pi - base]
+    points = [c * axis + s * (np.cos(k) * u + np.sin(k) * v) for k in crossings]
+    lateral_t = crossings[int(np.argmax([p[2] for p in points]))]
+    other_t = crossings[1 - int(np.argmax([p[2] for p in points]))]
+    lateral = c * axis + s * (np.cos(lateral_t) * u + np.sin(lateral_t) * v)
+
+    def edge(front: bool) -> list[list[float]]:
+        span = np.mod(other_t - lateral_t, 2 * np.pi)
+        span = span if (np.sin(lateral_t + span / 2) * v[0] + np.cos(lateral_t + span / 2) * u[0] > 0) == front else (
+            span - 2 * np.pi
+        )  # fmt: skip
+        ts = lateral_t + np.linspace(0, span - np.sign(span) * np.radians(6.0), 40)[1:]
+        pts = c * axis + s * (np.cos(ts)[:, None] * u + np.sin(ts)[:, None] * v)
+        return (R * pts[:, [2, 1]] + [100.0, 80.0]).tolist()
+
+    assert rim.shape[0] > 0
+    return {
+        "kind": "radiograph",
+        "side": "right",
+        "femoral_head": {"center_mm": [100.0, 80.0], "radius_mm": R},
+        "lateral_edge_mm": (R * lateral[[2, 1]] + [100.0, 80.0]).tolist(),
+        "anterior_edge_mm": edge(True),
+        "posterior_edge_mm": edge(False),
+    }
+
+
+@pytest.mark.parametrize(("inclination", "anteversion"), [(45.0, 20.0), (55.0, 10.0), (40.0, 30.0)])
+def test_a_radiograph_of_a_known_anteverted_cap_gives_back_its_inclination_and_anteversion(inclination, anteversion):
+    result = run(hip(_radiograph_of_a_cap(inclination, anteversion), force=(0, 2000, 0)))
+    indices = result["geometry"]["indices"]
+    # The rim is rebuilt from great-circle arcs between the digitised points, and closed by
+    # one across the 12° left open at the notch (measured: within 0.003°).
+    assert indices["inclination_deg"] == pytest.approx(inclination, abs=0.05)
+    assert indices["anteversion_deg"] == pytest.approx(anteversion, abs=0.05)

@@ -239,3 +239,75 @@ def test_copies_of_a_large_base_are_bounded_and_a_plan_makes_none():
     _, _, variants, _, elements = checked_variants(plan)
     assert len(variants) == 400 and elements == 20_480
     assert all(req.geometry.vertices_mm is variants[0][1].geometry.vertices_mm for _, req in variants)
+
+
+# ---------------------------------------------------------------- a case whose optimum is known
+
+
+def _tilted_load_study(bounds: list) -> dict:
+    """A congruent 80° cap about superior under a load tilted 10° lateral: by symmetry,
+    the peak is least when the socket's axis is turned onto the load, lateral_deg = 10
+    (measured on the way: 1.5541, 1.5425, 1.5364, 1.5357, 1.5363, 1.5424 MPa at 0, 4, 8,
+    10, 12, 16°). Its lateral CE is 80° + lateral_deg."""
+    tilt = np.radians(10.0)
+    base = {
+        "analysis": "hip_contact",
+        "geometry": {"kind": "spherical_cap", "radius_mm": 25.0, "axis": [0, 1, 0], "half_angle_deg": 80},
+        "loads": {"cases": [{"label": "tilted", "force_n": [0.0, 2000 * np.cos(tilt), 2000 * np.sin(tilt)]}]},
+    }
+    return {
+        "analysis": "hip_study",
+        "base": base,
+        "vary": [{"path": "geometry.correction.lateral_deg", "values": [0, 4, 8, 12, 16]}],
+        "objective": {"minimise": "peak_pressure_mpa", "subject_to": bounds, "refine": True},
+    }
+
+
+def test_the_grid_and_the_refinement_find_the_known_optimum():
+    result = run(_tilted_load_study([]))
+    peaks = [v["summary"]["peak_pressure_mpa"] for v in result["variants"]]
+    assert result["best"]["values"] in ([8.0], [12.0]) and peaks[result["best"]["variant"]] == min(peaks)
+    refined = result["refined"]
+    assert refined["improved"] and refined["value"] < min(peaks)
+    assert abs(refined["values"][0] - 10.0) < 1.0  # the grid's best was 2° off; the search ends within 1°
+
+
+def test_a_bound_moves_the_optimum_onto_it():
+    """With lateral CE <= 85° the feasible corrections are those up to 5°: the grid's best
+    is 4°, and the refinement goes to the bound."""
+    result = run(_tilted_load_study([{"metric": "lateral_ce_deg", "max": 85}]))
+    assert [v["feasible"] for v in result["variants"]] == [True, True, False, False, False]
+    assert result["best"]["values"] == [4.0]
+    assert result["refined"]["values"][0] == pytest.approx(5.0, abs=0.05)
+    assert result["refined"]["indices"]["lateral_ce_deg"] <= 85.0 + 1e-9
+
+
+def test_a_variant_without_an_equilibrium_is_a_row_and_the_best_skips_it():
+    """Pulling the head out of the socket (a negative superior force) has no equilibrium."""
+    plan = _tilted_load_study([])
+    plan["vary"] = [{"path": "loads.cases.0.force_n.1", "values": [1500.0, -1500.0, 2500.0]}]
+    plan["objective"]["refine"] = False
+    result = run(plan)
+    statuses = [v["status"] for v in result["variants"]]
+    assert statuses == ["converged", "not_converged", "converged"]
+    failed = result["variants"][1]
+    assert not failed["feasible"] and "unstable" in failed["message"] and failed["violations"][0] == failed["message"]
+    assert failed["summary"]["peak_pressure_mpa"] is None
+    assert result["best"]["variant"] == 0  # the smaller load of the two that stand
+
+
+def test_more_frames_than_a_study_may_have_are_refused():
+    """400 whole cycles are 40,400 frames, within the 50,000; explicit cases can make more."""
+    plan = _tilted_load_study([])
+    plan["base"]["loads"]["cases"] = [{"label": f"c{k}", "force_n": [0, 1000 + k, 0]} for k in range(200)]
+    plan["vary"] = [{"path": "geometry.correction.lateral_deg", "values": [k / 10 for k in range(300)]}]
+    with pytest.raises(InputError) as error:
+        validate(plan)
+    assert error.value.problems[0].field == "vary" and "60000 frames to solve" in error.value.problems[0].message
+
+
+def test_a_path_into_no_field_is_refused_at_the_path():
+    plan = peak_plan()
+    plan["vary"][0]["path"] = "geometry.correction_deg"
+    (problem,) = _refused(plan)
+    assert problem.field == "vary[0].path" and "unknown field" in problem.message

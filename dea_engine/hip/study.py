@@ -158,6 +158,8 @@ def _blame(study: HipStudyRequest, values: tuple[float, ...], problem: FieldProb
             or problem.field.startswith(axis.path + ".")
             or axis.path.startswith(problem.field + ".")
         ):
+            if problem.message.startswith("unknown field"):  # the path, not its value, is wrong
+                return FieldProblem(f"vary[{i}].path", f"{axis.path}: {problem.message}")
             j = study.vary[i].values.index(value) if value in study.vary[i].values else None
             at = f"vary[{i}].values" + ("" if j is None else f"[{j}]")
             return FieldProblem(at, f"{axis.path} = {value:g}: {problem.message}")
@@ -244,6 +246,13 @@ def checked_variants(request: dict, max_elements: int | None = None):
         check_meshing(list(distinct.values()), max_elements)
     meshes = Articulations(builder)
     elements = 0
+    frames = sum(len(frames_for(req).labels) for _, req in variants)
+    if frames > constants.MAX_STUDY_FRAMES:
+        raise InputError.at(
+            "vary",
+            f"{len(variants)} variants make {frames} frames to solve; a study has at most "
+            f'{constants.MAX_STUDY_FRAMES}: fewer variants, or base.loads.frames = "peak"',
+        )
     for req in distinct.values():
         where = "the base" if req is study.base else f"variant {_index(study, variants, req)}"
         try:
@@ -293,9 +302,7 @@ def judge(result: dict, objective: Objective | None) -> tuple[str, bool, list[st
     """(status, feasible, violations) of a variant's result."""
     summary = result["summary"]
     status = "converged" if summary["cases_converged"] == summary["cases"] else "not_converged"
-    violations = (
-        [] if status == "converged" else [f"{summary['cases'] - summary['cases_converged']} cases did not converge"]
-    )
+    violations = [] if status == "converged" else [_unconverged(result)]
     if objective is not None:
         if _figure(result, objective.metric) is None:
             violations.append(f"{objective.metric} is null")
@@ -310,6 +317,15 @@ def judge(result: dict, objective: Objective | None) -> tuple[str, bool, list[st
     return status, not violations, violations
 
 
+def _unconverged(result: dict) -> str:
+    failed = [c for c in result["cases"] if c["status"] != "converged"]
+    first = failed[0]
+    return (
+        f"{len(failed)} of {len(result['cases'])} cases have no equilibrium; the first, {first['label']!r}: "
+        f"{first['status']}: {first['message']}"
+    )
+
+
 def entry(values, result: dict, objective: Objective | None) -> dict:
     status, feasible, violations = judge(result, objective)
     return {
@@ -319,6 +335,7 @@ def entry(values, result: dict, objective: Objective | None) -> dict:
         "indices": result["geometry"]["indices"],
         "feasible": feasible,
         "violations": violations,
+        "message": None if status == "converged" else violations[0],
     }
 
 
