@@ -1,0 +1,102 @@
+"""Study benchmark: the bundled PAO plan (a 7 x 4 correction grid over the 101-frame
+walking cycle of the dysplastic example, 2,828 frames) through ``run()`` on one core,
+and submit-to-result through a live ``dea serve`` (SQLite, 2 workers).
+
+Prints medians over ``--repeat`` runs, and peak RSS:
+
+* ``validate()`` (every variant built and checked, the one geometry meshed);
+* ``run()`` on the plan, and with ``objective.refine`` (24 more solves at most);
+* through the service: POST /v1/jobs, poll every 20 ms until it has succeeded, GET the
+  result (gzip, as a front-end asks for it).
+
+Usage: ``python benchmarks/bench_study.py [--repeat 5] [--skip-service]``
+"""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # one core, before numpy loads
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import argparse  # noqa: E402
+import copy  # noqa: E402
+import json  # noqa: E402
+import resource  # noqa: E402
+import shutil  # noqa: E402
+import statistics  # noqa: E402
+import tempfile  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+from dea_engine import run, validate  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def median_time(fn, repeat: int) -> float:
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def service_latency(plan: dict, repeat: int) -> list[float]:
+    import httpx
+    from bench_service import start_serve
+
+    folder = tempfile.mkdtemp(prefix="dea-bench-study-")
+    server, base = start_serve(f"sqlite:///{folder}/dea.sqlite3", folder, workers=2)
+    latencies = []
+    try:
+        with httpx.Client(base_url=base, timeout=60) as client:
+            for _ in range(repeat):
+                t0 = time.perf_counter()
+                job = client.post("/v1/jobs", json=plan).json()
+                while client.get(f"/v1/jobs/{job['id']}").json()["status"] in ("queued", "running"):
+                    time.sleep(0.02)
+                result = client.get(f"/v1/jobs/{job['id']}/result", headers={"accept-encoding": "gzip"})
+                assert result.status_code == 200 and result.json()["best"] is not None
+                latencies.append(time.perf_counter() - t0)
+    finally:
+        server.terminate()
+        server.wait(30)
+        shutil.rmtree(folder, ignore_errors=True)
+    return latencies
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--skip-service", action="store_true")
+    args = parser.parse_args()
+    plan = json.loads((ROOT / "examples" / "pao_plan.json").read_text())
+    refined = copy.deepcopy(plan)
+    refined["objective"]["refine"] = True
+    described = validate(plan)
+    result = run(plan)  # warm caches
+    frames = sum(v["summary"]["cases"] for v in result["variants"])
+    print(
+        f"PAO plan: {described['variants']} variants x {frames // described['variants']} frames = {frames} frames, "
+        f"{described['elements']} elements; best {result['best']['values']}"
+    )
+    rows = [
+        ("validate(): every variant checked, one meshing", lambda: validate(plan)),
+        ("run(): the grid", lambda: run(plan)),
+        ("run(): the grid and the refinement", lambda: run(refined)),
+    ]
+    for name, fn in rows:
+        print(f"{name:<52} {median_time(fn, args.repeat):7.3f} s")
+    print(f"peak RSS {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MB; medians of {args.repeat} runs")
+    if not args.skip_service:
+        latencies = service_latency(plan, args.repeat)
+        print(
+            f"service (SQLite, 2 workers): submit-to-result median {statistics.median(latencies):.3f} s "
+            f"(min {min(latencies):.3f}, max {max(latencies):.3f}; {len(latencies)} jobs)"
+        )
+
+
+if __name__ == "__main__":
+    main()
