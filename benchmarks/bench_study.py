@@ -19,17 +19,17 @@ import os
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # one core, before numpy loads
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
-import argparse  # noqa: E402
-import copy  # noqa: E402
-import json  # noqa: E402
-import resource  # noqa: E402
-import shutil  # noqa: E402
-import statistics  # noqa: E402
-import tempfile  # noqa: E402
-import time  # noqa: E402
-from pathlib import Path  # noqa: E402
+import argparse
+import copy
+import json
+import resource
+import shutil
+import statistics
+import tempfile
+import time
+from pathlib import Path
 
-from dea_engine import run, validate  # noqa: E402
+from dea_engine import run, validate
 
 ROOT = Path(__file__).resolve().parents[1]
 
