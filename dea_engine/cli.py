@@ -1,6 +1,6 @@
 """The ``dea`` command: the contract's command-line door.
 
-    dea solve REQUEST.json [-o RESULT.json] [--summary] [--png DIR] [--glb FILE] [--case LABEL]
+    dea solve REQUEST.json [-o RESULT.json] [--summary] [--png DIR] [--glb FILE] [--vtk FILE] [--case LABEL]
     dea validate REQUEST.json
     dea activities                 the activity presets: what is measured, what is assumed
 
@@ -73,7 +73,11 @@ def load_mesh_file(request: dict, base: Path) -> dict:
 
 
 def _safe(label: str) -> str:
-    return "".join(ch if ch.isalnum() or ch in "-_." else "_" for ch in label)
+    """A file-name part for a case label: "normal_walking 19%" -> "normal_walking_19pct"
+    (letters, digits, "-", "." and single "_" between words; nothing stray at the ends)."""
+    text = label.replace("%", "pct")
+    text = "".join(ch if ch.isalnum() or ch in "-." else "_" for ch in text)
+    return "_".join(part for part in text.split("_") if part) or "case"
 
 
 def write_pictures(result: dict, png_dir: str | None, glb_file: str | None, case: str | None, every: bool) -> list[str]:
@@ -121,6 +125,16 @@ def write_pictures(result: dict, png_dir: str | None, glb_file: str | None, case
         Path(glb_file).write_bytes(pictures.pressure_glb(result, case))
         written.append(glb_file)
     return written
+
+
+def write_vtk(result: dict, target: str) -> str:
+    """The VTK PolyData file of a hip result (a study's: its best, else its baseline)."""
+    from .hip.exports import vtp_bytes
+
+    member = (result["best_result"] or result["baseline"]) if result["analysis"] == "hip_study" else result
+    Path(target).parent.mkdir(parents=True, exist_ok=True)
+    Path(target).write_bytes(vtp_bytes(member))
+    return target
 
 
 def _write(result: dict, target: str | None, out: TextIO) -> None:
@@ -309,6 +323,9 @@ def build_parser() -> tuple[argparse.ArgumentParser, argparse._SubParsersAction]
     solve.add_argument("--png-all", action="store_true", help="hip: a pressure map for every frame of a cycle")
     solve.add_argument("--glb", metavar="FILE", help="hip: write the acetabulum with pressure colours as GLB")
     solve.add_argument("--case", metavar="LABEL", help="hip: the case to draw (default: the peak case)")
+    solve.add_argument(
+        "--vtk", metavar="FILE", help="hip: write the surface with every frame's pressure as VTK PolyData (.vtp)"
+    )
     check = commands.add_parser("validate", help="check a request without solving it")
     check.add_argument("request", nargs="?", default="-")
     listing = commands.add_parser("activities", help="list the activity presets and their sources")
@@ -340,9 +357,11 @@ def run_command(args: argparse.Namespace) -> int:
             return 0
         result = run(request)
         pictures = (args.png, args.glb, args.case, args.png_all)
-        if any(pictures[:2]) and result["analysis"] not in ("hip_contact", "hip_study"):
-            raise InputError.at("", "--png and --glb draw hip_contact and hip_study results only")
+        if (any(pictures[:2]) or args.vtk) and result["analysis"] not in ("hip_contact", "hip_study"):
+            raise InputError.at("", "--png, --glb and --vtk draw hip_contact and hip_study results only")
         written = write_pictures(result, args.png, args.glb, args.case, args.png_all) if any(pictures[:2]) else []
+        if args.vtk:
+            written.append(write_vtk(result, args.vtk))
     except InputError as exc:
         print("dea: bad input:", file=sys.stderr)
         for problem in exc.problems:

@@ -40,12 +40,27 @@ def indices_figure(request: dict, target: Path) -> None:
     points, pole = a.vertices_mm, a.pole
     figure = Figure(figsize=(12.0, 3.6), dpi=100)
     panels = [
-        ("frontal plane (x = 0), seen from anterior", np.array([0, 0, 1.0]), np.array([0, 1.0, 0]), "lateral",
-         [("lateral_ce_deg", "CE")]),
-        ("sagittal plane (z = 0), seen from lateral", np.array([1.0, 0, 0]), np.array([0, 1.0, 0]), "anterior",
-         [("anterior_coverage_deg", "anterior"), ("posterior_coverage_deg", "posterior")]),
-        ("transverse plane (y = 0), seen from above", np.array([1.0, 0, 0]), np.array([0, 0, -1.0]), "anterior",
-         [("anterior_sector_deg", "AASA"), ("posterior_sector_deg", "PASA")]),
+        (
+            "frontal plane (x = 0), seen from anterior",
+            np.array([0, 0, 1.0]),
+            np.array([0, 1.0, 0]),
+            "lateral",
+            [("lateral_ce_deg", "CE")],
+        ),
+        (
+            "sagittal plane (z = 0), seen from lateral",
+            np.array([1.0, 0, 0]),
+            np.array([0, 1.0, 0]),
+            "anterior",
+            [("anterior_coverage_deg", "anterior"), ("posterior_coverage_deg", "posterior")],
+        ),
+        (
+            "transverse plane (y = 0), seen from above",
+            np.array([1.0, 0, 0]),
+            np.array([0, 0, -1.0]),
+            "anterior",
+            [("anterior_sector_deg", "AASA"), ("posterior_sector_deg", "PASA")],
+        ),
     ]
     for k, (title, right, up, right_name, names) in enumerate(panels):
         axes = figure.add_subplot(1, 4, k + 1)
@@ -113,8 +128,10 @@ def figures_of_merit(result: dict) -> dict:
 
 def main() -> None:
     IMG.mkdir(exist_ok=True)
-    typical, dysplastic, plan = _load("typical_hip_radiograph.json"), _load("dysplastic_hip_radiograph.json"), _load(
-        "pao_plan.json"
+    typical, dysplastic, plan = (
+        _load("typical_hip_radiograph.json"),
+        _load("dysplastic_hip_radiograph.json"),
+        _load("pao_plan.json"),
     )
     indices_figure(dysplastic, IMG / "planning_indices_dysplastic.png")
     indices_figure(typical, IMG / "planning_indices_typical.png")
@@ -142,6 +159,7 @@ def main() -> None:
         print(f"{name:<34} {r['peak_mpa']:6.2f} {r['mean_mpa']:6.2f} {r['area_mm2']:6.0f} {r['peak_exposure']:8.3f} "
               f"{r['mean_exposure']:8.3f} {r['ce']:5.1f} {r['anterior']:5.1f}")  # fmt: skip
     b, a = rows["dysplastic, before"], figures_of_merit(after)
+
     def change(key: str) -> str:
         return f"{100 * (a[key] / b[key] - 1):+.0f} %"
 

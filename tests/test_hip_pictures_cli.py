@@ -163,3 +163,21 @@ def test_cli_solves_a_study_prints_its_table_and_draws_its_members(tmp_path):
     for member in ("baseline", "best", "refined"):
         assert len(list((tmp_path / "png" / member).glob("pressure_*.png"))) == 1, member
     assert (tmp_path / "best.glb").read_bytes()[:4] == b"glTF"
+
+
+def test_maps_explain_themselves(cycle_result):
+    """No contact is grey, not the colour of low pressure; the title says side, activity
+    and patient reference; file names carry no stray characters."""
+    from dea_engine.cli import _safe
+
+    peak = next(c for c in cycle_result["cases"] if c["label"] == cycle_result["summary"]["peak_case"])
+    assert 0 < peak["contact_area_percent"] < 100  # partly in contact: both kinds of element drawn
+    image = _image(pictures.pressure_map_png(cycle_result))[..., :3]
+    grey = np.all(np.abs(image - 200 / 255) < 2 / 255, axis=-1)
+    assert grey.sum() > 1000
+    low = np.array(matplotlib.colormaps[pictures.COLORMAP](0.0)[:3])
+    assert np.all(np.abs(low - 200 / 255) > 0.1)  # the scale's bottom is far from that grey
+    title = pictures.map_title(cycle_result, peak, "PAO-0042")
+    assert title.startswith(f"right hip · normal walking {peak['cycle_percent']:g}% · patient PAO-0042\ncontact ")
+    assert _safe("normal_walking 19%") == "normal_walking_19pct"
+    assert _safe("a / b  (c)") == "a_b_c" and _safe("%%") == "pctpct" and _safe("///") == "case"

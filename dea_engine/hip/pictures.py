@@ -20,6 +20,8 @@ from matplotlib import colormaps, patheffects
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
 from numpy.typing import NDArray
 
 from ..errors import InputError
@@ -77,40 +79,54 @@ def _png(figure: Figure) -> bytes:
     return buffer.getvalue()
 
 
-def pressure_map_png(result: dict, label: str | None = None, vmax_mpa: float | None = None) -> bytes:
+#: Elements out of contact (p = 0) are drawn in this grey, apart from the colour scale,
+#: so that no contact never reads as low pressure.
+NO_CONTACT = "#c8c8c8"
+
+
+def pressure_map_png(
+    result: dict, label: str | None = None, vmax_mpa: float | None = None, reference: str | None = None
+) -> bytes:
     """PNG of one case's pressure map (the peak case by default); its colour scale runs
-    from 0 to the case's peak, or to ``vmax_mpa`` (to compare two maps on one scale)."""
+    from 0 to the case's peak, or to ``vmax_mpa`` (to compare two maps on one scale).
+    Elements out of contact are grey; the regions are named on the map, their borders
+    in the legend; the title says the side, the activity (or case), the patient
+    ``reference`` when given, and the contact."""
     case = _case(result, label)
     vertices = np.asarray(result["mesh"]["vertices_mm"], dtype=np.float64)
     faces = np.asarray(result["mesh"]["faces"], dtype=np.intp)
     pressure = np.asarray(case["pressure_mpa"], dtype=np.float64)
+    side = result["geometry"]["side"]
     xy = project(vertices, result)
-    if result["geometry"]["side"] == "left":
+    if side == "left":
         xy[:, 0] *= -1  # the mirror image: anterior on the left, as the clinician sees it
-    figure = Figure(figsize=(6.4, 5.6), dpi=110)
+    figure = Figure(figsize=(6.6, 6.0), dpi=110)
     axes = figure.add_subplot()
+    colours = colormaps[COLORMAP].with_extremes(bad=NO_CONTACT)  # masked = out of contact
     mesh = axes.tripcolor(
         xy[:, 0],
         xy[:, 1],
         faces,
-        facecolors=pressure,
-        cmap=COLORMAP,
+        facecolors=np.ma.masked_less_equal(pressure, 0.0),
+        cmap=colours,
         vmin=0.0,
         vmax=vmax_mpa if vmax_mpa is not None else max(float(pressure.max()), 1e-12),
         edgecolors="none",
     )
     borders = _region_borders(faces, result["mesh"]["regions"])
     axes.add_collection(LineCollection(xy[borders], colors="white", linewidths=1.2))
+    _name_regions(axes, xy, faces, result)
     peak = project(np.asarray([case["peak_location_mm"]]), result)[0]
-    if result["geometry"]["side"] == "left":
+    if side == "left":
         peak[0] *= -1
     axes.plot(*peak, marker="x", color="black", markersize=12, markeredgewidth=2.5)
     axes.annotate(
         f"peak {case['peak_pressure_mpa']:.2f} MPa\n{case['peak_region'].replace('_', ' ')}",
         peak,
-        xytext=(8, 8),
+        xytext=(8, 8) if peak[1] < 0 else (8, -26),  # toward the map's middle, clear of the title
         textcoords="offset points",
         fontsize=9,
+        path_effects=[patheffects.withStroke(linewidth=2.5, foreground="white")],
     )
     colourbar = figure.colorbar(mesh, ax=axes, shrink=0.85)
     colourbar.set_label("contact pressure (MPa)")
@@ -118,20 +134,60 @@ def pressure_map_png(result: dict, label: str | None = None, vmax_mpa: float | N
     axes.set_xlim(-extent, extent)
     axes.set_ylim(-extent, extent)
     axes.set_aspect("equal")
-    anterior_right = result["geometry"]["side"] != "left"
+    anterior_right = side != "left"
     axes.set_xlabel(
         ("posterior  <-  " if anterior_right else "anterior  <-  ")
         + "degrees from the pole"
         + ("  ->  anterior" if anterior_right else "  ->  posterior")
     )
     axes.set_ylabel("inferior  <-  degrees from the pole  ->  superior")
+    axes.legend(
+        handles=[
+            Line2D([], [], color="white", linewidth=2, label="region border",
+                   path_effects=[patheffects.withStroke(linewidth=4, foreground="0.3")]),
+            Patch(facecolor=NO_CONTACT, edgecolor="0.5", label="no contact"),
+            Line2D([], [], marker="x", color="black", linestyle="none", markersize=9, label="peak"),
+        ],
+        loc="upper center",
+        bbox_to_anchor=(0.5, -0.11),
+        ncol=3,
+        frameon=False,
+        fontsize=8,
+    )  # fmt: skip
     axes.set_title(
-        f"{case['label']}: contact {case['contact_area_percent']:.1f} % of "
-        f"{result['geometry']['articular_area_mm2']:.0f} mm²",
+        map_title(result, case, reference),
         fontsize=10,
         parse_math=False,  # a label is the client's text, drawn as written ("$" is no mathtext)
     )
+    figure.tight_layout()
     return _png(figure)
+
+
+def map_title(result: dict, case: dict, reference: str | None = None) -> str:
+    """ "right hip · normal walking 19% · patient REF" over "contact 67.5 % of 3626 mm²"."""
+    activity = result["loads"].get("activity")
+    what = case["label"] if activity is None else case["label"].replace(activity, activity.replace("_", " "), 1)
+    head = f"{result['geometry']['side']} hip · {what}" + (f" · patient {reference}" if reference else "")
+    return f"{head}\ncontact {case['contact_area_percent']:.1f} % of {result['geometry']['articular_area_mm2']:.0f} mm²"
+
+
+def _name_regions(axes, xy: FloatArray, faces: NDArray[np.intp], result: dict) -> None:
+    """Each region's name at the area-weighted centre of its faces on the map."""
+    centres = xy[faces].mean(axis=1)
+    regions = np.asarray(result["mesh"]["regions"])
+    areas = np.asarray(result["mesh"]["areas_mm2"], dtype=np.float64)
+    for name in dict.fromkeys(result["mesh"]["regions"]):
+        mine = regions == name
+        where = (areas[mine] @ centres[mine]) / areas[mine].sum()
+        axes.annotate(
+            name.replace("_", " "),
+            where,
+            ha="center",
+            va="center",
+            fontsize=8,
+            color="black",
+            path_effects=[patheffects.withStroke(linewidth=2.5, foreground="white")],
+        )
 
 
 def cycle_png(result: dict) -> bytes:

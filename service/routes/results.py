@@ -1,4 +1,5 @@
-"""``/v1/jobs/{id}/result``: the contract result, and a hip result's PNG and GLB."""
+"""``/v1/jobs/{id}/result``: the contract result, and a hip result's PNG, GLB, viewer
+frames and VTK file."""
 
 from __future__ import annotations
 
@@ -76,10 +77,10 @@ def get_result_png(
     grid, or with ``variant`` the pressure map of its baseline, best or refined result."""
     from dea_engine.hip.pictures import pressure_map_png, study_png  # matplotlib: loaded when first drawn
 
-    result = _drawable_result(database, settings, job_id, client_id, variant)
+    result, reference = _drawable_result(database, settings, job_id, client_id, variant)
     if result["analysis"] == "hip_study":
         return Response(study_png(result), media_type="image/png")
-    return Response(pressure_map_png(result, case), media_type="image/png")
+    return Response(pressure_map_png(result, case, reference=reference), media_type="image/png")
 
 
 @router.get(
@@ -99,8 +100,57 @@ def get_result_glb(
     study, its ``variant``'s (default: the best, else the baseline)."""
     from dea_engine.hip.pictures import pressure_glb
 
-    result = _drawable_result(database, settings, job_id, client_id, variant, whole_study=False)
+    result, _ = _drawable_result(database, settings, job_id, client_id, variant, whole_study=False)
     return Response(pressure_glb(result, case), media_type="model/gltf-binary")
+
+
+@router.get(
+    "/result.frames",
+    response_class=Response,
+    responses=ERRORS
+    | {
+        200: _binary(
+            "application/octet-stream",
+            'every frame\'s pressure for a viewer: b"DEAF", a uint32 (little-endian) header length H, H bytes '
+            "of JSON header (the arrays' names, dtypes, shapes and offsets; labels, cycle percents, statuses, "
+            "peaks, summary, indices), zero padding to 4 bytes, then the arrays (float32 vertices_mm, uint32 "
+            "faces, uint8 regions, float32 pressure_mpa frames x elements with NaN where a frame has no "
+            "equilibrium, float32 exposure_mpa_s when present), each at a multiple of 4 bytes. See "
+            "dea_engine/hip/exports.py",
+        ),
+        409: NOT_DRAWN,
+    },
+)
+def get_result_frames(
+    job_id: str, client_id: ClientDep, database: DatabaseDep, settings: SettingsDep, variant: StudyVariant = None
+) -> Response:
+    """Every frame's pressure map, compact (float32), for a viewer that animates the
+    cycle; for a study, its ``variant``'s (default: the best, else the baseline)."""
+    from dea_engine.hip.exports import frames_binary
+
+    result, _ = _drawable_result(database, settings, job_id, client_id, variant, whole_study=False)
+    return Response(frames_binary(result), media_type="application/octet-stream")
+
+
+@router.get(
+    "/result.vtp",
+    response_class=Response,
+    responses=ERRORS | {200: _binary("application/vnd.vtk+xml", "VTK XML PolyData"), 409: NOT_DRAWN},
+)
+def get_result_vtp(
+    job_id: str, client_id: ClientDep, database: DatabaseDep, settings: SettingsDep, variant: StudyVariant = None
+) -> Response:
+    """The acetabular surface with one cell array per frame (``pressure_mpa_000`` ...),
+    the regions, the exposure and the cycle percentages, as VTK XML PolyData for ParaView;
+    for a study, its ``variant``'s (default: the best, else the baseline)."""
+    from dea_engine.hip.exports import vtp_bytes
+
+    result, _ = _drawable_result(database, settings, job_id, client_id, variant, whole_study=False)
+    return Response(
+        vtp_bytes(result),
+        media_type="application/vnd.vtk+xml",
+        headers={"Content-Disposition": f'attachment; filename="{job_id}.vtp"'},
+    )
 
 
 def _drawable_result(
@@ -110,14 +160,16 @@ def _drawable_result(
     client_id: str | None,
     variant: str | None = None,
     whole_study: bool = True,
-) -> dict:
+) -> tuple[dict, str | None]:
     """The stored hip result (or, with ``variant``, that member of a study; without one
     and not ``whole_study``, the study's best, else its baseline), if it is small enough
-    to draw here, read in a transaction of its own (drawing it takes none)."""
+    to draw here, and the job's patient reference, read in a transaction of their own
+    (drawing takes none)."""
     from dea_engine.hip.pictures import study_member
 
     with database.reading() as s:
         blob = jobs.result_blob(s, job_id, client_id)
+        reference = jobs.get(s, job_id, client_id).patient_ref
     result = unpack(blob)
     if result.get("analysis") not in ("hip_contact", "hip_study"):
         raise jobs.Conflict("pictures are drawn for hip_contact and hip_study results only")
@@ -125,7 +177,7 @@ def _drawable_result(
         raise jobs.Conflict("variant= names a member of a hip_study; this is a hip_contact result")
     if result["analysis"] == "hip_study":
         if variant is None and whole_study:
-            return result  # the grid's picture: one marker a variant, no mesh
+            return result, reference  # the grid's picture: one marker a variant, no mesh
         try:
             result = study_member(result, variant or ("best" if result["best_result"] else "baseline"))
         except InputError as exc:  # the study has no such member: its state, not the client's mistake
@@ -136,7 +188,7 @@ def _drawable_result(
             f"this result has {elements} elements; the service draws at most {settings.max_picture_elements} "
             "(DEA_MAX_PICTURE_ELEMENTS): fetch the result and draw it with `dea solve --png`"
         )
-    return result
+    return result, reference
 
 
 def accepts_gzip(accept_encoding: str) -> bool:

@@ -10,6 +10,7 @@ import time
 from pathlib import Path
 
 import httpx
+import numpy as np
 import pytest
 
 from dea_engine import run
@@ -65,6 +66,30 @@ def test_typical_hip_through_the_live_service(server):
     assert_results_close(result, json.loads(json.dumps(run(HIP))))
     bad = httpx.post(f"{server}/v1/jobs", json={**HIP, "mesh": {"element_area_mm2": -1}})
     assert bad.status_code == 422 and bad.json()["errors"][0]["field"] == "mesh.element_area_mm2"
+
+
+def test_the_viewers_frames_and_the_vtk_file_of_a_live_job(server):
+    """The typical hip's cycle as the viewer's frames (under 2 MB, every pressure to
+    float32) and as a VTK file; a study's best member the same way."""
+    from dea_engine.hip.exports import read_frames
+
+    job = wait_for(server, httpx.post(f"{server}/v1/jobs", json=HIP).json()["id"])
+    started = time.perf_counter()
+    frames = httpx.get(f"{server}/v1/jobs/{job['id']}/result.frames")
+    fetched = time.perf_counter() - started
+    assert frames.status_code == 200 and frames.headers["content-type"] == "application/octet-stream"
+    assert len(frames.content) < 2_000_000, len(frames.content)
+    header, arrays = read_frames(frames.content)
+    expected = run(HIP)
+    assert np.allclose(arrays["pressure_mpa"], [c["pressure_mpa"] for c in expected["cases"]], rtol=2e-7)
+    assert header["labels"][19] == "normal_walking 19%"
+    print(f"frames: {len(frames.content)} bytes in {fetched * 1e3:.0f} ms")
+    vtp = httpx.get(f"{server}/v1/jobs/{job['id']}/result.vtp")
+    assert vtp.status_code == 200 and vtp.content.startswith(b'<?xml version="1.0"?>\n<VTKFile type="PolyData"')
+    study = wait_for(server, httpx.post(f"{server}/v1/jobs", json=dict(STUDY, objective=None)).json()["id"])
+    member = httpx.get(f"{server}/v1/jobs/{study['id']}/result.frames", params={"variant": "baseline"})
+    assert member.status_code == 200 and read_frames(member.content)[1]["pressure_mpa"].shape[0] == 1
+    assert httpx.get(f"{server}/v1/jobs/{study['id']}/result.frames", params={"variant": "best"}).status_code == 409
 
 
 def test_a_study_through_the_live_service(server):
