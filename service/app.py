@@ -27,7 +27,7 @@ from .routes import ROUTERS
 from .settings import Settings, get_settings
 
 #: Paths whose work is heavy whatever their body (``HeavyWork``).
-HEAVY_SUFFIXES = ("/v1/geometry/preview", "/result.png", "/result.glb")
+HEAVY_SUFFIXES = ("/v1/geometry/preview", "/result.png", "/result.glb", "/result.frames", "/result.vtp")
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:

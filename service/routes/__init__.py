@@ -1,8 +1,9 @@
 """The API's routes, a module per resource: ``jobs`` (submit, list, read, cancel,
 delete), ``results`` (the result, its PNG and GLB), ``activities``, ``geometry``
-(preview) and ``health`` (liveness, readiness, metrics). Each route parses, calls
+(preview), ``health`` (liveness, readiness, metrics) and ``viewer`` (the browser page,
+static files). Each route parses, calls
 ``service.jobs`` or the engine, and shapes the answer; nothing else lives here."""
 
-from . import activities, geometry, health, jobs, results
+from . import activities, geometry, health, jobs, results, viewer
 
-ROUTERS = (jobs.router, results.router, activities.router, geometry.router, health.router)
+ROUTERS = (jobs.router, results.router, activities.router, geometry.router, health.router, viewer.router)

@@ -1,0 +1,197 @@
+"""The pressure viewer in a real browser: Debian's Chromium driven by Playwright (through
+``executable_path``: Playwright's own browser download does not work here), against a
+live ``dea serve``. Every test fails on a console error, a page error, or a request to
+any host but the service."""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+from urllib.parse import urlsplit
+
+import httpx
+import matplotlib.image
+import numpy as np
+import pytest
+
+from tests.service.live import LiveServer
+from tests.service.test_end_to_end import HIP, STUDY, wait_for
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+#: Software WebGL (SwiftShader) in headless Chromium: no GPU here.
+ARGS = ["--no-sandbox", "--use-gl=angle", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"]
+
+
+@pytest.fixture(scope="module")
+def browser():
+    from playwright.sync_api import sync_playwright
+
+    assert CHROMIUM, "Chromium is not installed (apt install chromium; .ci/run installs it)"
+    with sync_playwright() as playwright:
+        launched = playwright.chromium.launch(executable_path=CHROMIUM, args=ARGS)
+        yield launched
+        launched.close()
+
+
+@pytest.fixture(scope="module")
+def keyless(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("viewer")
+    server = LiveServer.start(folder, f"sqlite:///{folder / 'dea.sqlite3'}")
+    hip = wait_for(server.base, httpx.post(f"{server.base}/v1/jobs", json=HIP, headers={"Patient-Ref": "PAO-0042"})
+                   .json()["id"])  # fmt: skip
+    study = wait_for(server.base, httpx.post(f"{server.base}/v1/jobs", json=STUDY).json()["id"])
+    yield server, hip["id"], study["id"]
+    server.stop()
+
+
+class Watched:
+    """A page whose console errors, page errors and requests are recorded."""
+
+    def __init__(self, browser, base: str):
+        self.context = browser.new_context(viewport={"width": 1400, "height": 1000})
+        self.page = self.context.new_page()
+        self.base = base
+        self.errors: list[str] = []
+        self.requests: list[tuple[str, dict]] = []
+        self.page.on("console", lambda m: m.type == "error" and self.errors.append(m.text))
+        self.page.on("pageerror", lambda e: self.errors.append(str(e)))
+        self.page.on("request", lambda r: self.requests.append((r.url, r.headers)))
+
+    def open(self, path: str) -> None:
+        self.page.goto(self.base + path)
+        self.page.wait_for_selector('body[data-ready="1"]', timeout=30_000)
+
+    def check(self) -> None:
+        assert self.errors == [], self.errors
+        ours = urlsplit(self.base).netloc
+        elsewhere = [url for url, _ in self.requests if urlsplit(url).netloc not in (ours, "")]
+        assert elsewhere == [], f"requests to other hosts: {elsewhere}"
+        self.context.close()
+
+
+def _pixels(png: bytes) -> np.ndarray:
+    return (matplotlib.image.imread(io.BytesIO(png), format="png")[..., :3] * 255).round().astype(int)
+
+
+def test_one_job_draws_its_cycle_on_the_joint(browser, keyless, tmp_path):
+    server, hip, _ = keyless
+    watched = Watched(browser, server.base)
+    watched.open(f"/viewer/?job={hip}")
+    page = watched.page
+    stage = page.locator(".stage").first
+    page.locator(".toggle input").first.uncheck()  # the head's wireframe off: the surface alone
+    picture = _pixels(stage.screenshot())
+    assert (np.abs(picture - 255).sum(axis=-1) > 30).mean() > 0.15, "the canvas is (nearly) blank"
+    # The peak frame is shown first; at the peak marker the surface has the colour bar's top colour.
+    assert "normal_walking 19% (frame 20 of 101)" in page.locator("#frame-label").inner_text()
+    # Read from the framebuffer and the bar's canvas (what was drawn, not what HTML lies over it).
+    at_peak = page.evaluate(
+        "() => { const v = window.deaViewer.views[0]; const p = v.peakOnScreen(); return v.pixelAt(p.x, p.y); }"
+    )
+    top = int(page.locator(".colour-bar").first.get_attribute("data-top"))
+    bar_top = page.evaluate(
+        f"() => Array.from(document.querySelector('.colour-bar').getContext('2d').getImageData(10, {top}, 1, 1).data)"
+    )[:3]
+    assert np.abs(np.array(at_peak) - bar_top).max() <= 2, (at_peak, bar_top)
+    assert bar_top == [122, 4, 3]  # turbo's top, as in the PNG maps
+    # Region names and the facts beside the picture.
+    labels = page.locator(".region-label").all_inner_texts()
+    assert sorted(labels) == ["anterior horn", "lateral roof", "medial roof", "posterior horn"]
+    facts = page.locator(".facts").inner_text()
+    assert "PAO-0042" in facts and "normal_walking" in facts and "750 N" in facts and "35.2°" in facts
+    # The slider moves the frame label, the plot's cursor and the picture.
+    cursor = page.locator("#cycle").get_attribute("data-cursor-x")
+    page.locator("#frame").fill("60")
+    assert "(frame 61 of 101)" in page.locator("#frame-label").inner_text()
+    assert page.locator("#cycle").get_attribute("data-cursor-x") != cursor
+    assert np.abs(_pixels(stage.screenshot()) - picture).sum() > 0
+    # Play advances the frames.
+    page.locator("#play").click()
+    time.sleep(0.5)
+    page.locator("#play").click()
+    assert "(frame 61 of 101)" not in page.locator("#frame-label").inner_text()
+    watched.check()
+
+
+def test_a_study_shows_its_grid_and_its_baseline_and_best_together(browser, keyless):
+    server, _, study = keyless
+    result = httpx.get(f"{server.base}/v1/jobs/{study}/result").json()
+    watched = Watched(browser, server.base)
+    watched.open(f"/viewer/?job={study}")
+    page = watched.page
+    assert page.locator("#variant").get_attribute("data-variant") == str(result["best"]["variant"])
+    assert page.locator(".stage").count() == 2  # baseline and best, side by side
+    bars = [_pixels(b.screenshot()) for b in page.locator(".colour-bar").all()]
+    assert np.array_equal(bars[0], bars[1]), "baseline and best share one colour scale"
+    # A click on another cell shows that variant's figures.
+    grid = page.locator("#grid")
+    cells = page.evaluate("() => document.getElementById('grid').cells")
+    other = next(c for c in cells if c["k"] != result["best"]["variant"])
+    grid.click(position={"x": other["x"] + other["w"] / 2, "y": other["y"] + other["h"] / 2})
+    assert page.locator("#variant").get_attribute("data-variant") == str(other["k"])
+    assert "infeasible" in page.locator("#variant").inner_text() or "feasible" in page.locator("#variant").inner_text()
+    watched.check()
+
+
+def test_the_job_list_is_newest_first(browser, keyless):
+    server, hip, study = keyless
+    watched = Watched(browser, server.base)
+    watched.open("/viewer/")
+    rows = watched.page.locator("#jobs tr[data-job]")
+    ids = [rows.nth(k).get_attribute("data-job") for k in range(rows.count())]
+    assert ids[:2] == [study, hip]
+    assert "succeeded" in watched.page.locator("#jobs").inner_text()
+    watched.check()
+
+
+def test_the_page_is_served_with_a_strict_content_security_policy(keyless):
+    server, _, _ = keyless
+    for path in ("/viewer/", "/viewer/static/viewer.js", "/viewer/static/viewer.css"):
+        response = httpx.get(server.base + path)
+        assert response.status_code == 200, path
+        policy = response.headers["content-security-policy"]
+        assert "script-src 'self'" in policy and "default-src 'none'" in policy and "unsafe" not in policy
+    assert httpx.get(server.base + "/viewer/static/../../app.py").status_code == 404
+    assert httpx.get(server.base + "/viewer/static/nothing.js").status_code == 404
+    page = httpx.get(server.base + "/viewer/").text
+    assert "<script>" not in page and "style=" not in page  # no inline script or style
+
+
+def test_keyed_mode_asks_for_a_key_and_keeps_it_out_of_urls(browser, tmp_path):
+    url = f"sqlite:///{tmp_path / 'keyed.sqlite3'}"
+    created = subprocess.run(
+        [sys.executable, "-m", "service.cli", "keys", "create", "viewer"],
+        env=os.environ | {"DEA_DATABASE_URL": url},
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=True,
+    )
+    key = next(line for line in created.stdout.splitlines() if line.startswith("dea_"))
+    server = LiveServer.start(tmp_path, url, auth_mode="keys")
+    try:
+        job = httpx.post(
+            f"{server.base}/v1/jobs", json=json.loads(json.dumps(HIP)), headers={"Authorization": f"Bearer {key}"}
+        )
+        assert job.status_code == 202
+        watched = Watched(browser, server.base)
+        page = watched.page
+        page.goto(server.base + "/viewer/")
+        page.wait_for_selector("#key-form")
+        page.fill("#key", key)
+        page.click("#key-form button")
+        page.wait_for_selector("#jobs")
+        assert page.locator("#jobs tr[data-job]").count() == 1
+        assert page.evaluate("() => sessionStorage.getItem('dea-api-key')") == key
+        assert page.evaluate("() => localStorage.length") == 0
+        api = [(u, h) for u, h in watched.requests if "/v1/" in u]
+        assert api and all(h.get("authorization") == f"Bearer {key}" for _, h in api)
+        assert all(key not in u for u, _ in watched.requests)
+        watched.check()
+    finally:
+        server.stop()

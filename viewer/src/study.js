@@ -1,0 +1,144 @@
+// A study: the objective over the grid (feasible and infeasible, the best starred; a
+// click shows a variant's figures), and its baseline and best side by side on one colour
+// scale, animated together.
+import { api } from "./api.js";
+import { colourOf, drawColourBar } from "./colours.js";
+import { CyclePlot } from "./plot.js";
+
+function metricOf(result) {
+  const o = result.objective;
+  return o ? o.minimise || o.maximise : "peak_pressure_mpa";
+}
+
+function figure(variant, name) {
+  const value = variant.summary[name] ?? variant.indices[name];
+  return value === undefined ? null : value;
+}
+
+function drawGrid(canvas, result, selected) {
+  const g = canvas.getContext("2d");
+  const { width, height } = canvas;
+  g.clearRect(0, 0, width, height);
+  const metric = metricOf(result);
+  const axes = result.axes;
+  const xs = axes[0].values;
+  const ys = axes.length > 1 ? axes[1].values : [0];
+  const held = result.best ? result.best.values : axes.map((a) => a.values[0]);
+  const shown = result.variants
+    .map((v, k) => ({ v, k }))
+    .filter(({ v }) => v.values.slice(2).every((x, i) => x === held[i + 2]));
+  const values = shown.map(({ v }) => figure(v, metric)).filter((x) => x !== null);
+  const lo = Math.min(...values);
+  const hi = Math.max(...values, lo + 1e-12);
+  const left = 70;
+  const top = 20;
+  const cw = (width - left - 20) / xs.length;
+  const ch = (height - top - 50) / ys.length;
+  const cells = [];
+  for (const { v, k } of shown) {
+    const i = xs.indexOf(v.values[0]);
+    const j = axes.length > 1 ? ys.indexOf(v.values[1]) : 0;
+    const x = left + i * cw;
+    const y = top + (ys.length - 1 - j) * ch;
+    const value = figure(v, metric);
+    const [r, gr, b] = value === null ? [200, 200, 200] : colourOf(((value - lo) / (hi - lo)) * 0.9 + 0.05, 1);
+    g.fillStyle = `rgb(${r},${gr},${b})`;
+    g.fillRect(x, y, cw - 1, ch - 1);
+    g.fillStyle = "#000";
+    g.font = "11px sans-serif";
+    g.fillText(value === null ? "n/a" : value.toPrecision(3), x + 4, y + 14);
+    if (!v.feasible) {
+      g.strokeStyle = "#fff";
+      g.lineWidth = 2;
+      g.beginPath();
+      g.moveTo(x + cw / 2 - 7, y + ch / 2 - 7);
+      g.lineTo(x + cw / 2 + 7, y + ch / 2 + 7);
+      g.moveTo(x + cw / 2 + 7, y + ch / 2 - 7);
+      g.lineTo(x + cw / 2 - 7, y + ch / 2 + 7);
+      g.stroke();
+    }
+    if (result.best && k === result.best.variant) {
+      g.fillStyle = "#ffd700";
+      g.font = "22px sans-serif";
+      g.fillText("★", x + cw / 2 - 8, y + ch / 2 + 8);
+    }
+    if (k === selected) {
+      g.strokeStyle = "#000";
+      g.lineWidth = 3;
+      g.strokeRect(x + 1, y + 1, cw - 3, ch - 3);
+    }
+    cells.push({ k, x, y, w: cw, h: ch });
+  }
+  g.fillStyle = "#222";
+  g.font = "12px sans-serif";
+  xs.forEach((x, i) => g.fillText(String(x), left + i * cw + cw / 2 - 6, height - 30));
+  g.fillText(axes[0].path, left, height - 10);
+  if (axes.length > 1) ys.forEach((y, j) => g.fillText(String(y), 20, top + (ys.length - 1 - j) * ch + ch / 2));
+  canvas.cells = cells;
+  return cells;
+}
+
+export async function showStudy(app, job, ui) {
+  const { element, frameControls, surfacePanel, viewer } = ui;
+  const result = await api.result(job.id);
+  const metric = metricOf(result);
+  const grid = element("canvas", { id: "grid", width: "640", height: "360" });
+  const details = element("div", { id: "variant" });
+  const select = (k) => {
+    const v = result.variants[k];
+    drawGrid(grid, result, k);
+    const names = result.axes.map((a) => a.path.split(".").pop());
+    details.replaceChildren(
+      element("h3", { text: `variant ${k}: ${names.map((n, i) => `${n} = ${v.values[i]}`).join(", ")}` }),
+      element("p", { text: `${v.status}, ${v.feasible ? "feasible" : `infeasible: ${v.violations.join("; ")}`}` }),
+      element("p", {
+        text: `${metric} ${figure(v, metric)?.toPrecision(4) ?? "n/a"}; peak ${v.summary.peak_pressure_mpa?.toFixed(2) ?? "n/a"} MPa, `
+          + `contact ${v.summary.contact_area_mm2?.toFixed(0) ?? "n/a"} mm², lateral CE ${v.indices.lateral_ce_deg?.toFixed(1) ?? "n/a"}°`,
+      }),
+    );
+    details.dataset.variant = String(k);
+  };
+  grid.addEventListener("click", (event) => {
+    const box = grid.getBoundingClientRect();
+    const x = ((event.clientX - box.left) * grid.width) / box.width;
+    const y = ((event.clientY - box.top) * grid.height) / box.height;
+    const cell = (grid.cells || []).find((c) => x >= c.x && x < c.x + c.w && y >= c.y && y < c.y + c.h);
+    if (cell) select(cell.k);
+  });
+  const summary = result.summary;
+  const head = [
+    element("p", { class: "back" }, element("a", { href: "./", text: "← jobs" })),
+    element("h1", { text: `Study ${job.id.slice(0, 12)}` }),
+    element("p", {
+      text: `${summary.variants} variants, ${summary.feasible} feasible; ${metric}: baseline ${summary.baseline_value?.toPrecision(4) ?? "n/a"}, best ${summary.best_value?.toPrecision(4) ?? "n/a"}`,
+    }),
+  ];
+  const members = [["baseline", "baseline"]];
+  if (result.best_result) members.push(["best", "best"]);
+  const frames = await Promise.all(members.map(([variant]) => api.frames(job.id, variant)));
+  const vmax = Math.max(...frames.map((f) => f.header.pressure_max_mpa || 0), 1e-12);
+  const panels = frames.map((f, i) => surfacePanel(f, members[i][1]));
+  const header = frames[0].header;
+  let views = [];
+  let plots = [];
+  const plotCanvases = frames.map(() => element("canvas", { class: "cycle", width: "520", height: "180" }));
+  const controls = frameControls(header, (k) => {
+    views.forEach((v) => v.setFrame(Math.min(k, v.header.labels.length - 1)));
+    plots.forEach((p, i) => p.draw(Math.min(k, frames[i].header.labels.length - 1)));
+  });
+  app.replaceChildren(
+    ...head,
+    element("div", { class: "layout" }, grid, details),
+    element("div", { class: "pair" }, ...panels.map((p, i) => element("div", {}, p.panel, plotCanvases[i]))),
+    controls.node,
+  );
+  views = panels.map((p) => p.mount());
+  views.forEach((v) => {
+    v.setScale(vmax);
+    drawColourBar(v.bar, vmax);
+  });
+  plots = frames.map((f, i) => new CyclePlot(plotCanvases[i], f.header));
+  select(result.best ? result.best.variant : 0);
+  controls.go(Math.max(0, header.labels.indexOf(header.summary.peak_case)));
+  viewer.study = { result, select };
+}

@@ -1,0 +1,192 @@
+// One acetabular surface in 3D: per-face pressure colours (unlit, so a pixel's colour is
+// the colour bar's), region borders and names, the peak marker, the head as a wireframe.
+import * as THREE from "three";
+import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+import { colourOf } from "./colours.js";
+
+export class SurfaceView {
+  constructor(container, frames) {
+    const { header, arrays } = frames;
+    this.header = header;
+    this.arrays = arrays;
+    this.faces = arrays.faces;
+    this.elements = this.faces.length / 3;
+    this.frame = 0;
+    this.vmax = header.pressure_max_mpa || 1e-12;
+    this.container = container;
+    this.renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(1);
+    // The colours are the colour bar's bytes: no colour management on the way out.
+    this.renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
+    container.appendChild(this.renderer.domElement);
+    this.canvas = this.renderer.domElement;
+    this.scene = new THREE.Scene();
+    this.scene.background = new THREE.Color(0xffffff);
+    const radius = header.geometry.head_radius_mm;
+    this.radius = radius;
+    this.camera = new THREE.PerspectiveCamera(35, 1, radius * 0.1, radius * 40);
+    this._surface();
+    this._borders();
+    this._head();
+    this._marker();
+    this._labels();
+    this._aim();
+    this.controls = new OrbitControls(this.camera, this.canvas);
+    this.controls.addEventListener("change", () => this.render());
+    new ResizeObserver(() => this.resize()).observe(container);
+    this.resize();
+  }
+
+  _surface() {
+    const v = this.arrays.vertices_mm;
+    const positions = new Float32Array(this.elements * 9);
+    for (let e = 0; e < this.elements; e += 1) {
+      for (let c = 0; c < 3; c += 1) {
+        const p = this.faces[3 * e + c];
+        positions.set([v[3 * p], v[3 * p + 1], v[3 * p + 2]], 9 * e + 3 * c);
+      }
+    }
+    this.colours = new Uint8Array(this.elements * 9);
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute("position", new THREE.BufferAttribute(positions, 3));
+    this.colourAttribute = new THREE.BufferAttribute(this.colours, 3, true);
+    geometry.setAttribute("color", this.colourAttribute);
+    const material = new THREE.MeshBasicMaterial({ vertexColors: true, side: THREE.DoubleSide });
+    this.scene.add(new THREE.Mesh(geometry, material));
+  }
+
+  _borders() {
+    // Edges shared by faces of two regions, drawn a little toward the centre (toward the viewer).
+    const owner = new Map();
+    const regions = this.arrays.regions;
+    const points = [];
+    const v = this.arrays.vertices_mm;
+    for (let e = 0; e < this.elements; e += 1) {
+      for (let c = 0; c < 3; c += 1) {
+        const a = this.faces[3 * e + c];
+        const b = this.faces[3 * e + ((c + 1) % 3)];
+        const key = a < b ? `${a},${b}` : `${b},${a}`;
+        const other = owner.get(key);
+        if (other === undefined) owner.set(key, e);
+        else if (regions[other] !== regions[e]) {
+          for (const p of [a, b]) points.push(v[3 * p] * 0.995, v[3 * p + 1] * 0.995, v[3 * p + 2] * 0.995);
+        }
+      }
+    }
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute("position", new THREE.Float32BufferAttribute(points, 3));
+    this.scene.add(new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ color: 0xffffff })));
+  }
+
+  _head() {
+    const sphere = new THREE.WireframeGeometry(new THREE.SphereGeometry(this.radius * 0.98, 18, 12));
+    this.head = new THREE.LineSegments(sphere, new THREE.LineBasicMaterial({ color: 0xd2d2d2 }));
+    this.scene.add(this.head);
+  }
+
+  _marker() {
+    const ring = new THREE.RingGeometry(this.radius * 0.07, this.radius * 0.1, 32);
+    this.marker = new THREE.Mesh(ring, new THREE.MeshBasicMaterial({ color: 0x000000, side: THREE.DoubleSide }));
+    this.scene.add(this.marker);
+  }
+
+  _labels() {
+    const names = this.header.region_names;
+    const sums = names.map(() => [0, 0, 0]);
+    const v = this.arrays.vertices_mm;
+    for (let e = 0; e < this.elements; e += 1) {
+      const s = sums[this.arrays.regions[e]];
+      for (let c = 0; c < 3; c += 1) {
+        const p = this.faces[3 * e + c];
+        s[0] += v[3 * p];
+        s[1] += v[3 * p + 1];
+        s[2] += v[3 * p + 2];
+      }
+    }
+    this.labels = names.map((name, k) => {
+      const direction = new THREE.Vector3(...sums[k]);
+      const div = document.createElement("div");
+      div.className = "region-label";
+      div.textContent = name.replace("_", " ");
+      this.container.appendChild(div);
+      return { div, point: direction.lengthSq() > 0 ? direction.normalize().multiplyScalar(this.radius) : null };
+    });
+  }
+
+  _aim() {
+    // From the socket's opening, looking into it along its pole, superior up.
+    const pole = new THREE.Vector3(...this.header.geometry.pole);
+    this.camera.position.copy(pole.clone().multiplyScalar(-this.radius * 4.2));
+    const up = new THREE.Vector3(0, 1, 0).addScaledVector(pole, -pole.y);
+    this.camera.up.copy(up.lengthSq() > 1e-9 ? up.normalize() : new THREE.Vector3(1, 0, 0));
+    this.camera.lookAt(0, 0, 0);
+  }
+
+  showHead(visible) {
+    this.head.visible = visible;
+    this.render();
+  }
+
+  resize() {
+    const width = Math.max(1, this.container.clientWidth);
+    const height = Math.max(1, this.container.clientHeight);
+    this.renderer.setSize(width, height, false);
+    this.canvas.style.width = `${width}px`;
+    this.canvas.style.height = `${height}px`;
+    this.camera.aspect = width / height;
+    this.camera.updateProjectionMatrix();
+    this.render();
+  }
+
+  setScale(vmax) {
+    this.vmax = vmax;
+    this.setFrame(this.frame);
+  }
+
+  setFrame(k) {
+    this.frame = k;
+    const pressure = this.arrays.pressure_mpa.subarray(k * this.elements, (k + 1) * this.elements);
+    for (let e = 0; e < this.elements; e += 1) {
+      const [r, g, b] = colourOf(pressure[e], this.vmax);
+      for (let c = 0; c < 3; c += 1) this.colours.set([r, g, b], 9 * e + 3 * c);
+    }
+    this.colourAttribute.needsUpdate = true;
+    const peak = this.header.peak_location_mm[k];
+    this.marker.visible = Boolean(peak);
+    if (peak) {
+      const at = new THREE.Vector3(...peak).multiplyScalar(0.99);
+      this.marker.position.copy(at);
+      this.marker.lookAt(0, 0, 0);
+    }
+    this.render();
+  }
+
+  // The framebuffer's colour at (x, y) CSS pixels of the canvas (what was drawn there,
+  // whatever HTML lies above it).
+  pixelAt(x, y) {
+    const gl = this.renderer.getContext();
+    const out = new Uint8Array(4);
+    gl.readPixels(Math.round(x), this.canvas.height - 1 - Math.round(y), 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, out);
+    return Array.from(out.slice(0, 3));
+  }
+
+  peakOnScreen() {
+    const peak = this.header.peak_location_mm[this.frame];
+    return peak ? this._toScreen(new THREE.Vector3(...peak)) : null;
+  }
+
+  _toScreen(point) {
+    const p = point.clone().project(this.camera);
+    return { x: ((p.x + 1) / 2) * this.container.clientWidth, y: ((1 - p.y) / 2) * this.container.clientHeight };
+  }
+
+  render() {
+    this.renderer.render(this.scene, this.camera);
+    for (const { div, point } of this.labels) {
+      if (!point) continue;
+      const at = this._toScreen(point);
+      div.style.left = `${at.x}px`;
+      div.style.top = `${at.y}px`;
+    }
+  }
+}
