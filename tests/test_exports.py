@@ -111,3 +111,29 @@ def test_a_study_member_exports_like_a_hip_result(tmp_path):
     header, arrays = read_frames(frames_binary(study["best_result"]))
     assert header["geometry"]["correction"]["lateral_deg"] == study["best"]["values"][0]
     assert arrays["pressure_mpa"].shape[0] == 1
+
+
+def test_dea_solve_writes_the_vtk_file(tmp_path):
+    """`dea solve --vtk FILE` (into a folder that need not exist), read back with VTK."""
+    import subprocess
+    import sys
+
+    target = tmp_path / "out" / "hip.vtp"
+    done = subprocess.run(
+        [sys.executable, "-m", "dea_engine.cli", "solve", str(ROOT / "examples" / "typical_hip_radiograph.json"),
+         "-o", str(tmp_path / "r.json"), "--vtk", str(target)],
+        capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    assert f"wrote {target}" in done.stdout
+    result = json.loads((tmp_path / "r.json").read_text())
+    polydata, to_numpy = _read_vtp(target.read_bytes(), tmp_path)
+    assert np.array_equal(
+        to_numpy(polydata.GetCellData().GetArray("pressure_mpa_019")), result["cases"][19]["pressure_mpa"]
+    )
+    refused = subprocess.run(
+        [sys.executable, "-m", "dea_engine.cli", "solve", str(ROOT / "examples" / "stem_interface_2d.json"),
+         "--vtk", str(tmp_path / "stem.vtp")],
+        capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert refused.returncode == 2 and "--vtk" in refused.stderr
