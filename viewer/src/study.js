@@ -30,7 +30,7 @@ function drawGrid(canvas, result, selected) {
   const values = shown.map(({ v }) => figure(v, metric)).filter((x) => x !== null);
   const lo = Math.min(...values);
   const hi = Math.max(...values, lo + 1e-12);
-  const left = 70;
+  const left = 80;
   const top = 20;
   const cw = (width - left - 20) / xs.length;
   const ch = (height - top - 50) / ys.length;
@@ -73,7 +73,30 @@ function drawGrid(canvas, result, selected) {
   g.font = "12px sans-serif";
   xs.forEach((x, i) => g.fillText(String(x), left + i * cw + cw / 2 - 6, height - 30));
   g.fillText(axes[0].path, left, height - 10);
-  if (axes.length > 1) ys.forEach((y, j) => g.fillText(String(y), 20, top + (ys.length - 1 - j) * ch + ch / 2));
+  if (axes.length > 1) {
+    ys.forEach((y, j) => g.fillText(String(y), 34, top + (ys.length - 1 - j) * ch + ch / 2));
+    g.save();
+    g.translate(12, top + (ys.length * ch) / 2);
+    g.rotate(-Math.PI / 2);
+    g.textAlign = "center";
+    g.fillText(axes[1].path, 0, 0);
+    g.restore();
+  }
+  // The colour legend: the metric from its lowest to its highest value on the grid.
+  const legend = width - 280;
+  for (let i = 0; i <= 100; i += 1) {
+    const [r, gr, b] = colourOf((i / 100) * 0.9 + 0.05, 1);
+    g.fillStyle = `rgb(${r},${gr},${b})`;
+    g.fillRect(legend + i, height - 22, 1, 10);
+  }
+  g.fillStyle = "#222";
+  g.font = "11px sans-serif";
+  g.fillText(lo.toPrecision(3), legend - 34, height - 13);
+  g.fillText(`${hi.toPrecision(3)} ${metric}`, legend + 104, height - 13);
+  if (axes.length > 2) {
+    const heldText = axes.slice(2).map((a, i) => `${a.path.split(".").pop()} = ${held[i + 2]}`).join(", ");
+    g.fillText(`other axes held at ${heldText}`, left, 12);
+  }
   canvas.cells = cells;
   return cells;
 }
@@ -82,7 +105,7 @@ export async function showStudy(app, job, ui) {
   const { element, frameControls, surfacePanel, viewer } = ui;
   const result = await api.result(job.id);
   const metric = metricOf(result);
-  const grid = element("canvas", { id: "grid", width: "640", height: "360" });
+  const grid = element("canvas", { id: "grid", width: "700", height: "380" });
   const details = element("div", { id: "variant" });
   const select = (k) => {
     const v = result.variants[k];
