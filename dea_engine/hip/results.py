@@ -6,6 +6,8 @@ forces ``Σ p_i ΔS_i n_i`` on the head plus the load must vanish.
 
 from __future__ import annotations
 
+import gc
+from contextlib import contextmanager
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -70,6 +72,21 @@ def cycle_metrics(
     return summary, exposure, overload
 
 
+@contextmanager
+def _collector_paused():
+    """A result is a tree of fresh lists (375,000 numbers for the typical cycle) with no
+    reference cycles, and the cyclic garbage collector would walk it again and again as
+    it grows: 6 of the 22 ms that building the typical cycle's result took. Paused while
+    a result is built, and left as it was."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
+
+
 def hip_result(
     articulation: Articulation,
     frames: Frames,
@@ -80,6 +97,18 @@ def hip_result(
 ) -> dict:
     """The contract result: geometry (with the correction and the coverage indices),
     mesh, one entry per case, the summary and the cycle metrics."""
+    with _collector_paused():
+        return _hip_result(articulation, frames, solutions, version, correction, threshold_mpa)
+
+
+def _hip_result(
+    articulation: Articulation,
+    frames: Frames,
+    solutions: list[Solution],
+    version: str,
+    correction: Correction | None = None,
+    threshold_mpa: float | None = None,
+) -> dict:
     n = len(articulation.areas_mm2)
     pressure, converged = pressure_matrix(solutions, n)
     areas = articulation.areas_mm2
