@@ -41,9 +41,11 @@ from .geometry import Articulation
 
 #: Solves at most in a refinement.
 REFINE_EVALUATIONS = 24
-#: A study whose axes reach outside ``geometry.correction`` copies its base per variant:
-#: the copies' JSON size together at most (the API checks every variant at submission).
-MAX_COPIED_BYTES = 64_000_000
+#: A study whose axes reach outside ``geometry.correction`` copies and parses its base per
+#: variant, and the API does so for every variant at submission: the copies' JSON size
+#: together at most. Measured: 60 MB of copies (238 variants of a 250 kB CT mesh) took
+#: 12 s and 251 MB; 4 MB takes under 1 s. 400 variants of a radiograph (~4 kB) fit.
+MAX_COPIED_BYTES = 4_000_000
 #: Summary metrics that need a whole activity cycle, and those that need a threshold.
 CYCLE_METRICS = ("peak_exposure_mpa_s", "mean_exposure_mpa_s", "peak_overload_mpa_s")
 THRESHOLD_METRICS = ("peak_overload_mpa_s", "overload_area_mm2")
