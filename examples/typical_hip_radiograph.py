@@ -105,8 +105,9 @@ def radiograph_request(
     sign = 1.0 if turn[0] > 0 else -1.0  # anterior half first: x > 0
     # Where the rim crosses the silhouette again, turning anteriorly from the lateral
     # edge: x(t) = along_x (1 − cos t) + sign · turn_x sin t = 0, tan(t/2) = −sign · turn_x / along_x.
-    # (The typical hip keeps the half-way split it was first written with, pi: its rim's
-    # axis lies almost in the radiograph plane, where the two agree within 0.2°.)
+    # (The typical hip keeps the half-way split it was first written with, pi: its rim
+    # meets the silhouette again at 177.2°, so its edges stop 5° and 11° short of the
+    # meeting instead of 8°, and its request, and the figures published from it, stay.)
     meet = np.pi if exact_meeting is False else float(np.mod(2 * np.arctan2(-sign * turn[0], along[0]), 2 * np.pi))
     gap = np.radians(gap_at_notch_deg)
     anterior = _rim_arc(lateral, axis, sign, 16, meet - gap)[1:]
