@@ -34,6 +34,8 @@ from sqlalchemy import create_engine, func, select, text
 from dea_engine import run
 
 ROOT = Path(__file__).resolve().parents[1]
+#: How long after the stop a worker or compute process may still be exiting (see main).
+LEFT_GRACE_SECONDS = 20.0
 POSTGRES_URL = os.environ.get("DEA_BENCH_POSTGRES_URL", "postgresql+psycopg://postgres@127.0.0.1:5432/test")
 
 
@@ -190,8 +192,17 @@ def main() -> int:
             ):
                 wrong.append(f"{job['id']}: its result differs from the engine's")
         service.stop()
-        time.sleep(3.0)  # a process whose supervisor is gone notices within a second
-        left = [p for p in seen if Path(f"/proc/{p}").exists() and b"spawn_main" in _cmdline(p)]
+        # A process whose supervisor is gone notices within a second of being up; one
+        # still starting (Python and numpy loading: seconds on a loaded machine, when a
+        # kill every second keeps restarting them) notices once it is. Left running
+        # means still there LEFT_GRACE_SECONDS after the stop (ci4 of 2026-12-15 counted
+        # one at 3 s, on a run in which 80 jobs took 606 s).
+        deadline = time.monotonic() + LEFT_GRACE_SECONDS
+        while True:
+            left = [p for p in seen if Path(f"/proc/{p}").exists() and b"spawn_main" in _cmdline(p)]
+            if not left or time.monotonic() > deadline:
+                break
+            time.sleep(0.5)
         if args.log:
             Path(args.log).write_bytes((Path(folder) / "serve.log").read_bytes())
         engine = create_engine(url)
