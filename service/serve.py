@@ -46,6 +46,17 @@ def _worker_process(settings_json: str, name: str, parent: int) -> None:  # runs
 
     threading.Thread(target=watch_parent, daemon=True, name="parent-watch").start()
     JobWorker(settings, name).run_forever(stopping)
+    end_worker_process()
+
+
+def end_worker_process(status: int = 0) -> None:
+    """End a worker process now, its work done and logged, without the interpreter's exit
+    hooks. concurrent.futures joins its executor's manager thread at exit, and that thread
+    blocks for ever reading a result that a compute process SIGKILLed mid-send left
+    half-written (the worker holds both ends of that pipe, so no EOF comes). Found by
+    benchmarks/chaos_soak.py in CI: a stopped worker, orphaned, never exited."""
+    logging.shutdown()
+    os._exit(status)
 
 
 @contextmanager

@@ -415,3 +415,33 @@ def test_a_compute_process_whose_worker_died_while_it_started_stops():
     finally:
         if child.is_alive():
             child.kill()
+
+
+def _hangs_at_exit(end: bool) -> None:  # runs in a spawned child
+    import threading
+
+    # As concurrent.futures does at exit: join a manager thread, here one that never ends
+    # (in CI, one blocked reading a result that a SIGKILLed compute process half wrote).
+    threading._register_atexit(lambda: time.sleep(3600))
+    if end:
+        from service.serve import end_worker_process
+
+        end_worker_process()
+
+
+def test_a_stopped_worker_exits_whatever_its_exit_hooks_wait_for():
+    """Found by the chaos soak in CI: an orphaned worker, stopped, hung for ever in the
+    interpreter's exit. A worker process now ends with os._exit once its work is done."""
+    import multiprocessing
+
+    context = multiprocessing.get_context("spawn")
+    plain = context.Process(target=_hangs_at_exit, args=(False,))
+    plain.start()
+    plain.join(5)
+    assert plain.is_alive(), "the exit hook should hold a process that returns normally"
+    plain.kill()
+    plain.join(10)
+    ended = context.Process(target=_hangs_at_exit, args=(True,))
+    ended.start()
+    ended.join(30)
+    assert not ended.is_alive() and ended.exitcode == 0
