@@ -195,8 +195,9 @@ def main() -> int:
         # A process whose supervisor is gone notices within a second of being up; one
         # still starting (Python and numpy loading: seconds on a loaded machine, when a
         # kill every second keeps restarting them) notices once it is. Left running
-        # means still there LEFT_GRACE_SECONDS after the stop (ci4 of 2026-12-15 counted
-        # one at 3 s, on a run in which 80 jobs took 606 s).
+        # means still there LEFT_GRACE_SECONDS after the stop. (The one that CI counted on
+        # 2026-12-15 was no late starter: a stopped worker hung for ever in the
+        # interpreter's exit; see service.serve.end_worker_process.)
         deadline = time.monotonic() + LEFT_GRACE_SECONDS
         while True:
             left = [p for p in seen if Path(f"/proc/{p}").exists() and b"spawn_main" in _cmdline(p)]
