@@ -49,14 +49,17 @@ def _worker_process(settings_json: str, name: str, parent: int) -> None:  # runs
     end_worker_process()
 
 
-def end_worker_process(status: int = 0) -> None:
-    """End a worker process now, its work done and logged, without the interpreter's exit
-    hooks. concurrent.futures joins its executor's manager thread at exit, and that thread
+def end_worker_process(grace_seconds: float = 10.0) -> None:
+    """Arm a watchdog as a worker process's work ends: the interpreter then exits as usual
+    (its exit hooks release what multiprocessing registered), and if those hooks have
+    not let it go within ``grace_seconds``, the watchdog ends it with ``os._exit``.
+    concurrent.futures joins its executor's manager thread at exit, and that thread
     blocks for ever reading a result that a compute process SIGKILLed mid-send left
     half-written (the worker holds both ends of that pipe, so no EOF comes). Found by
     benchmarks/chaos_soak.py in CI: a stopped worker, orphaned, never exited."""
-    logging.shutdown()
-    os._exit(status)
+    watchdog = threading.Timer(grace_seconds, os._exit, args=(0,))
+    watchdog.daemon = True  # it must not hold the exit it guards
+    watchdog.start()
 
 
 @contextmanager

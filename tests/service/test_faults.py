@@ -426,12 +426,12 @@ def _hangs_at_exit(end: bool) -> None:  # runs in a spawned child
     if end:
         from service.serve import end_worker_process
 
-        end_worker_process()
+        end_worker_process(grace_seconds=1.0)
 
 
 def test_a_stopped_worker_exits_whatever_its_exit_hooks_wait_for():
     """Found by the chaos soak in CI: an orphaned worker, stopped, hung for ever in the
-    interpreter's exit. A worker process now ends with os._exit once its work is done."""
+    interpreter's exit. A worker's end now arms a watchdog that ends it if its exit hangs."""
     import multiprocessing
 
     context = multiprocessing.get_context("spawn")
