@@ -29,18 +29,11 @@ import tempfile
 import time
 from pathlib import Path
 
+from bench_hip import median_time
+
 from dea_engine import run, validate
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def median_time(fn, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
 
 
 def service_latency(plan: dict, repeat: int) -> list[float]:

@@ -27,21 +27,13 @@ from dea_engine import run
 from dea_engine.errors import InputError
 from dea_engine.hip.correction import correction_matrix
 from dea_engine.hip.results import cycle_integral
-from dea_engine.schemas import Correction
+from dea_engine.schemas import INDEX_NAMES, Correction
 
 ROOT = Path(__file__).resolve().parents[1]
 TYPICAL = json.loads((ROOT / "examples" / "typical_hip_radiograph.json").read_text())
 R = 25.0
 ALPHA, BETA = 80.0, 40.0
-INDEX_NAMES = (
-    "lateral_ce_deg",
-    "anterior_coverage_deg",
-    "posterior_coverage_deg",
-    "anterior_sector_deg",
-    "posterior_sector_deg",
-    "inclination_deg",
-    "anteversion_deg",
-)
+PLANE_AND_AXIS_INDICES = tuple(n for n in INDEX_NAMES if n != "head_coverage_percent")
 
 
 def _peak_only(request: dict) -> dict:
@@ -198,7 +190,7 @@ def _cap_closed_forms(alpha=ALPHA, beta=BETA) -> dict[str, float]:
 def test_cap_indices_match_their_closed_forms(alpha, beta):
     measured = run(hip(cap_geometry(alpha, beta), area=0.5))["geometry"]["indices"]
     expected = _cap_closed_forms(alpha, beta)
-    for name in INDEX_NAMES:
+    for name in PLANE_AND_AXIS_INDICES:
         # The rim is the meshed one: chords between nodes about 0.7 mm apart on a 25 mm head.
         assert measured[name] == pytest.approx(expected[name], abs=0.15), name
     assert measured["head_coverage_percent"] == pytest.approx(100 * (1 - np.cos(np.radians(alpha))), rel=2e-3)
@@ -209,7 +201,7 @@ def test_a_mesh_rim_is_its_boundary_and_its_hole_is_not():
     1.2 mm: a coarser rim), the hole changes none of them but the head coverage."""
     measured = run(hip(mesh_geometry()))["geometry"]["indices"]
     expected = _cap_closed_forms()
-    for name in INDEX_NAMES:
+    for name in PLANE_AND_AXIS_INDICES:
         assert measured[name] == pytest.approx(expected[name], abs=1.0), name
     hole = 1 - np.cos(np.radians(20.0))
     assert measured["head_coverage_percent"] == pytest.approx(100 * (1 - np.cos(np.radians(ALPHA)) - hole), rel=0.02)

@@ -236,8 +236,9 @@ def test_copies_of_a_large_base_are_bounded_and_a_plan_makes_none():
     plan = copies | {"vary": [{"path": "geometry.correction.lateral_deg", "values": [k / 10 for k in range(400)]}]}
     from dea_engine.hip.study import checked_variants
 
-    _, _, variants, _, elements = checked_variants(plan)
-    assert len(variants) == 400 and elements == 20_480
+    checked = checked_variants(plan)
+    variants = checked.variants
+    assert len(variants) == 400 and checked.elements == 20_480
     assert all(req.geometry.vertices_mm is variants[0][1].geometry.vertices_mm for _, req in variants)
 
 

@@ -87,6 +87,7 @@ def _collector_paused():
             gc.enable()
 
 
+@_collector_paused()
 def hip_result(
     articulation: Articulation,
     frames: Frames,
@@ -97,18 +98,6 @@ def hip_result(
 ) -> dict:
     """The contract result: geometry (with the correction and the coverage indices),
     mesh, one entry per case, the summary and the cycle metrics."""
-    with _collector_paused():
-        return _hip_result(articulation, frames, solutions, version, correction, threshold_mpa)
-
-
-def _hip_result(
-    articulation: Articulation,
-    frames: Frames,
-    solutions: list[Solution],
-    version: str,
-    correction: Correction | None = None,
-    threshold_mpa: float | None = None,
-) -> dict:
     n = len(articulation.areas_mm2)
     pressure, converged = pressure_matrix(solutions, n)
     areas = articulation.areas_mm2

@@ -26,6 +26,7 @@ import copy
 import itertools
 import json
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import minimize
@@ -233,10 +234,29 @@ class Articulations:
         return corrected(self.uncorrected(req), req.geometry.correction)
 
 
-def checked_variants(request: dict, max_elements: int | None = None):
-    """(study, variants builder, [(values, request)], meshes, the most elements of one)
-    all checked, meshed where they differ (``InputError`` on the first bad variant,
-    naming it), nothing solved."""
+@dataclass(frozen=True, eq=False)
+class Checked:
+    """A study with every variant built, checked and meshed where they differ."""
+
+    study: HipStudyRequest
+    builder: Variants
+    variants: list[tuple[tuple[float, ...], HipRequest]]
+    meshes: Articulations
+    elements: int  # the most of one variant (or the base)
+    frames: int  # the most of one variant (or the base)
+    in_grid: bool  # the base is one of the variants (its result is a row's)
+
+    @property
+    def units(self) -> int:
+        """Progress units: the variants, the base when it is not one, the refinement's
+        solves at most."""
+        refine = self.study.objective is not None and self.study.objective.refine
+        return len(self.variants) + (0 if self.in_grid else 1) + (REFINE_EVALUATIONS if refine else 0)
+
+
+def checked_variants(request: dict, max_elements: int | None = None) -> Checked:
+    """Every variant built, checked and meshed where they differ (``InputError`` on the
+    first bad variant, naming it), nothing solved."""
     study = parse(HipStudyRequest, request)
     assert isinstance(study, HipStudyRequest)
     check_objective(study)
@@ -246,27 +266,36 @@ def checked_variants(request: dict, max_elements: int | None = None):
     distinct = {builder.geometry_key(req): req for req in [study.base, *(r for _, r in variants)]}
     if max_elements is not None:
         check_meshing(list(distinct.values()), max_elements)
-    meshes = Articulations(builder)
-    elements = 0
-    frames = sum(len(frames_for(req).labels) for _, req in variants)
-    if frames > constants.MAX_STUDY_FRAMES:
+    counts = [
+        _named(study, variants, req, lambda r: len(frames_for(r).labels))
+        for req in [study.base, *(r for _, r in variants)]
+    ]
+    if sum(counts[1:]) > constants.MAX_STUDY_FRAMES:
         raise InputError.at(
             "vary",
-            f"{len(variants)} variants make {frames} frames to solve; a study has at most "
+            f"{len(variants)} variants make {sum(counts[1:])} frames to solve; a study has at most "
             f'{constants.MAX_STUDY_FRAMES}: fewer variants, or base.loads.frames = "peak"',
         )
-    for req in distinct.values():
+    meshes = Articulations(builder)
+
+    def meshed(req: HipRequest) -> int:
+        if max_elements is not None:
+            analysis.check_elements(req.geometry, req.mesh.element_area_mm2, max_elements)
+        return len(meshes.uncorrected(req).areas_mm2)
+
+    elements = max(_named(study, variants, req, meshed) for req in distinct.values())
+    base_key = builder.result_key(study.base)
+    in_grid = any(builder.result_key(req) == base_key for _, req in variants)
+    return Checked(study, builder, variants, meshes, elements, max(counts), in_grid)
+
+
+def _named(study: HipStudyRequest, variants, req: HipRequest, check):
+    """``check(req)``, its ``InputError`` naming the base or the variant it is about."""
+    try:
+        return check(req)
+    except InputError as error:
         where = "the base" if req is study.base else f"variant {_index(study, variants, req)}"
-        try:
-            if max_elements is not None:
-                analysis.check_elements(req.geometry, req.mesh.element_area_mm2, max_elements)
-            frames_for(req)
-            elements = max(elements, len(meshes.uncorrected(req).areas_mm2))
-        except InputError as error:
-            raise InputError(
-                [FieldProblem(f"base.{p.field}", f"{where}: {p.message}") for p in error.problems]
-            ) from None
-    return study, builder, variants, meshes, elements
+        raise InputError([FieldProblem(f"base.{p.field}", f"{where}: {p.message}") for p in error.problems]) from None
 
 
 def _index(study: HipStudyRequest, variants, req: HipRequest) -> str:
@@ -353,30 +382,26 @@ def validate(request: dict, max_elements: int | None = None) -> dict:
     ``cases`` are the progress units (variants, the baseline if it is not one of them, the
     refinement's solves at most); ``result_values`` bounds the pressures its result holds
     (the baseline's, the best's and the refined's complete results)."""
-    study, builder, variants, _, elements = checked_variants(request, max_elements)
-    base = study.base
-    base_key = builder.result_key(base)
-    in_grid = any(builder.result_key(req) == base_key for _, req in variants)
-    refine = study.objective is not None and study.objective.refine
-    frames = max(len(frames_for(req).labels) for req in [base, *(r for _, r in variants)])
+    checked = checked_variants(request, max_elements)
+    refine = checked.study.objective is not None and checked.study.objective.refine
     return {
         "analysis": "hip_study",
-        "variants": len(variants),
-        "elements": elements,
-        "cases": len(variants) + (0 if in_grid else 1) + (REFINE_EVALUATIONS if refine else 0),
-        "result_values": elements * frames * (3 if refine else 2),
+        "variants": len(checked.variants),
+        "elements": checked.elements,
+        "cases": checked.units,
+        "result_values": checked.elements * checked.frames * (3 if refine else 2),
     }
 
 
 def run(request: dict, progress: Progress | None = None) -> dict:
     """Solve a hip_study request; the result per the contract. ``progress(done, total)``
     counts variants solved (the baseline and the refinement's solves included)."""
-    study, builder, variants, meshes, _ = checked_variants(request)
+    checked = checked_variants(request)
+    study, builder, variants, meshes = checked.study, checked.builder, checked.variants, checked.meshes
     base, objective = study.base, study.objective
     base_key = builder.result_key(base)
-    in_grid = any(builder.result_key(req) == base_key for _, req in variants)
     refine = objective is not None and objective.refine
-    total = len(variants) + (0 if in_grid else 1) + (REFINE_EVALUATIONS if refine else 0)
+    total = checked.units
     done = 0
 
     def solve(req: HipRequest) -> dict:
