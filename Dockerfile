@@ -7,7 +7,7 @@
 #               python3 (3.11+) and its venv module, e.g. one made by debootstrap where
 #               Docker Hub cannot be reached (tests/service/test_image.py does that).
 #   WHEELHOUSE  a folder of the build context holding the project's wheel and every
-#               dependency's (`pip wheel '.[service]' -w FOLDER`): the image then builds
+#               dependency's (`pip wheel '.[service,fe]' -w FOLDER`): the image then builds
 #               with no network at all (`docker build --network none`), as an air-gapped
 #               hospital needs. Empty (the default): pip installs from PyPI.
 ARG BASE=python:3.11-slim
@@ -18,9 +18,9 @@ WORKDIR /src
 COPY . ./
 RUN python3 -m venv /opt/dea \
     && if [ -n "$WHEELHOUSE" ]; then \
-         /opt/dea/bin/pip install --no-cache-dir --no-index --find-links "/src/$WHEELHOUSE" "dea-engine[service]"; \
+         /opt/dea/bin/pip install --no-cache-dir --no-index --find-links "/src/$WHEELHOUSE" "dea-engine[service,fe]"; \
        else \
-         /opt/dea/bin/pip install --no-cache-dir ".[service]"; \
+         /opt/dea/bin/pip install --no-cache-dir ".[service,fe]"; \
        fi
 
 FROM ${BASE}

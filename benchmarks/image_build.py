@@ -1,6 +1,6 @@
 """Build the service's container image here and run it, with no network in the build:
 a Debian bookworm base made by debootstrap (Docker Hub cannot be reached from here) and
-imported into Docker, a wheelhouse built on the host (`pip wheel '.[service]'`), then
+imported into Docker, a wheelhouse built on the host (`pip wheel '.[service,fe]'`), then
 `docker build --network none`. Prints each step's seconds and the image's size.
 
 Needs a Docker daemon (``DOCKER_HOST``; `.ci/run` starts one with the vfs driver and no
@@ -111,7 +111,7 @@ def build(tag: str, timings: dict) -> dict:
         shutil.copytree(ROOT, context, ignore=shutil.ignore_patterns(*IGNORED))
         started = time.monotonic()
         subprocess.run(
-            [sys.executable, "-m", "pip", "wheel", "-q", ".[service]", "-w", "wheelhouse"],
+            [sys.executable, "-m", "pip", "wheel", "-q", ".[service,fe]", "-w", "wheelhouse"],
             cwd=context,
             check=True,
             capture_output=True,

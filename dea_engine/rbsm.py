@@ -138,6 +138,12 @@ def build_model(request: dict) -> RbsmModel:
     """Check an rbsm request and turn it into arrays; raises ``InputError`` naming every
     problem found by its JSON path. The steps: bound the size, parse, bodies and their
     DOFs, each interface's springs, the load cases, the spring system."""
+    if isinstance(request, dict) and "cross_check" in request:
+        raise InputError.at(
+            "cross_check",
+            "only hip_contact requests have a finite-element twin (an rbsm model's interfaces are springs "
+            "between rigid bodies, with no continuum to compare them with)",
+        )
     springs = count_springs(request)
     if springs > constants.MAX_SPRINGS:
         raise InputError.at("interfaces", f"{springs} springs requested; at most {constants.MAX_SPRINGS} are allowed")

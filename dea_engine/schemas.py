@@ -460,6 +460,15 @@ class Metrics(ContractModel):
     threshold_mpa: Positive | None = None
 
 
+class CrossCheck(ContractModel):
+    """The finite-element twin of the DEA model on one case (CONTRACT.md, "Continuum
+    additions"; ``hip.cross_check``): ``case`` is ``"peak"`` (the summary's peak case) or
+    a case label."""
+
+    method: Literal["fe"]
+    case: Name = "peak"
+
+
 class HipRequest(ContractModel):
     """``analysis: "hip_contact"`` (seed section 4.2)."""
 
@@ -470,6 +479,7 @@ class HipRequest(ContractModel):
     loads: HipLoads
     solver: SolverSettings = Field(default_factory=SolverSettings)
     metrics: Metrics = Field(default_factory=Metrics)
+    cross_check: CrossCheck | None = None
 
 
 # ---------------------------------------------------------------- analysis "hip_study"

@@ -68,8 +68,9 @@ def _solve(request_gz: bytes) -> tuple[str, object, int]:
 
     try:
         result = run(unpack(request_gz), progress=report)
-        # Progress units done: an analysis's cases, a study's (its last report's) variants.
-        return "ok", pack(result), len(result["cases"]) if "cases" in result else int(_progress[1])
+        # Progress units done: what the analysis last reported as its total (a hip's frames
+        # and cross-check levels, a study's variants), else its cases.
+        return "ok", pack(result), int(_progress[1]) or len(result.get("cases", ()))
     except InputError as exc:
         return "bad_input", str(exc), 0
     except MemoryError:

@@ -62,6 +62,12 @@ def check(request: dict, settings: Settings) -> int:
     on either, naming the field."""
     described = validate(request, max_elements=settings.max_elements)
     elements, frames = described.get("elements", described.get("springs", 0)), described["cases"]
+    if request.get("cross_check") is not None and elements > settings.max_fe_elements:
+        raise InputError.at(
+            "cross_check",
+            f"a finite-element twin of {elements} elements; this service cross-checks at most "
+            f"{settings.max_fe_elements} (DEA_MAX_FE_ELEMENTS): larger elements (mesh.element_area_mm2)",
+        )
     values = described.get("result_values", elements * frames)
     if values > settings.max_result_values:
         field = {"hip_contact": "loads", "hip_study": "base.loads"}.get(request["analysis"], "loads.cases")

@@ -42,11 +42,13 @@ class Settings(BaseSettings):
         600.0, gt=0, description="a job's attempt is stopped after this long and counts as failed (None: no limit)"
     )
     job_memory_mb: int | None = Field(
-        1024,
+        3072,
         ge=256,
         description="address-space cap of a worker's compute process; a job over it fails with "
-        "MemoryError (None: no cap). The largest jobs the default limits below admit (100,000 elements x "
-        "20 frames; 20,000 x 100) peaked at 364 and 291 MB (benchmarks/bench_bounds.py)",
+        "MemoryError (None: no cap). The largest DEA jobs the default limits below admit (100,000 elements x "
+        "20 frames; 20,000 x 100) peaked at 364 and 291 MB (benchmarks/bench_bounds.py); a finite-element "
+        "cross-check reserves far more: 1.7 GB of address space for the typical hip's (3,716 elements), "
+        "2.8 GB for 7,936 (benchmarks/bench_fe.py)",
     )
     migrations_dir: Path = Field(
         default_factory=lambda: Path(migrations.__file__).parent,
@@ -71,6 +73,12 @@ class Settings(BaseSettings):
         ge=1,
         description="springs (elements) a job or a preview may have, estimated before meshing "
         "(the typical hip has 3,716)",
+    )
+    max_fe_elements: int = Field(
+        6_000,
+        ge=1,
+        description="elements a hip_contact request with a finite-element cross_check may have (its "
+        "refined layer has about 73 unknowns an element: 270,981 for the typical hip's 3,716)",
     )
     max_result_values: int = Field(
         2_000_000,

@@ -34,6 +34,7 @@ from ..solver import Solution, SolverOptions, SpringSystem, solve_linear_unilate
 from ..springs import SpringGroup
 from ..version import __version__
 from . import loads as hip_loads
+from . import cross_check
 from .correction import corrected
 from .geometry import (
     REGIONS,
@@ -183,10 +184,18 @@ def solve_frames(system: SpringSystem, forces_n: FloatArray, options: SolverOpti
 
 def run(request: dict, progress=None) -> dict:
     """Solve a hip_contact request; the result per the contract. ``progress(done, total)``
-    is called after each frame."""
+    is called after each frame (and each level of a cross-check: ``progress_units``)."""
     req = parse(HipRequest, request)
     assert isinstance(req, HipRequest)
-    return solve_request(req, articulation_for(req), progress)
+    articulation = articulation_for(req)
+    if req.cross_check is not None:
+        cross_check.check(req, articulation, frames_for(req).labels)
+    return solve_request(req, articulation, progress)
+
+
+def progress_units(req: HipRequest, frames: Frames) -> int:
+    """What ``progress`` counts to: one unit a frame, and one a cross-check level."""
+    return len(frames.labels) + (len(cross_check.LEVELS) if req.cross_check is not None else 0)
 
 
 def solve_request(req: HipRequest, articulation: Articulation, progress=None) -> dict:
@@ -194,8 +203,18 @@ def solve_request(req: HipRequest, articulation: Articulation, progress=None) ->
     frames = frames_for(req)
     system = spring_system(articulation, req)
     options = SolverOptions(req.solver.tolerance, req.solver.max_iterations)
-    solutions = solve_frames(system, frames.forces_n, options, progress)
-    return hip_result(articulation, frames, solutions, __version__, req.geometry.correction, req.metrics.threshold_mpa)
+    total = progress_units(req, frames)
+    frame_progress = None if progress is None else (lambda done, _: progress(done, total))
+    solutions = solve_frames(system, frames.forces_n, options, frame_progress)
+    result = hip_result(articulation, frames, solutions, __version__, req.geometry.correction, req.metrics.threshold_mpa)
+    if req.cross_check is not None:
+        peaks = np.array([np.nan if c["peak_pressure_mpa"] is None else c["peak_pressure_mpa"] for c in result["cases"]])
+        k = cross_check.chosen_case(req, frames.labels, peaks)
+        level_progress = None if progress is None else (lambda level: progress(len(solutions) + level, total))
+        result["cross_check"] = cross_check.fe_twin(
+            req, articulation, frames.labels[k], frames.forces_n[k], solutions[k], level_progress
+        )
+    return result
 
 
 def estimate_elements(geometry: HipGeometry, element_area_mm2: float) -> int:
@@ -261,11 +280,14 @@ def validate(request: dict, max_elements: int | None = None) -> dict:
         check_elements(req.geometry, req.mesh.element_area_mm2, max_elements)
     frames = frames_for(req)
     articulation = articulation_for(req)
+    if req.cross_check is not None:
+        cross_check.check(req, articulation, frames.labels)
     return {
         "analysis": "hip_contact",
         "elements": len(articulation.areas_mm2),
         "articular_area_mm2": articulation.articular_area_mm2,
-        "cases": len(frames.labels),
+        "cases": progress_units(req, frames),
+        "result_values": len(articulation.areas_mm2) * (len(frames.labels) + (req.cross_check is not None)),
         "ce_angle_deg": articulation.ce_angle_deg,
         "warnings": list(articulation.warnings),
         "regions": REGIONS,

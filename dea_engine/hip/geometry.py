@@ -366,6 +366,19 @@ def radiograph_articulation(
 # ---------------------------------------------------------------- CT / MRI mesh
 
 
+def gaps_along(points: FloatArray, directions: FloatArray, radius: float) -> FloatArray:
+    """(n,) distance (mm) from each point (n, 3; head centre at the origin) along its unit
+    direction to the head sphere: the nearer root t of |c + t n| = R (t > 0 when the point
+    is outside the head); inf where the line misses the sphere."""
+    b = np.einsum("ij,ij->i", points, directions)
+    c = np.einsum("ij,ij->i", points, points) - radius**2
+    discriminant = b**2 - c
+    hits = discriminant >= 0
+    root = np.sqrt(np.where(hits, discriminant, 0.0))
+    t_near = np.where(np.abs(-b - root) < np.abs(-b + root), -b - root, -b + root)
+    return np.where(hits, t_near, np.inf)
+
+
 def mesh_articulation(geometry: MeshGeometry, path: str = "geometry") -> Articulation:
     """One spring per face of a given surface, against the spherical head."""
     vertices = np.asarray(geometry.vertices_mm, dtype=np.float64)
@@ -395,18 +408,11 @@ def mesh_articulation(geometry: MeshGeometry, path: str = "geometry") -> Articul
     centroids = np.asarray(surface.triangles_center) - head
     normals = np.asarray(surface.face_normals)
     toward_head = np.where(np.einsum("ij,ij->i", normals, -centroids)[:, None] >= 0, normals, -normals)
-    # Gap along the normal: the nearer root t of |c + t n| = R (t > 0 when the face is outside the head).
-    b = np.einsum("ij,ij->i", centroids, toward_head)
-    c = np.einsum("ij,ij->i", centroids, centroids) - radius**2
-    discriminant = b**2 - c
-    hits = discriminant >= 0
-    root = np.sqrt(np.where(hits, discriminant, 0.0))
-    t_near = np.where(np.abs(-b - root) < np.abs(-b + root), -b - root, -b + root)
-    gaps = np.where(hits, t_near, np.inf)
+    gaps = gaps_along(centroids, toward_head, radius)
     warnings = []
-    if not np.all(hits):
+    if not np.all(np.isfinite(gaps)):
         warnings.append(
-            f"{int(np.sum(~hits))} faces face away from the head (their normal misses it): they can never be in contact"
+            f"{int(np.sum(~np.isfinite(gaps)))} faces face away from the head (their normal misses it): they can never be in contact"
         )
     pole = _unit(np.sum(centroids * areas[:, None], axis=0))
     directions = centroids / np.linalg.norm(centroids, axis=1, keepdims=True)

@@ -259,6 +259,12 @@ def checked_variants(request: dict, max_elements: int | None = None) -> Checked:
     first bad variant, naming it), nothing solved."""
     study = parse(HipStudyRequest, request)
     assert isinstance(study, HipStudyRequest)
+    if study.base.cross_check is not None:
+        raise InputError.at(
+            "base.cross_check",
+            "a study does not cross-check its variants with finite elements (each would cost seconds): "
+            "send the variant you choose as a hip_contact request with cross_check",
+        )
     check_objective(study)
     values_of = grid(study)
     builder = Variants(study, request["base"])

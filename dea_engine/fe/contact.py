@@ -1,0 +1,171 @@
+"""Frictionless unilateral contact of the layer with the rigid head: augmented Lagrangian.
+
+Unknowns: the layer's free displacements w (mm) and the head's translation d (mm); one
+contact pressure p_T (MPa) per front triangle T. With ``B`` the trace of
+``elastic.assemble`` and G_T = n_T A_T (the triangle's outward direction times its area),
+the gap of triangle T, integrated over it (mm³), is
+
+    gap_T = (B w)_T − G_T · d + g_T A_T        (g_T: the DEA's initial gap, mm)
+
+and the contact conditions are those of the DEA element by element:
+p_T ≥ 0, gap_T ≥ 0, p_T gap_T = 0, with the layer in equilibrium (K w = Bᵀ p) and the
+head too (Σ p_T G_T = F, F the force on the acetabulum, N).
+
+Method: the augmented Lagrangian p_T = max(0, λ_T − κ_T gap_T), κ_T = β (E'/h) / A_T
+(β = ``PENALTY_RATIO`` times the layer's own Winkler stiffness). For fixed λ, the
+piecewise quadratic energy is minimised by semi-smooth Newton: each step solves one
+linear system on the current contact set (factorised once per set, the head's three
+unknowns eliminated by a 3×3 Schur complement) and takes the set again from the signs of
+λ − κ gap; a step that leaves the set unchanged is exact. λ is then updated to the
+pressures, and the outer loop ends when no triangle penetrates by more than
+``rtol`` times the peak's Winkler compression. Pressures are never negative by
+construction, and the force balance holds to round-off on every converged set.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+from numpy.typing import NDArray
+
+from .elastic import Factorised, LayerModel
+
+FloatArray = NDArray[np.float64]
+
+#: κ over the layer's Winkler stiffness: large enough that each update of λ removes
+#: nearly all the penetration, small enough to leave the factorisation well conditioned.
+PENALTY_RATIO = 1e5
+
+
+@dataclass(frozen=True, eq=False)
+class ContactSolution:
+    """pressure_mpa : (m,) per front triangle ; translation_mm : (3,) the head's
+    status : "converged" or "not_converged" ; message : why, when not
+    factorisations, solves : work done ; penetration_mm : the largest left
+    force_error_n : |Σ p_T G_T − F|"""
+
+    pressure_mpa: FloatArray
+    translation_mm: FloatArray
+    displacement_mm: FloatArray
+    status: str
+    message: str
+    factorisations: int
+    solves: int
+    penetration_mm: float
+    force_error_n: float
+
+
+def solve_contact(
+    model: LayerModel,
+    gaps_mm: FloatArray,
+    force_n: FloatArray,
+    winkler_mpa_per_mm: float,
+    start_pressure_mpa: FloatArray | None = None,
+    rtol: float = 1e-6,
+    max_solves: int = 80,
+) -> ContactSolution:
+    """Contact of ``model``'s front face with the rigid head under ``force_n`` (3,).
+
+    gaps_mm : (m,) initial gap of each front triangle ; winkler_mpa_per_mm : E'/h, the
+    scale of κ ; start_pressure_mpa : (m,) a first guess (the DEA's pressures), whose
+    positive entries are the first contact set.
+    """
+    areas = model.areas_mm2
+    g = model.layer.outward * areas[:, None]  # G, (m, 3) mm²
+    gaps_mm = np.asarray(gaps_mm, dtype=np.float64)
+    reachable = np.isfinite(gaps_mm)  # a face whose normal misses the head never touches it
+    c = np.where(reachable, gaps_mm, 0.0) * areas
+    kappa = PENALTY_RATIO * winkler_mpa_per_mm / areas
+    force = np.asarray(force_n, dtype=np.float64)
+    if start_pressure_mpa is None or not np.any(np.asarray(start_pressure_mpa) > 0):
+        lam = np.zeros(len(areas))
+        active = reachable & (gaps_mm <= np.min(gaps_mm[reachable]) + 1e-9)
+    else:
+        lam = np.maximum(np.asarray(start_pressure_mpa, dtype=np.float64), 0.0)
+        active = reachable & (lam > 0)
+    factors = _LastFactor()
+    solves = 0
+    try:
+        while solves < max_solves:
+            w, d = _solve_set(model, factors, active, lam, kappa, c, g, force)
+            solves += 1
+            gap = np.where(reachable, model.trace @ w - g @ d + c, np.inf)
+            trial = np.where(reachable, lam - kappa * gap, -np.inf)
+            now_active = trial > 0
+            if not np.any(now_active):  # everything would lift off: keep the closest
+                now_active = trial >= trial.max()
+            if np.array_equal(now_active, active):
+                pressure = np.maximum(trial, 0.0)
+                penetration = float(np.max(-gap / areas, initial=0.0))
+                reference = max(pressure.max(initial=0.0) / winkler_mpa_per_mm, 1e-300)
+                lam = pressure
+                if penetration <= rtol * reference:
+                    return ContactSolution(
+                        pressure,
+                        d,
+                        w,
+                        "converged",
+                        "",
+                        factors.count,
+                        solves,
+                        penetration,
+                        float(np.linalg.norm(g.T @ pressure - force)),
+                    )
+            active = now_active
+        pressure = np.maximum(lam, 0.0)
+        return ContactSolution(
+            pressure,
+            d,
+            w,
+            "not_converged",
+            f"the contact set did not settle within {max_solves} solves",
+            factors.count,
+            solves,
+            float(np.max(-gap / areas, initial=0.0)),
+            float(np.linalg.norm(g.T @ pressure - force)),
+        )
+    finally:
+        factors.close()
+
+
+class _LastFactor:
+    """The factorisation of the last contact set only (one is hundreds of MB at the
+    hip's size): the outer updates of λ reuse it; a new set replaces it."""
+
+    def __init__(self):
+        self.key: bytes | None = None
+        self.factor: Factorised | None = None
+        self.count = 0
+
+    def get(self, key: bytes, matrix) -> Factorised:
+        if key != self.key:
+            self.close()
+            self.factor, self.key = Factorised(matrix()), key
+            self.count += 1
+        assert self.factor is not None
+        return self.factor
+
+    def close(self) -> None:
+        if self.factor is not None:
+            self.factor.close()
+        self.factor = self.key = None
+
+
+def _solve_set(model, factors, active, lam, kappa, c, g, force):
+    """One Newton step on contact set ``active``: (w, d) minimising the augmented energy."""
+    b = model.trace[active]
+    k_a = kappa[active]
+    factor = factors.get(
+        np.packbits(active).tobytes(), lambda: (model.stiffness + sp.triu(b.T @ sp.diags(k_a) @ b)).tocsr()
+    )
+    g_a = g[active]
+    coupling = -(b.T @ (k_a[:, None] * g_a))  # (f, 3)
+    load = lam[active] - k_a * c[active]
+    rhs_w = b.T @ load
+    rhs_d = force - g_a.T @ load
+    y = factor.solve(np.column_stack([rhs_w, coupling]))
+    schur = g_a.T @ (k_a[:, None] * g_a) - coupling.T @ y[:, 1:]
+    d = np.linalg.lstsq(schur, rhs_d - coupling.T @ y[:, 0], rcond=None)[0]
+    return y[:, 0] - y[:, 1:] @ d, d

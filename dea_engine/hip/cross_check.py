@@ -1,0 +1,220 @@
+"""``cross_check: {"method": "fe"}``: the finite-element twin of a hip_contact result.
+
+The same model as the DEA's, as a continuum (CONTRACT.md, "Continuum additions"): the
+articular surface (the DEA's mesh, its correction applied) extruded away from the head
+by the cartilage thickness into quadratic tetrahedra (``fe.layer``), back face bonded,
+front face in frictionless unilateral contact with the rigid head sphere, whose three
+translations carry the case's force (``fe.contact``). Gaps are the DEA's: each front
+triangle starts at its DEA element's gap (on a CT mesh, a refined triangle's own gap
+along its element's normal), so that the two differ in the mechanics alone.
+
+Material: the request's E and ν; a non-linear law has no ν, so its small-strain modulus
+H_A0 is taken as the layer's E' with ν = 0.45 assumed (a warning says so).
+
+Refinement (``LEVELS``): solved on the DEA's triangles with as many quadratic elements
+through the thickness as keep them no thicker than ``MAX_ASPECT`` times the median edge
+(``layers_for``), then again with each triangle cut in four, starting from the first
+level's pressures. The result is the last level's, per DEA element (its children's
+area-weighted mean); ``refinement.peak_change_percent`` is how far its peak moved on
+that last refinement (in plane; ``docs/continuum.md`` shows the change through the
+thickness too).
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import InputError
+from ..laws import elastic_layer_moduli
+from ..schemas import HipRequest, LinearCartilage
+from ..solver import Solution
+from .geometry import Articulation, gaps_along
+
+FloatArray = NDArray[np.float64]
+
+#: Triangles cut in four this many times at each level.
+LEVELS = (0, 1)
+#: Quadratic elements through the thickness: enough that none is thicker than this many
+#: times the surface mesh's median edge (one for the typical hip: 2.66 mm on ~1.5 mm edges).
+MAX_ASPECT = 2.0
+#: ν of a non-linear law's layer (it has none): the linear law's default, assumed.
+ASSUMED_POISSON = 0.45
+
+
+def require_fe() -> None:
+    """``InputError`` when the ``[fe]`` extra (scikit-fem) is not installed here."""
+    try:
+        import skfem  # noqa: F401
+    except ImportError:
+        raise InputError.at(
+            "cross_check", "the finite-element twin needs scikit-fem, which is not installed here: "
+            "pip install 'dea-engine[fe]'"
+        ) from None
+
+
+def material(cartilage) -> tuple[float, float, float, list[str]]:
+    """(E MPa, ν, E'/h MPa/mm, warnings) of the layer for a contract ``cartilage``."""
+    if isinstance(cartilage, LinearCartilage):
+        e, nu, warnings = cartilage.youngs_modulus_mpa, cartilage.poisson_ratio, []
+    else:
+        nu = ASSUMED_POISSON
+        e_prime = cartilage.aggregate_modulus_mpa
+        e = e_prime * (1 + nu) * (1 - 2 * nu) / (1 - nu)
+        warnings = [
+            f"the {cartilage.law} law is not linear: the finite-element layer is linear elastic with its "
+            f"small-strain modulus (E' = {e_prime:g} MPa) and an assumed Poisson ratio of {nu:g}"
+        ]
+    e_prime, _ = elastic_layer_moduli(e, nu)
+    return e, nu, e_prime / cartilage.thickness_mm, warnings
+
+
+def check(request: HipRequest, articulation: Articulation, labels: tuple[str, ...]) -> None:
+    """Refuse, before anything runs, a cross-check that cannot be made: scikit-fem absent,
+    a case label that is not a case, or a surface the extrusion cannot serve."""
+    from ..fe.layer import LayerError, extrude
+
+    spec = request.cross_check
+    assert spec is not None
+    require_fe()
+    if spec.case != "peak" and spec.case not in labels:
+        shown = ", ".join(repr(x) for x in labels[:5]) + (", ..." if len(labels) > 5 else "")
+        raise InputError.at("cross_check.case", f"no case is labelled {spec.case!r}; give 'peak' or one of {shown}")
+    try:  # vectorised: milliseconds even on a fine mesh
+        extrude(articulation.vertices_mm, articulation.faces, -articulation.normals, request.cartilage.thickness_mm)
+    except LayerError as exc:
+        field = "geometry.faces" if request.geometry.kind == "mesh" else "cartilage.thickness_mm"
+        raise InputError.at(field, str(exc)) from None
+
+
+def layers_for(articulation: Articulation, thickness_mm: float) -> int:
+    """Quadratic elements through the thickness (``MAX_ASPECT``)."""
+    corners = articulation.vertices_mm[articulation.faces]
+    edge = float(np.median(np.linalg.norm(corners - np.roll(corners, 1, axis=1), axis=2)))
+    return max(1, int(np.ceil(thickness_mm / (MAX_ASPECT * edge))))
+
+
+def chosen_case(request: HipRequest, labels: tuple[str, ...], peaks: FloatArray) -> int:
+    """Index of the case to cross-check: the label given, or the DEA's peak case (the
+    converged case of highest peak; the first when none converged)."""
+    assert request.cross_check is not None
+    if request.cross_check.case != "peak":
+        return labels.index(request.cross_check.case)
+    return int(np.nanargmax(peaks)) if np.any(np.isfinite(peaks)) else 0
+
+
+def fe_twin(
+    request: HipRequest,
+    articulation: Articulation,
+    label: str,
+    force_n: FloatArray,
+    solution: Solution,
+    progress=None,
+) -> dict:
+    """The contract's ``cross_check`` block for one case. ``progress(level)`` after each
+    refinement level. A level that does not converge ends the check with its status and
+    message; the DEA's result is not touched."""
+    from ..fe.contact import solve_contact
+    from ..fe.elastic import assemble, solver_name
+    from ..fe.layer import extrude
+
+    started = time.perf_counter()
+    youngs, poisson, winkler, warnings = material(request.cartilage)
+    dea_converged = solution.status == "converged"
+    dea_pressure = -solution.states[0].normal_stress if dea_converged else None
+    areas = articulation.areas_mm2
+    on_sphere = request.geometry.kind != "mesh"
+    start = dea_pressure
+    layers = layers_for(articulation, request.cartilage.thickness_mm)
+    levels = []
+    for number, splits in enumerate(LEVELS):
+        layer = extrude(
+            articulation.vertices_mm, articulation.faces, -articulation.normals,
+            request.cartilage.thickness_mm, layers, splits,
+        )
+        parent = layer.parent
+        if on_sphere:
+            gaps = articulation.gaps_mm[parent]
+        else:  # a refined CT triangle's own gap, along its element's normal
+            centroids = layer.points_mm[layer.front].mean(axis=1)
+            gaps = gaps_along(centroids, articulation.normals[parent], articulation.radius_mm)
+        model = assemble(layer, youngs, poisson)
+        contact = solve_contact(
+            model, gaps, force_n, winkler, None if start is None else start[parent]
+        )
+        flat = np.bincount(parent, weights=model.areas_mm2, minlength=len(areas))
+        per_element = np.bincount(parent, weights=contact.pressure_mpa * model.areas_mm2, minlength=len(areas)) / flat
+        # Contact area on the DEA's (spherical) element areas: each child's share of its element.
+        touching = np.bincount(parent, weights=(contact.pressure_mpa > 0) * model.areas_mm2, minlength=len(areas))
+        levels.append(
+            {
+                "contact": contact,
+                "pressure": per_element,
+                "area": float((touching / flat) @ areas),
+                "dofs": int(model.dofs),
+                "tetrahedra": int(layer.tets.shape[1]),
+            }
+        )
+        start = per_element  # the next level starts from this one's pressures
+        del model
+        if progress is not None:
+            progress(number + 1)
+        if contact.status != "converged":
+            break
+    last = levels[-1]
+    contact = last["contact"]
+    out: dict = {
+        "method": "fe",
+        "case": label,
+        "status": contact.status,
+        "message": contact.message or None,
+        "element": "quadratic tetrahedra (scikit-fem ElementTetP2)",
+        "youngs_modulus_mpa": youngs,
+        "poisson_ratio": poisson,
+        "peak_pressure_mpa": None,
+        "mean_pressure_mpa": None,
+        "contact_area_mm2": None,
+        "contact_area_percent": None,
+        "peak_difference_percent": None,
+        "area_difference_percent": None,
+        "force_balance_error_n": contact.force_error_n,
+        "max_penetration_mm": contact.penetration_mm,
+        "head_displacement_mm": contact.translation_mm.tolist(),
+        "pressure_mpa": None,
+        "dofs": last["dofs"],
+        "tetrahedra": last["tetrahedra"],
+        "linear_solver": solver_name(),
+        "seconds": None,
+        "refinement": {
+            "levels": len(levels),
+            "splits": list(LEVELS[: len(levels)]),
+            "layers": [layers] * len(levels),
+            "dofs": [x["dofs"] for x in levels],
+            "peak_pressure_mpa": [float(x["pressure"].max()) for x in levels],
+            "peak_change_percent": None,
+        },
+        "warnings": warnings,
+    }
+    if contact.status == "converged":
+        pressure = last["pressure"]
+        peak = float(pressure.max())
+        total = float(pressure @ areas)
+        out |= {
+            "peak_pressure_mpa": peak,
+            "mean_pressure_mpa": total / last["area"] if last["area"] > 0 else 0.0,
+            "contact_area_mm2": last["area"],
+            "contact_area_percent": 100.0 * last["area"] / articulation.articular_area_mm2,
+            "pressure_mpa": pressure.tolist(),
+        }
+        if len(levels) > 1:
+            before = levels[-2]["pressure"].max()
+            out["refinement"]["peak_change_percent"] = float(100.0 * (peak - before) / peak)
+        if dea_converged:
+            dea_peak = float(dea_pressure.max())
+            dea_area = float(areas[dea_pressure > 0].sum())
+            out["peak_difference_percent"] = 100.0 * (dea_peak - peak) / peak
+            out["area_difference_percent"] = 100.0 * (dea_area - last["area"]) / last["area"]
+    out["seconds"] = time.perf_counter() - started
+    return out

@@ -1,0 +1,306 @@
+"""The finite-element twin (``dea_engine.fe``, ``hip.cross_check``) against closed forms,
+against the DEA where they must agree, and where they must not.
+
+Figures quoted in the comments were measured on this project's machine (docs/continuum.md).
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import trimesh
+from skfem import Basis, MeshTet
+
+from dea_engine import InputError, run, validate
+from dea_engine.fe import contact as fe_contact
+from dea_engine.fe.contact import solve_contact
+from dea_engine.fe.elastic import ELEMENT, Factorised, assemble, stiffness_matrix
+from dea_engine.fe.layer import LayerError, extrude
+from dea_engine.laws import elastic_layer_moduli
+
+EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+E, NU = 11.85, 0.45
+E_PRIME = elastic_layer_moduli(E, NU)[0]
+
+
+def lame_bonded_outside(a: float, b: float, p: float) -> float:
+    """Radial displacement (mm) of the inner surface of a thick spherical shell a < r < b
+    under internal pressure p, its outer surface held (u(b) = 0). Lamé: u = A r + B/r²,
+    σ_rr = (3λ + 2μ) A − 4μ B/r³, with σ_rr(a) = −p and A = −B/b³."""
+    lam, mu = E * NU / ((1 + NU) * (1 - 2 * NU)), E / (2 * (1 + NU))
+    big_b = p / ((3 * lam + 2 * mu) / b**3 + 4 * mu / a**3)
+    return big_b * (1 / a**2 - a / b**3)
+
+
+def pressed(model, pressure: float) -> np.ndarray:
+    """Mean normal displacement (mm) of each front triangle under a uniform pressure."""
+    factor = Factorised(model.stiffness)
+    u = factor.solve(model.trace.T @ np.full(len(model.areas_mm2), pressure))
+    factor.close()
+    return (model.trace @ u) / model.areas_mm2
+
+
+def test_thick_spherical_shell_under_internal_pressure_matches_lame():
+    sphere = trimesh.creation.icosphere(subdivisions=3, radius=25.0)
+    outward = np.asarray(sphere.face_normals)
+    layer = extrude(np.asarray(sphere.vertices), np.asarray(sphere.faces), outward, 5.0, layers=2)
+    model = assemble(layer, E, NU)
+    u = pressed(model, 1.0)
+    mean = float(u @ model.areas_mm2 / model.areas_mm2.sum())
+    exact = lame_bonded_outside(25.0, 30.0, 1.0)
+    assert abs(mean - exact) / exact <= 0.005, (mean, exact)
+
+
+def flat_surface(n: int, half_mm: float, y_mm: float) -> tuple[np.ndarray, np.ndarray]:
+    """A square n × n grid of vertices in the plane y = y_mm, two triangles a cell."""
+    x = np.linspace(-half_mm, half_mm, n)
+    gx, gz = np.meshgrid(x, x)
+    vertices = np.stack([gx.ravel(), np.full(gx.size, y_mm), gz.ravel()], axis=1)
+    idx = np.arange(n * n).reshape(n, n)
+    a, b, c, d = idx[:-1, :-1].ravel(), idx[:-1, 1:].ravel(), idx[1:, :-1].ravel(), idx[1:, 1:].ravel()
+    return vertices, np.concatenate([np.stack([a, b, d], 1), np.stack([a, d, c], 1)])
+
+
+def test_confined_compression_of_the_layer_is_e_prime_delta_over_h():
+    h = 2.0
+    vertices, faces = flat_surface(7, 5.0, 0.0)
+    layer = extrude(vertices, faces, np.tile([0.0, 1.0, 0.0], (len(faces), 1)), h, layers=2)
+    mesh = MeshTet(np.ascontiguousarray(layer.points_mm.T), np.ascontiguousarray(layer.tets))
+    basis = Basis(mesh, ELEMENT, intorder=2)
+    back = mesh.facets_satisfying(lambda x: np.isclose(x[1], h))
+    fixed = [basis.get_dofs(back).all()]
+    for axis, name in ((0, "u^1"), (2, "u^3")):  # the sides slide along the walls, no further
+        sides = mesh.facets_satisfying(lambda x, axis=axis: np.isclose(np.abs(x[axis]), 5.0))
+        fixed.append(basis.get_dofs(sides).all(name))
+    free = basis.complement_dofs(np.concatenate(fixed))
+    column = np.full(basis.N, -1, dtype=np.intp)
+    column[free] = np.arange(len(free))
+    stiffness = stiffness_matrix(mesh, E, NU, column)
+    p = 0.7
+    force = np.zeros(basis.N)
+    front = mesh.facets_satisfying(lambda x: np.isclose(x[1], 0.0))
+    # The front pushed away from the head (+y) by p: the load of ∫ p e_y · v dA.
+    from skfem import FacetBasis, LinearForm
+
+    @LinearForm
+    def push(v, w):
+        return p * v[1]
+
+    force = push.assemble(FacetBasis(mesh, ELEMENT, facets=front, intorder=2))
+    factor = Factorised(stiffness)
+    u = np.zeros(basis.N)
+    u[free] = factor.solve(force[free])
+    factor.close()
+    front_dofs = basis.get_dofs(front).all("u^2")
+    delta = u[front_dofs]
+    np.testing.assert_allclose(delta, p * h / E_PRIME, rtol=1e-9)
+
+
+def sphere_on_flat_layer(h: float, n: int = 17, force: float = 500.0) -> dict:
+    """A flat square layer (a CT-like ``mesh``) pressed by the 25 mm head: the request."""
+    k = E_PRIME / h
+    travel = np.sqrt(force / (np.pi * k * 25.0))
+    vertices, faces = flat_surface(n, 1.6 * np.sqrt(2 * 25.0 * travel), 25.0)  # 1.6 Winkler radii
+    return {
+        "analysis": "hip_contact",
+        "geometry": {
+            "kind": "mesh",
+            "vertices_mm": vertices.tolist(),
+            "faces": faces.tolist(),
+            "head_center_mm": [0.0, 0.0, 0.0],
+            "head_radius_mm": 25.0,
+        },
+        "cartilage": {"model": "linear", "youngs_modulus_mpa": E, "poisson_ratio": NU, "thickness_mm": h},
+        "loads": {"cases": [{"label": "press", "force_n": [0.0, force, 0.0]}]},
+        "cross_check": {"method": "fe"},
+    }
+
+
+def test_fe_refinement_converges_on_three_levels(monkeypatch):
+    """Uniform refinement (triangles cut in four, layers doubled) of a sphere on a layer:
+    the FE peak and the head's travel settle, at an observed order above one."""
+    from dea_engine.hip import cross_check
+
+    req = sphere_on_flat_layer(2.66, n=9)
+    peaks, travel = [], []
+    for splits, layers in ((0, 1), (1, 2), (2, 4)):
+        monkeypatch.setattr(cross_check, "LEVELS", (splits,))
+        monkeypatch.setattr(cross_check, "layers_for", lambda *_, n=layers: n)
+        out = run(req)["cross_check"]
+        assert out["status"] == "converged"
+        peaks.append(out["peak_pressure_mpa"])
+        travel.append(out["head_displacement_mm"][1])
+    for values in (peaks, travel):
+        change = np.abs(np.diff(values))
+        order = np.log2(change[0] / change[1])
+        assert order > 1.0, (values, order)
+        assert change[1] / abs(values[-1]) < 0.03, values
+
+
+@pytest.mark.parametrize(("tilt_deg", "rim_within_deg"), [(0.0, 3.0), (10.0, 3.0)])
+def test_congruent_hemisphere_fe_agrees_with_dea(tilt_deg, rim_within_deg):
+    """Where the springs are right: a congruent hemisphere, the load along its axis or 10°
+    off it (peak within 1 %; at 20° the FE is 2.3 % higher, docs/continuum.md)."""
+    force = 2000.0 * np.array([np.sin(np.radians(tilt_deg)), np.cos(np.radians(tilt_deg)), 0.0])
+    req = {
+        "analysis": "hip_contact",
+        "geometry": {"kind": "spherical_cap", "radius_mm": 25.0, "half_angle_deg": 90.0},
+        "mesh": {"element_area_mm2": 4.0},
+        "loads": {"cases": [{"label": "stand", "force_n": force.tolist()}]},
+        "cross_check": {"method": "fe"},
+    }
+    result = run(req)
+    fe = result["cross_check"]
+    assert fe["status"] == "converged" and fe["case"] == "stand"
+    assert abs(fe["peak_difference_percent"]) <= 1.0, fe["peak_difference_percent"]
+    # The FE's contact reaches within a few degrees of the rim, as the DEA's does.
+    centroids = np.asarray(result["mesh"]["centroids_mm"])
+    from_load = np.degrees(np.arccos(centroids @ (force / np.linalg.norm(force)) / 25.0))
+    polar = np.degrees(np.arccos(centroids[:, 1] / 25.0))
+    touching = np.asarray(fe["pressure_mpa"]) > 0
+    far_side = from_load > 60.0  # the rim across from the load, where contact would end
+    assert polar[touching & far_side].max() >= 90.0 - rim_within_deg - 2.0  # element centroids sit ~1° in
+    # Conservation: the FE's pressures balance the load.
+    areas = np.asarray(result["mesh"]["areas_mm2"])
+    resultant = (np.asarray(fe["pressure_mpa"]) * areas) @ (centroids / 25.0)
+    np.testing.assert_allclose(resultant, force, atol=2e-3 * 2000.0)  # spherical vs flat element areas
+    assert fe["force_balance_error_n"] < 1e-6 * 2000.0
+    assert fe["max_penetration_mm"] < 1e-6
+
+
+def test_a_sphere_on_a_flat_layer_winkler_overshoots_and_the_thin_limit_meets():
+    """Where the springs are wrong: at h/a ≈ 0.44 the Winkler peak is about 36 % above the
+    continuum's and its area 14 % smaller; as h/a → 0 they meet (h/a 0.04: 1 %)."""
+    thick = run(sphere_on_flat_layer(2.66))["cross_check"]
+    assert 20.0 < thick["peak_difference_percent"] < 50.0, thick["peak_difference_percent"]
+    assert thick["area_difference_percent"] < -5.0, thick["area_difference_percent"]
+    thin = run(sphere_on_flat_layer(0.1))["cross_check"]
+    assert abs(thin["peak_difference_percent"]) < 3.0, thin["peak_difference_percent"]
+    assert abs(thin["area_difference_percent"]) < 3.0, thin["area_difference_percent"]
+
+
+def test_the_typical_hip_cross_check_on_its_peak_case():
+    req = json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text())
+    req["loads"]["frames"] = "peak"
+    req["mesh"] = {"element_area_mm2": 4.0}
+    req["cross_check"] = {"method": "fe"}
+    seen = []
+    result = run(req, progress=lambda done, total: seen.append((done, total)))
+    fe = result["cross_check"]
+    assert fe["case"] == result["summary"]["peak_case"] and fe["status"] == "converged"
+    assert seen == [(1, 3), (2, 3), (3, 3)]  # the frame, then the two levels
+    assert len(fe["pressure_mpa"]) == result["geometry"]["elements"]
+    assert min(fe["pressure_mpa"]) >= 0.0
+    assert fe["refinement"]["levels"] == 2 and fe["refinement"]["peak_change_percent"] is not None
+    dea = result["summary"]["peak_pressure_mpa"]
+    assert fe["peak_difference_percent"] == pytest.approx(100 * (dea - fe["peak_pressure_mpa"]) / fe["peak_pressure_mpa"])
+    assert validate(req)["cases"] == 3
+
+
+def test_a_nonlinear_law_is_twinned_by_its_small_strain_modulus_and_says_so():
+    req = json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text())
+    req["loads"]["frames"] = "peak"
+    req["mesh"] = {"element_area_mm2": 6.0}
+    req["cartilage"] = {"model": "nonlinear", "law": "log", "aggregate_modulus_mpa": E_PRIME, "thickness_mm": 2.66}
+    req["cross_check"] = {"method": "fe"}
+    fe = run(req)["cross_check"]
+    assert fe["status"] == "converged"
+    assert fe["poisson_ratio"] == 0.45 and fe["youngs_modulus_mpa"] == pytest.approx(E)
+    assert any("assumed Poisson ratio" in w for w in fe["warnings"])
+
+
+def test_an_fe_solve_that_does_not_converge_is_reported_and_the_dea_kept(monkeypatch):
+    req = json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text())
+    req["loads"]["frames"] = "peak"
+    req["mesh"] = {"element_area_mm2": 6.0}
+    plain = run(copy.deepcopy(req))
+    req["cross_check"] = {"method": "fe"}
+    original = fe_contact.solve_contact
+
+    def one_solve(*args, **kwargs):
+        return original(*args, **kwargs, max_solves=1)
+
+    monkeypatch.setattr(fe_contact, "solve_contact", one_solve)
+    result = run(req)
+    fe = result["cross_check"]
+    assert fe["status"] == "not_converged" and "did not settle" in fe["message"]
+    assert fe["peak_pressure_mpa"] is None and fe["pressure_mpa"] is None
+    assert fe["refinement"]["levels"] == 1  # it stopped at the level that failed
+    assert result["cases"] == plain["cases"] and result["summary"] == plain["summary"]
+
+
+def test_contact_has_no_tension_and_no_penetration():
+    vertices, faces = flat_surface(9, 4.0, 25.0)
+    layer = extrude(vertices, faces, np.tile([0.0, 1.0, 0.0], (len(faces), 1)), 2.0)
+    model = assemble(layer, E, NU)
+    centroids = layer.points_mm[layer.front].mean(axis=1)
+    from dea_engine.hip.geometry import gaps_along
+
+    gaps = gaps_along(centroids, -layer.outward, 25.0)
+    out = solve_contact(model, gaps, np.array([10.0, 300.0, -5.0]), E_PRIME / 2.0)
+    assert out.status == "converged"
+    assert out.pressure_mpa.min() >= 0.0
+    gap = model.trace @ out.displacement_mm - (layer.outward * model.areas_mm2[:, None]) @ out.translation_mm
+    gap = gap / model.areas_mm2 + gaps
+    assert gap.min() >= -1e-6 * out.pressure_mpa.max() / (E_PRIME / 2.0)
+    assert np.all(np.abs(gap[out.pressure_mpa > 0]) < 1e-6)  # in contact: closed
+    assert 0 < np.count_nonzero(out.pressure_mpa) < len(gaps)  # some of the layer lifts off
+
+
+# ---------------------------------------------------------------- bad input
+
+
+def hip_peak(**changes) -> dict:
+    req = json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text())
+    req["loads"]["frames"] = "peak"
+    return req | changes
+
+
+@pytest.mark.parametrize(
+    ("request_changes", "field", "words"),
+    [
+        ({"cross_check": {"method": "fe", "case": "stairs 3%"}}, "cross_check.case", "no case is labelled"),
+        ({"cross_check": {"method": "fea"}}, "cross_check.method", "'fe'"),
+        ({"cross_check": {"method": "fe", "levels": 3}}, "cross_check.levels", "unknown field"),
+    ],
+)
+def test_a_cross_check_that_cannot_be_made_is_refused_before_anything_runs(request_changes, field, words):
+    for call in (validate, run):
+        with pytest.raises(InputError) as caught:
+            call(hip_peak(**request_changes))
+        problems = caught.value.as_dicts()
+        assert problems[0]["field"] == field and words in problems[0]["message"], problems
+
+
+def test_a_cross_check_on_an_rbsm_request_or_a_study_is_refused():
+    stem = json.loads((EXAMPLES / "stem_interface_2d.json").read_text()) | {"cross_check": {"method": "fe"}}
+    with pytest.raises(InputError) as caught:
+        validate(stem)
+    assert caught.value.as_dicts()[0]["field"] == "cross_check"
+    study = json.loads((EXAMPLES / "pao_plan.json").read_text())
+    study["base"]["cross_check"] = {"method": "fe"}
+    with pytest.raises(InputError) as caught:
+        validate(study)
+    assert caught.value.as_dicts()[0]["field"] == "base.cross_check"
+
+
+def test_a_surface_too_tight_for_its_thickness_is_refused():
+    """A corrugated CT-like surface (0.5 mm waves, 2 mm apart) under a 2.66 mm layer:
+    the extruded vertices cross. Refused naming the faces, before anything is solved."""
+    vertices, faces = flat_surface(21, 5.0, 25.0)
+    vertices[:, 1] += 0.5 * np.sin(2 * np.pi * vertices[:, 0] / 2.0 + 0.3)
+    outward = trimesh.Trimesh(vertices, faces, process=False).face_normals
+    outward = outward * np.sign(outward[:, 1:2])  # away from the head (+y)
+    with pytest.raises(LayerError, match="turns inside out"):
+        extrude(vertices, faces, outward, 2.66)
+    req = sphere_on_flat_layer(2.66)
+    req["geometry"]["vertices_mm"] = vertices.tolist()
+    req["geometry"]["faces"] = faces.tolist()
+    with pytest.raises(InputError) as caught:
+        validate(req)
+    problem = caught.value.as_dicts()[0]
+    assert problem["field"] == "geometry.faces" and "turns inside out" in problem["message"]
