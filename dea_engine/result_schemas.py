@@ -134,6 +134,45 @@ class HipSummary(ResultModel):
     threshold_mpa: float | None = None
 
 
+class FeRefinement(ResultModel):
+    levels: int = Field(description="levels solved (the last is the result)")
+    peak_change_percent: float | None = Field(
+        description="100 (last − previous) / last of the FE peak: how far the last refinement moved it"
+    )
+    splits: list[int] = Field(description="times each DEA triangle was cut in four, per level")
+    layers: list[int] = Field(description="quadratic elements through the thickness, per level")
+    dofs: list[int]
+    peak_pressure_mpa: list[float] = Field(description="the FE peak (per DEA element) at each level")
+
+
+class CrossCheckResult(ResultModel):
+    """The finite-element twin of the DEA model on one case (``cross_check`` in the request)."""
+
+    method: Literal["fe"]
+    case: str
+    status: Literal["converged", "not_converged"]
+    message: str | None
+    peak_pressure_mpa: float | None
+    mean_pressure_mpa: float | None = Field(description="force over the FE contact area")
+    contact_area_mm2: float | None
+    contact_area_percent: float | None
+    peak_difference_percent: float | None = Field(description="100 (DEA − FE) / FE; null if either failed")
+    area_difference_percent: float | None = Field(description="100 (DEA − FE) / FE")
+    pressure_mpa: list[float] | None = Field(description="FE contact pressure per element of mesh.faces")
+    dofs: int = Field(description="degrees of freedom of the last level")
+    seconds: float
+    refinement: FeRefinement
+    element: str
+    youngs_modulus_mpa: float
+    poisson_ratio: float
+    force_balance_error_n: float = Field(description="|Σ p_T n_T A_T − F| of the FE pressures")
+    max_penetration_mm: float
+    head_displacement_mm: list[float]
+    tetrahedra: int
+    linear_solver: Literal["pardiso", "superlu"]
+    warnings: list[str]
+
+
 class HipResult(ResultModel):
     """``analysis: "hip_contact"``: the articular surface, every case's pressure map, a summary."""
 
@@ -144,6 +183,7 @@ class HipResult(ResultModel):
     loads: HipLoadsResult
     cases: list[HipCase]
     summary: HipSummary
+    cross_check: CrossCheckResult | None = Field(None, description="with the request's cross_check")
 
 
 # ---------------------------------------------------------------- hip_study

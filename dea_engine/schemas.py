@@ -461,9 +461,9 @@ class Metrics(ContractModel):
 
 
 class CrossCheck(ContractModel):
-    """The finite-element twin of the DEA model on one case (CONTRACT.md, "Continuum
-    additions"; ``hip.cross_check``): ``case`` is ``"peak"`` (the summary's peak case) or
-    a case label."""
+    """The finite-element twin of the DEA model on one case (docs/continuum.md): ``case``
+    is ``"peak"`` (the summary's peak case) or a case label. Seconds of work, not
+    milliseconds: the typical hip's takes about 20 s."""
 
     method: Literal["fe"]
     case: Name = "peak"

@@ -42,6 +42,7 @@ REQUESTS = {
         "loads": {"cases": [{"label": "out", "force_n": [0, -1000, 0]}, {"label": "in", "force_n": [0, 1000, 0]}]},
     },
     "mesh": _mesh_request(),
+    "mesh, cross-checked with finite elements": _mesh_request() | {"cross_check": {"method": "fe"}},
     "rbsm 2D with shear": footing_2d(8, shear=10.0),
     "rbsm 3D": plate_3d(3, 2),
     "stem, zones": json.loads((ROOT / "examples" / "stem_interface_2d.json").read_text()),

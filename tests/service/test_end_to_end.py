@@ -68,6 +68,31 @@ def test_typical_hip_through_the_live_service(server):
     assert bad.status_code == 422 and bad.json()["errors"][0]["field"] == "mesh.element_area_mm2"
 
 
+def test_a_finite_element_cross_check_runs_on_the_workers(server):
+    """The FE twin is a job like any other: progress counts its two levels after the
+    frame, the result carries it, and it is the engine's own result. One twice too large
+    for DEA_MAX_FE_ELEMENTS is refused at the door."""
+    request = {**HIP, "loads": {**HIP["loads"], "frames": "peak"}, "mesh": {"element_area_mm2": 2.0}}
+    request["cross_check"] = {"method": "fe"}
+    response = httpx.post(f"{server}/v1/jobs", json=request)
+    assert response.status_code == 202
+    job = wait_for(server, response.json()["id"], timeout=240.0)
+    assert job["status"] == "succeeded" and job["progress"] == {"done": 3, "total": 3}
+    result = httpx.get(f"{server}{job['links']['result']}").json()
+    here = json.loads(json.dumps(run(request)))
+    for fe in (result["cross_check"], here["cross_check"]):
+        assert fe.pop("seconds") > 0
+        # Round-off, compared with the load (1,975 N) and the travel (0.1 mm), not each other.
+        assert fe.pop("force_balance_error_n") < 1e-6 * 2000.0 and fe.pop("max_penetration_mm") < 1e-7
+    # PARDISO sums in its own order: the pressures agree to 1e-7, not to the last bit.
+    assert_results_close(result, here, rel=1e-7, abs_=1e-9)
+    assert result["cross_check"]["status"] == "converged"
+    fine = {**request, "mesh": {"element_area_mm2": 0.25}}  # about 14,500 elements
+    refused = httpx.post(f"{server}/v1/jobs", json=fine)
+    assert refused.status_code == 422
+    assert refused.json()["errors"][0]["field"] == "cross_check", refused.json()
+
+
 def test_the_viewers_frames_and_the_vtk_file_of_a_live_job(server):
     """The typical hip's cycle as the viewer's frames (under 2 MB, every pressure to
     float32) and as a VTK file; a study's best member the same way."""

@@ -1,0 +1,97 @@
+"""Finite-element twin benchmark: the typical hip's peak frame with ``cross_check``.
+
+Prints, for ``examples/typical_hip_radiograph.json`` on normal walking's peak frame
+(3,716 elements, 1 mm²), the median over ``--repeat`` runs of the whole ``run()`` (DEA
+frame and FE twin), the FE's own seconds and its levels (unknowns, peak), the linear
+solver used, and the peak memory (resident, VmHWM, and address space, VmPeak: what
+``DEA_JOB_MEMORY_MB`` caps). Each configuration runs in its own process: MKL's threads
+as the machine gives them, and one thread (``MKL_NUM_THREADS=1``), as the service's
+workers run. ``--element-area`` for other sizes.
+
+Usage: ``python benchmarks/bench_fe.py [--repeat 3] [--element-area 1.0]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def one_configuration(repeat: int, element_area: float) -> None:
+    """In a child process: time the runs and print one JSON line."""
+    from dea_engine import run
+
+    request = json.loads((ROOT / "examples" / "typical_hip_radiograph.json").read_text())
+    request["loads"]["frames"] = "peak"
+    request["mesh"] = {"element_area_mm2": element_area}
+    request["cross_check"] = {"method": "fe"}
+    totals, fe_seconds = [], []
+    for _ in range(repeat):
+        started = time.perf_counter()
+        result = run(request)
+        totals.append(time.perf_counter() - started)
+        fe_seconds.append(result["cross_check"]["seconds"])
+    status = {line.split(":")[0]: int(line.split()[1]) for line in open("/proc/self/status") if line.startswith("Vm")}
+    fe = result["cross_check"]
+    print(
+        json.dumps(
+            {
+                "elements": result["geometry"]["elements"],
+                "run_s": statistics.median(totals),
+                "fe_s": statistics.median(fe_seconds),
+                "solver": fe["linear_solver"],
+                "levels": fe["refinement"],
+                "dea_peak": result["summary"]["peak_pressure_mpa"],
+                "fe_peak": fe["peak_pressure_mpa"],
+                "peak_difference_percent": fe["peak_difference_percent"],
+                "area_difference_percent": fe["area_difference_percent"],
+                "vmhwm_mb": status["VmHWM"] / 1024,
+                "vmpeak_mb": status["VmPeak"] / 1024,
+            }
+        )
+    )
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--element-area", type=float, default=1.0)
+    parser.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.child:
+        one_configuration(args.repeat, args.element_area)
+        return
+    for name, threads in (("MKL threads: the machine's", None), ("MKL threads: 1 (as in a worker)", "1")):
+        env = dict(os.environ)
+        if threads is not None:
+            env |= {"MKL_NUM_THREADS": threads, "OMP_NUM_THREADS": threads, "OPENBLAS_NUM_THREADS": threads}
+        out = subprocess.run(
+            [sys.executable, __file__, "--child", "--repeat", str(args.repeat), "--element-area", str(args.element_area)],
+            env=env,
+            check=True,
+            capture_output=True,
+            text=True,
+        ).stdout
+        r = json.loads(out.strip().splitlines()[-1])
+        lv = r["levels"]
+        print(
+            f"{name}: typical hip peak frame, {r['elements']} elements, {args.repeat} runs\n"
+            f"  run() median {r['run_s']:.2f} s, of which the FE twin {r['fe_s']:.2f} s ({r['solver']})\n"
+            f"  levels: unknowns {lv['dofs']}, FE peak {[round(p, 4) for p in lv['peak_pressure_mpa']]} MPa, "
+            f"last change {lv['peak_change_percent']:+.2f} %\n"
+            f"  DEA peak {r['dea_peak']:.4f} MPa, FE {r['fe_peak']:.4f} MPa: DEA − FE {r['peak_difference_percent']:+.1f} % "
+            f"(area {r['area_difference_percent']:+.1f} %)\n"
+            f"  memory: peak resident {r['vmhwm_mb']:.0f} MB, peak address space {r['vmpeak_mb']:.0f} MB"
+        )
+
+
+if __name__ == "__main__":
+    main()
