@@ -74,7 +74,15 @@ def main() -> None:
         if threads is not None:
             env |= {"MKL_NUM_THREADS": threads, "OMP_NUM_THREADS": threads, "OPENBLAS_NUM_THREADS": threads}
         out = subprocess.run(
-            [sys.executable, __file__, "--child", "--repeat", str(args.repeat), "--element-area", str(args.element_area)],
+            [
+                sys.executable,
+                __file__,
+                "--child",
+                "--repeat",
+                str(args.repeat),
+                "--element-area",
+                str(args.element_area),
+            ],
             env=env,
             check=True,
             capture_output=True,
@@ -87,7 +95,8 @@ def main() -> None:
             f"  run() median {r['run_s']:.2f} s, of which the FE twin {r['fe_s']:.2f} s ({r['solver']})\n"
             f"  levels: unknowns {lv['dofs']}, FE peak {[round(p, 4) for p in lv['peak_pressure_mpa']]} MPa, "
             f"last change {lv['peak_change_percent']:+.2f} %\n"
-            f"  DEA peak {r['dea_peak']:.4f} MPa, FE {r['fe_peak']:.4f} MPa: DEA − FE {r['peak_difference_percent']:+.1f} % "
+            f"  DEA peak {r['dea_peak']:.4f} MPa, FE {r['fe_peak']:.4f} MPa: "
+            f"DEA − FE {r['peak_difference_percent']:+.1f} % "
             f"(area {r['area_difference_percent']:+.1f} %)\n"
             f"  memory: peak resident {r['vmhwm_mb']:.0f} MB, peak address space {r['vmpeak_mb']:.0f} MB"
         )

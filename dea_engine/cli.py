@@ -121,6 +121,10 @@ def write_pictures(result: dict, png_dir: str | None, glb_file: str | None, case
             target = folder / "cycle.png"
             target.write_bytes(pictures.cycle_png(result))
             written.append(str(target))
+        if (result.get("cross_check") or {}).get("status") == "converged":
+            target = folder / f"cross_check_{_safe(result['cross_check']['case'])}.png"
+            target.write_bytes(pictures.cross_check_png(result))
+            written.append(str(target))
     if glb_file is not None:
         Path(glb_file).write_bytes(pictures.pressure_glb(result, case))
         written.append(glb_file)
@@ -235,7 +239,25 @@ def hip_summary_lines(result: dict) -> list[str]:
         )
     if result["loads"]["posture_assumed"]:
         lines.append("note: the hip posture is the engine's ASSUMED typical posture (see `dea activities`)")
-    return lines
+    return lines + cross_check_lines(result.get("cross_check"))
+
+
+def cross_check_lines(fe: dict | None) -> list[str]:
+    """The finite-element twin, against the DEA."""
+    if fe is None:
+        return []
+    if fe["status"] != "converged":
+        return [f"FE twin on {fe['case']!r}: {fe['status']}: {fe['message']} (the DEA result stands)"]
+    refinement = fe["refinement"]
+    moved = refinement["peak_change_percent"]
+    return [
+        f"FE twin on {fe['case']!r}: peak {fe['peak_pressure_mpa']:.3f} MPa, "
+        f"contact {fe['contact_area_percent']:.1f} %; "
+        f"DEA − FE: peak {fe['peak_difference_percent']:+.1f} %, area {fe['area_difference_percent']:+.1f} %",
+        f"FE twin: {fe['dofs']} unknowns, {fe['seconds']:.1f} s"
+        + ("" if moved is None else f"; its peak moved {moved:+.1f} % on the last of {refinement['levels']} levels"),
+        *(f"warning: {w}" for w in fe["warnings"]),
+    ]
 
 
 def _deg(value: float | None) -> str:

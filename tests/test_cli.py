@@ -84,3 +84,19 @@ def test_nan_in_json_and_broken_json_and_missing_file(tmp_path):
         done = dea(*args, stdin=stdin)
         assert done.returncode == 2, done.stderr
         assert words in done.stderr and "Traceback" not in done.stderr
+
+
+def test_solve_with_a_finite_element_cross_check_summarises_both(tmp_path):
+    request = json.loads((ROOT / "examples" / "typical_hip_radiograph.json").read_text())
+    request["loads"]["frames"] = "peak"
+    request["mesh"] = {"element_area_mm2": 6.0}
+    request["cross_check"] = {"method": "fe"}
+    path = tmp_path / "req.json"
+    path.write_text(json.dumps(request))
+    done = dea("solve", str(path), "-o", str(tmp_path / "res.json"), "--summary", "--png", str(tmp_path / "maps"))
+    assert done.returncode == 0, done.stderr
+    fe = json.loads((tmp_path / "res.json").read_text())["cross_check"]
+    picture = (tmp_path / "maps" / "cross_check_normal_walking_19pct.png").read_bytes()
+    assert picture.startswith(b"\x89PNG")
+    assert f"FE twin on 'normal_walking 19%': peak {fe['peak_pressure_mpa']:.3f} MPa" in done.stdout
+    assert f"DEA − FE: peak {fe['peak_difference_percent']:+.1f} %" in done.stdout

@@ -197,7 +197,9 @@ def test_the_typical_hip_cross_check_on_its_peak_case():
     assert min(fe["pressure_mpa"]) >= 0.0
     assert fe["refinement"]["levels"] == 2 and fe["refinement"]["peak_change_percent"] is not None
     dea = result["summary"]["peak_pressure_mpa"]
-    assert fe["peak_difference_percent"] == pytest.approx(100 * (dea - fe["peak_pressure_mpa"]) / fe["peak_pressure_mpa"])
+    assert fe["peak_difference_percent"] == pytest.approx(
+        100 * (dea - fe["peak_pressure_mpa"]) / fe["peak_pressure_mpa"]
+    )
     assert validate(req)["cases"] == 3
 
 

@@ -51,7 +51,8 @@ class LayerModel:
 
 ELEMENT = ElementVector(ElementTetP2())
 #: Tetrahedra whose 30 × 30 matrices are formed at once: scikit-fem's basis values for a
-#: chunk (about 18 MB, and some five times that while its matrices are formed) are made and dropped in turn, never for the whole layer.
+#: chunk (about 18 MB, and some five times that while its matrices are formed) are made
+#: and dropped in turn, never for the whole layer.
 CHUNK_ELEMENTS = 2048
 
 

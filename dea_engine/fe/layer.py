@@ -76,9 +76,7 @@ def split_triangles(
         mid = mid / np.linalg.norm(mid, axis=1, keepdims=True) * radius[:, None]
     a, b, c = faces.T
     ab, bc, ca = which
-    children = np.concatenate(
-        [np.stack(t, axis=1) for t in ((a, ab, ca), (ab, b, bc), (ca, bc, c), (ab, bc, ca))]
-    )
+    children = np.concatenate([np.stack(t, axis=1) for t in ((a, ab, ca), (ab, b, bc), (ca, bc, c), (ab, bc, ca))])
     return (
         np.concatenate([vertices, mid]),
         children,
@@ -160,7 +158,12 @@ def signed_volumes(points: FloatArray, tets: IntArray) -> FloatArray:
 
 
 def check_orientation(
-    points: FloatArray, tets: IntArray, vertices: FloatArray, sorted_faces: IntArray, directions: FloatArray, layers: int
+    points: FloatArray,
+    tets: IntArray,
+    vertices: FloatArray,
+    sorted_faces: IntArray,
+    directions: FloatArray,
+    layers: int,
 ) -> None:
     """Refuse a layer with a tetrahedron turned inside out or flat. In a sound prism the
     three tetrahedra (in ``extrude``'s vertex order) have the signs +s, −s, +s, where s is

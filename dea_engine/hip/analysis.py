@@ -33,8 +33,8 @@ from ..schemas import (
 from ..solver import Solution, SolverOptions, SpringSystem, solve_linear_unilateral
 from ..springs import SpringGroup
 from ..version import __version__
-from . import loads as hip_loads
 from . import cross_check
+from . import loads as hip_loads
 from .correction import corrected
 from .geometry import (
     REGIONS,
@@ -206,9 +206,13 @@ def solve_request(req: HipRequest, articulation: Articulation, progress=None) ->
     total = progress_units(req, frames)
     frame_progress = None if progress is None else (lambda done, _: progress(done, total))
     solutions = solve_frames(system, frames.forces_n, options, frame_progress)
-    result = hip_result(articulation, frames, solutions, __version__, req.geometry.correction, req.metrics.threshold_mpa)
+    result = hip_result(
+        articulation, frames, solutions, __version__, req.geometry.correction, req.metrics.threshold_mpa
+    )
     if req.cross_check is not None:
-        peaks = np.array([np.nan if c["peak_pressure_mpa"] is None else c["peak_pressure_mpa"] for c in result["cases"]])
+        peaks = np.array(
+            [np.nan if c["peak_pressure_mpa"] is None else c["peak_pressure_mpa"] for c in result["cases"]]
+        )
         k = cross_check.chosen_case(req, frames.labels, peaks)
         level_progress = None if progress is None else (lambda level: progress(len(solutions) + level, total))
         result["cross_check"] = cross_check.fe_twin(

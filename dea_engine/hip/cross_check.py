@@ -50,8 +50,8 @@ def require_fe() -> None:
         import skfem  # noqa: F401
     except ImportError:
         raise InputError.at(
-            "cross_check", "the finite-element twin needs scikit-fem, which is not installed here: "
-            "pip install 'dea-engine[fe]'"
+            "cross_check",
+            "the finite-element twin needs scikit-fem, which is not installed here: pip install 'dea-engine[fe]'",
         ) from None
 
 
@@ -131,8 +131,12 @@ def fe_twin(
     levels = []
     for number, splits in enumerate(LEVELS):
         layer = extrude(
-            articulation.vertices_mm, articulation.faces, -articulation.normals,
-            request.cartilage.thickness_mm, layers, splits,
+            articulation.vertices_mm,
+            articulation.faces,
+            -articulation.normals,
+            request.cartilage.thickness_mm,
+            layers,
+            splits,
         )
         parent = layer.parent
         if on_sphere:
@@ -141,9 +145,7 @@ def fe_twin(
             centroids = layer.points_mm[layer.front].mean(axis=1)
             gaps = gaps_along(centroids, articulation.normals[parent], articulation.radius_mm)
         model = assemble(layer, youngs, poisson)
-        contact = solve_contact(
-            model, gaps, force_n, winkler, None if start is None else start[parent]
-        )
+        contact = solve_contact(model, gaps, force_n, winkler, None if start is None else start[parent])
         flat = np.bincount(parent, weights=model.areas_mm2, minlength=len(areas))
         per_element = np.bincount(parent, weights=contact.pressure_mpa * model.areas_mm2, minlength=len(areas)) / flat
         # Contact area on the DEA's (spherical) element areas: each child's share of its element.

@@ -412,7 +412,8 @@ def mesh_articulation(geometry: MeshGeometry, path: str = "geometry") -> Articul
     warnings = []
     if not np.all(np.isfinite(gaps)):
         warnings.append(
-            f"{int(np.sum(~np.isfinite(gaps)))} faces face away from the head (their normal misses it): they can never be in contact"
+            f"{int(np.sum(~np.isfinite(gaps)))} faces face away from the head (their normal misses it): "
+            "they can never be in contact"
         )
     pole = _unit(np.sum(centroids * areas[:, None], axis=0))
     directions = centroids / np.linalg.norm(centroids, axis=1, keepdims=True)

@@ -163,6 +163,61 @@ def pressure_map_png(
     return _png(figure)
 
 
+def cross_check_png(result: dict, reference: str | None = None) -> bytes:
+    """PNG of the finite-element twin beside the DEA on its case: the DEA's map and the
+    FE's on one colour scale (0 to the larger peak), and their difference DEA − FE (MPa,
+    a diverging scale symmetric about 0). ``InputError`` when the result has no converged
+    cross-check."""
+    fe = result.get("cross_check")
+    if fe is None or fe["status"] != "converged":
+        raise InputError.at("cross_check", "this result has no converged finite-element cross-check to draw")
+    case = _case(result, fe["case"])
+    vertices = np.asarray(result["mesh"]["vertices_mm"], dtype=np.float64)
+    faces = np.asarray(result["mesh"]["faces"], dtype=np.intp)
+    dea = np.asarray(case["pressure_mpa"], dtype=np.float64)
+    twin = np.asarray(fe["pressure_mpa"], dtype=np.float64)
+    xy = project(vertices, result)
+    if result["geometry"]["side"] == "left":
+        xy[:, 0] *= -1  # the mirror image, as on the single map
+    top = max(float(dea.max()), float(twin.max()), 1e-12)
+    spread = max(float(np.abs(dea - twin).max()), 1e-12)
+    figure = Figure(figsize=(15.0, 5.4), dpi=100)
+    borders = _region_borders(faces, result["mesh"]["regions"])
+    extent = float(np.abs(xy).max()) * 1.08
+    panels = (
+        (f"DEA (springs): peak {dea.max():.2f} MPa", np.ma.masked_less_equal(dea, 0.0), COLORMAP, 0.0, top),
+        (f"FE (continuum): peak {twin.max():.2f} MPa", np.ma.masked_less_equal(twin, 0.0), COLORMAP, 0.0, top),
+        (
+            f"DEA − FE: peak {fe['peak_difference_percent']:+.1f} %, area {fe['area_difference_percent']:+.1f} %",
+            np.ma.masked_where((dea <= 0) & (twin <= 0), dea - twin),
+            "RdBu_r",
+            -spread,
+            spread,
+        ),
+    )
+    for k, (title, values, cmap, low, high) in enumerate(panels):
+        axes = figure.add_subplot(1, 3, k + 1)
+        mesh = axes.tripcolor(
+            xy[:, 0], xy[:, 1], faces, facecolors=values, cmap=colormaps[cmap].with_extremes(bad=NO_CONTACT),
+            vmin=low, vmax=high, edgecolors="none",
+        )  # fmt: skip
+        axes.add_collection(LineCollection(xy[borders], colors="0.35" if k == 2 else "white", linewidths=1.0))
+        axes.set_xlim(-extent, extent)
+        axes.set_ylim(-extent, extent)
+        axes.set_aspect("equal")
+        axes.set_title(title, fontsize=10)
+        axes.set_xticks([])
+        axes.set_yticks([])
+        figure.colorbar(mesh, ax=axes, shrink=0.8).set_label("DEA − FE (MPa)" if k == 2 else "contact pressure (MPa)")
+    moved = fe["refinement"]["peak_change_percent"]
+    title = map_title(result, case, reference).replace("\n", " · ") + f" · FE: {fe['dofs']} unknowns"
+    if moved is not None:
+        title += f", its last refinement moved its peak {moved:+.1f} %"
+    figure.suptitle(title, fontsize=10, parse_math=False)
+    figure.tight_layout()
+    return _png(figure)
+
+
 def map_title(result: dict, case: dict, reference: str | None = None) -> str:
     """ "right hip · normal walking 19% · patient REF" over "contact 67.5 % of 3626 mm²"."""
     activity = result["loads"].get("activity")

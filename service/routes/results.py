@@ -24,8 +24,8 @@ router = APIRouter(prefix="/v1/jobs/{job_id}", tags=["jobs"])
 
 NOT_READY = documented("the job has not succeeded: not finished, failed or cancelled")
 NOT_DRAWN = documented(
-    "the job has not succeeded, is not a hip_contact or hip_study result, or has more elements than "
-    "DEA_MAX_PICTURE_ELEMENTS"
+    "the job has not succeeded, is not a hip_contact or hip_study result, has more elements than "
+    "DEA_MAX_PICTURE_ELEMENTS, or (compare=fe) has no converged finite-element cross-check"
 )
 #: A case label, as the contract's ``Name`` (1 to 200 characters).
 CaseLabel = Annotated[str | None, Query(min_length=1, max_length=200, description="a case label (default: the peak)")]
@@ -72,12 +72,24 @@ def get_result_png(
     settings: SettingsDep,
     case: CaseLabel = None,
     variant: StudyVariant = None,
+    compare: Annotated[
+        Literal["fe"] | None,
+        Query(description="fe: the DEA and its finite-element twin side by side, and their difference"),
+    ] = None,
 ) -> Response:
     """A hip case's pressure map (the peak case unless ``case`` names one); a study's
-    grid, or with ``variant`` the pressure map of its baseline, best or refined result."""
-    from dea_engine.hip.pictures import pressure_map_png, study_png  # matplotlib: loaded when first drawn
+    grid, or with ``variant`` the pressure map of its baseline, best or refined result;
+    with ``compare=fe``, a cross-checked result's DEA and FE maps on one scale."""
+    from dea_engine.hip.pictures import cross_check_png, pressure_map_png, study_png  # matplotlib: when first drawn
 
     result, reference = _drawable_result(database, settings, job_id, client_id, variant)
+    if compare == "fe":
+        if (result.get("cross_check") or {}).get("status") != "converged":
+            raise jobs.Conflict(
+                "compare=fe draws a result's finite-element cross-check; this one has none that converged "
+                '(a hip_contact request with "cross_check": {"method": "fe"} makes one)'
+            )
+        return Response(cross_check_png(result, reference=reference), media_type="image/png")
     if result["analysis"] == "hip_study":
         return Response(study_png(result), media_type="image/png")
     return Response(pressure_map_png(result, case, reference=reference), media_type="image/png")

@@ -64,6 +64,8 @@ def test_typical_hip_through_the_live_service(server):
     assert job["status"] == "succeeded" and job["progress"] == {"done": 101, "total": 101}
     result = httpx.get(f"{server}{job['links']['result']}").json()
     assert_results_close(result, json.loads(json.dumps(run(HIP))))
+    no_twin = httpx.get(f"{server}{job['links']['result']}.png", params={"compare": "fe"})
+    assert no_twin.status_code == 409 and "cross-check" in no_twin.text
     bad = httpx.post(f"{server}/v1/jobs", json={**HIP, "mesh": {"element_area_mm2": -1}})
     assert bad.status_code == 422 and bad.json()["errors"][0]["field"] == "mesh.element_area_mm2"
 
@@ -87,6 +89,8 @@ def test_a_finite_element_cross_check_runs_on_the_workers(server):
     # PARDISO sums in its own order: the pressures agree to 1e-7, not to the last bit.
     assert_results_close(result, here, rel=1e-7, abs_=1e-9)
     assert result["cross_check"]["status"] == "converged"
+    picture = httpx.get(f"{server}{job['links']['result']}.png", params={"compare": "fe"})
+    assert picture.status_code == 200 and picture.content.startswith(b"\x89PNG")
     fine = {**request, "mesh": {"element_area_mm2": 0.25}}  # about 14,500 elements
     refused = httpx.post(f"{server}/v1/jobs", json=fine)
     assert refused.status_code == 422
