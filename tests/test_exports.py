@@ -137,3 +137,21 @@ def test_dea_solve_writes_the_vtk_file(tmp_path):
         capture_output=True, text=True, timeout=300,
     )  # fmt: skip
     assert refused.returncode == 2 and "--vtk" in refused.stderr
+
+
+def test_frames_carry_the_fe_twin_when_the_result_has_one():
+    request = copy.deepcopy(TYPICAL)
+    request["loads"]["frames"] = "peak"
+    request["mesh"] = {"element_area_mm2": 6.0}
+    request["cross_check"] = {"method": "fe"}
+    result = json.loads(json.dumps(run(request)))
+    header, arrays = read_frames(frames_binary(result))
+    fe = result["cross_check"]
+    np.testing.assert_allclose(arrays["fe_pressure_mpa"], fe["pressure_mpa"], rtol=1e-6, atol=1e-7)
+    twin = header["cross_check"]
+    assert twin["case"] == fe["case"] and header["labels"][twin["frame"]] == fe["case"]
+    assert twin["peak_difference_percent"] == fe["peak_difference_percent"]
+    peak = int(np.argmax(fe["pressure_mpa"]))
+    assert twin["peak_location_mm"] == result["mesh"]["centroids_mm"][peak]
+    plain = read_frames(frames_binary(json.loads(json.dumps(run(TYPICAL)))))
+    assert "cross_check" not in plain[0] and "fe_pressure_mpa" not in plain[1]

@@ -14,9 +14,11 @@ cycle percents, each frame's status, peak and contact, the summary, the indices,
 activity and body weight. Arrays: ``vertices_mm`` float32 (v, 3) relative to the head
 centre, ``faces`` uint32 (n, 3), ``regions`` uint8 (n,) into the header's
 ``region_names``, ``pressure_mpa`` float32 (k, n) (NaN in a frame without an
-equilibrium), and ``exposure_mpa_s`` float32 (n,) when the result has it. float32
-keeps 7 significant digits, which a colour scale does not need more than; the JSON
-result keeps every digit.
+equilibrium), ``exposure_mpa_s`` float32 (n,) when the result has it, and
+``fe_pressure_mpa`` float32 (n,), with a header ``cross_check`` (its case and frame,
+peak and differences), when the result has a converged finite-element cross-check.
+float32 keeps 7 significant digits, which a colour scale does not need more than; the
+JSON result keeps every digit.
 
 VTK (``vtp_bytes``): the acetabular surface as VTK XML PolyData, base64 binary inline
 (readable by ParaView, VTK and OpenSim's tools): points (mm, head-centred), triangles,
@@ -64,6 +66,9 @@ def frames_binary(result: dict) -> bytes:
     }
     if mesh.get("exposure_mpa_s") is not None:
         arrays["exposure_mpa_s"] = np.asarray(mesh["exposure_mpa_s"], dtype="<f4")
+    twin = result.get("cross_check")
+    if twin is not None and twin["status"] == "converged":
+        arrays["fe_pressure_mpa"] = np.asarray(twin["pressure_mpa"], dtype="<f4")
     described, offset = [], 0
     for name, array in arrays.items():
         described.append({"name": name, "dtype": array.dtype.str, "shape": list(array.shape), "offset": offset})
@@ -87,6 +92,23 @@ def frames_binary(result: dict) -> bytes:
         "geometry": {k: v for k, v in result["geometry"].items() if k != "warnings"},
         "loads": result["loads"],
     }
+    if "fe_pressure_mpa" in arrays:
+        fe_peak = int(np.argmax(arrays["fe_pressure_mpa"]))
+        header["cross_check"] = {
+            "case": twin["case"],
+            "frame": header["labels"].index(twin["case"]),
+            "peak_location_mm": result["mesh"]["centroids_mm"][fe_peak],
+        } | {
+            k: twin[k]
+            for k in (
+                "peak_pressure_mpa",
+                "contact_area_percent",
+                "peak_difference_percent",
+                "area_difference_percent",
+                "dofs",
+            )
+        }
+        header["cross_check"]["peak_change_percent"] = twin["refinement"]["peak_change_percent"]
     text = json.dumps(header, allow_nan=False).encode("utf-8")
     parts = [MAGIC, struct.pack("<I", len(text)), text, b"\0" * (-(8 + len(text)) % 4)]
     for array in arrays.values():

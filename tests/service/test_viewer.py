@@ -22,6 +22,8 @@ import pytest
 from tests.service.live import LiveServer
 from tests.service.test_end_to_end import HIP, STUDY, wait_for
 
+#: Walking's peak frame on 4 mm² elements with its finite-element twin (seconds).
+TWIN = {**HIP, "loads": {**HIP["loads"], "frames": "peak"}, "mesh": {"element_area_mm2": 4.0}, "cross_check": {"method": "fe"}}
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 #: Software WebGL (SwiftShader) in headless Chromium: no GPU here.
 ARGS = ["--no-sandbox", "--use-gl=angle", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"]
@@ -42,9 +44,12 @@ def browser():
 def keyless(tmp_path_factory):
     folder = tmp_path_factory.mktemp("viewer")
     server = LiveServer.start(folder, f"sqlite:///{folder / 'dea.sqlite3'}")
+    twin = httpx.post(f"{server.base}/v1/jobs", json=TWIN).json()["id"]  # the oldest: the list test's order holds
     hip = wait_for(server.base, httpx.post(f"{server.base}/v1/jobs", json=HIP, headers={"Patient-Ref": "PAO-0042"})
                    .json()["id"])  # fmt: skip
     study = wait_for(server.base, httpx.post(f"{server.base}/v1/jobs", json=STUDY).json()["id"])
+    wait_for(server.base, twin, timeout=120.0)
+    server.twin = twin
     yield server, hip["id"], study["id"]
     server.stop()
 
@@ -115,6 +120,33 @@ def test_one_job_draws_its_cycle_on_the_joint(browser, keyless, tmp_path):
     time.sleep(0.5)
     page.locator("#play").click()
     assert "(frame 61 of 101)" not in page.locator("#frame-label").inner_text()
+    watched.check()
+
+
+def test_a_cross_checked_job_shows_the_fe_beside_the_dea_on_one_scale(browser, keyless):
+    server, _, _ = keyless
+    result = httpx.get(f"{server.base}/v1/jobs/{server.twin}/result").json()
+    fe = result["cross_check"]
+    watched = Watched(browser, server.base)
+    watched.open(f"/viewer/?job={server.twin}")
+    page = watched.page
+    assert page.locator(".stage").count() == 3  # the DEA, the FE, and their difference
+    bars = [_pixels(b.screenshot()) for b in page.locator(".colour-bar").all()]
+    assert np.array_equal(bars[0], bars[1]), "the DEA and the FE share one colour scale"
+    assert not np.array_equal(bars[1], bars[2]), "the difference has its own, signed, scale"
+    vmax = max(result["summary"]["peak_pressure_mpa"], fe["peak_pressure_mpa"])
+    assert page.evaluate("() => window.deaViewer.views.map((v) => v.vmax)")[:2] == pytest.approx([vmax, vmax], rel=1e-6)
+    # At the FE's peak the FE panel shows the bar's top colour (its peak is the larger here).
+    assert fe["peak_pressure_mpa"] > result["summary"]["peak_pressure_mpa"]
+    for toggle in page.locator(".toggle input").all():
+        toggle.uncheck()  # the heads' wireframes off: the surfaces alone
+    at_peak = page.evaluate(
+        "() => { const v = window.deaViewer.views[1]; const p = v.peakOnScreen(); return v.pixelAt(p.x, p.y); }"
+    )
+    assert np.abs(np.array(at_peak) - [122, 4, 3]).max() <= 2, at_peak
+    figures = page.locator("#twin-figures").inner_text()
+    assert f"DEA − FE: peak {fe['peak_difference_percent']:.1f} %" in figures, figures
+    assert f"{fe['dofs']} unknowns" in figures
     watched.check()
 
 

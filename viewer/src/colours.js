@@ -32,3 +32,41 @@ export function drawColourBar(canvas, vmax) {
   canvas.dataset.top = String(top);
   canvas.dataset.bottom = String(bottom);
 }
+
+// A difference (MPa) -> colour on a blue-white-red scale symmetric about 0 (matplotlib's
+// RdBu_r ends, as the PNG's difference map): blue where the first is lower, red higher.
+const BLUE = [5, 48, 97];
+const WHITE = [247, 247, 247];
+const RED = [103, 0, 31];
+
+export function differenceColourOf(value, span) {
+  if (!Number.isFinite(value)) return NO_CONTACT;
+  const t = Math.max(-1, Math.min(1, value / span));
+  const end = t < 0 ? BLUE : RED;
+  const w = Math.abs(t);
+  return WHITE.map((c, i) => Math.round(c + (end[i] - c) * w));
+}
+
+// The difference's bar: -span at the bottom, +span at the top.
+export function drawDifferenceBar(canvas, span) {
+  const g = canvas.getContext("2d");
+  const { width, height } = canvas;
+  g.clearRect(0, 0, width, height);
+  const top = 26;
+  const bottom = height - 40;
+  for (let y = top; y <= bottom; y += 1) {
+    const [r, gr, b] = differenceColourOf(span * (1 - (2 * (y - top)) / (bottom - top)), span);
+    g.fillStyle = `rgb(${r},${gr},${b})`;
+    g.fillRect(0, y, 22, 1);
+  }
+  g.fillStyle = "#222";
+  g.font = "12px sans-serif";
+  for (let i = 0; i <= 4; i += 1) {
+    const y = bottom - (i / 4) * (bottom - top);
+    g.fillText(`${(span * (i / 2 - 1)).toFixed(2)}`, 28, y + 4);
+  }
+  g.fillText("MPa", 28, 12);
+  g.fillText("DEA − FE", 28, height - 13);
+  canvas.dataset.top = String(top);
+  canvas.dataset.bottom = String(bottom);
+}

@@ -1,6 +1,6 @@
 // The viewer: /viewer/ lists the client's jobs, /viewer/?job=ID shows one job or study.
 import { NeedsKey, api, storeKey, storedKey } from "./api.js";
-import { drawColourBar } from "./colours.js";
+import { drawColourBar, drawDifferenceBar } from "./colours.js";
 import { CyclePlot } from "./plot.js";
 import { SurfaceView } from "./surface.js";
 import { showStudy } from "./study.js";
@@ -130,7 +130,7 @@ function facts(header, patientRef) {
 }
 
 // A surface with its colour bar, in a panel; returns the view.
-export function surfacePanel(frames, title) {
+export function surfacePanel(frames, title, mode = "pressure") {
   const stage = element("div", { class: "stage" });
   const bar = element("canvas", { class: "colour-bar", width: "110", height: "360" });
   const head = element("input", { type: "checkbox", checked: "" });
@@ -142,9 +142,9 @@ export function surfacePanel(frames, title) {
     element("label", { class: "toggle" }, head, " femoral head"),
   );
   return { panel, stage, bar, head, mount: () => {
-    const view = new SurfaceView(stage, frames);
+    const view = new SurfaceView(stage, frames, mode);
     head.addEventListener("change", () => view.showHead(head.checked));
-    drawColourBar(bar, view.vmax);
+    (mode === "difference" ? drawDifferenceBar : drawColourBar)(bar, view.vmax);
     view.bar = bar;
     viewer.views.push(view);
     return view;
@@ -184,8 +184,49 @@ async function showJob(id) {
   );
   view = surface.mount();
   cycle = new CyclePlot(plot, header);
+  if (header.cross_check) twinPanels(frames, view);
   const peakFrame = Math.max(0, header.labels.indexOf(header.summary.peak_case));
   controls.go(peakFrame);
+}
+
+// The finite-element twin beside the DEA: its map on the DEA's colour scale (the larger
+// of the two peaks), the difference DEA − FE, and the figures.
+function twinPanels(frames, dea) {
+  const { header, arrays } = frames;
+  const twin = header.cross_check;
+  const n = arrays.faces.length / 3;
+  const fe = arrays.fe_pressure_mpa;
+  const atCase = arrays.pressure_mpa.subarray(twin.frame * n, (twin.frame + 1) * n);
+  const difference = new Float32Array(n);
+  let span = 1e-12;
+  for (let e = 0; e < n; e += 1) {
+    const both = atCase[e] > 0 || fe[e] > 0;
+    difference[e] = both ? atCase[e] - fe[e] : NaN;
+    if (both) span = Math.max(span, Math.abs(difference[e]));
+  }
+  const vmax = Math.max(header.pressure_max_mpa || 0, twin.peak_pressure_mpa, 1e-12);
+  const single = (pressure, location, max) => ({
+    header: { ...header, labels: [twin.case], peak_location_mm: [location], pressure_max_mpa: max },
+    arrays: { ...arrays, pressure_mpa: pressure },
+  });
+  const fePanel = surfacePanel(single(fe, twin.peak_location_mm, vmax), `finite elements, ${twin.case}`);
+  const differencePanel = surfacePanel(single(difference, null, span), "DEA − FE", "difference");
+  const moved = twin.peak_change_percent === null ? "" : `; its last refinement moved its peak ${fixed(twin.peak_change_percent, 1, " %")}`;
+  const figures = element("p", {
+    id: "twin-figures",
+    text:
+      `FE peak ${fixed(twin.peak_pressure_mpa, 2, " MPa")}, contact ${fixed(twin.contact_area_percent, 1, " %")}. ` +
+      `DEA − FE: peak ${fixed(twin.peak_difference_percent, 1, " %")}, area ${fixed(twin.area_difference_percent, 1, " %")} ` +
+      `(${twin.dofs} unknowns${moved}).`,
+  });
+  app.append(element("section", { class: "twin" }, element("h2", { text: "The continuum twin" }), figures,
+    element("div", { class: "twin-row" }, fePanel.panel, differencePanel.panel)));
+  const feView = fePanel.mount();
+  const differenceView = differencePanel.mount();
+  feView.setFrame(0);
+  differenceView.setFrame(0);
+  dea.setScale(vmax); // one colour scale for the DEA and the FE
+  drawColourBar(dea.bar, vmax);
 }
 
 async function main() {

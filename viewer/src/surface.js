@@ -2,11 +2,14 @@
 // the colour bar's), region borders and names, the peak marker, the head as a wireframe.
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
-import { colourOf } from "./colours.js";
+import { colourOf, differenceColourOf } from "./colours.js";
 
 export class SurfaceView {
-  constructor(container, frames) {
+  // mode "pressure" (the colour bar's turbo, 0 to vmax) or "difference" (a signed
+  // scale, -vmax to vmax).
+  constructor(container, frames, mode = "pressure") {
     const { header, arrays } = frames;
+    this.mode = mode;
     this.header = header;
     this.arrays = arrays;
     this.faces = arrays.faces;
@@ -147,7 +150,8 @@ export class SurfaceView {
     this.frame = k;
     const pressure = this.arrays.pressure_mpa.subarray(k * this.elements, (k + 1) * this.elements);
     for (let e = 0; e < this.elements; e += 1) {
-      const [r, g, b] = colourOf(pressure[e], this.vmax);
+      const [r, g, b] =
+        this.mode === "difference" ? differenceColourOf(pressure[e], this.vmax) : colourOf(pressure[e], this.vmax);
       for (let c = 0; c < 3; c += 1) this.colours.set([r, g, b], 9 * e + 3 * c);
     }
     this.colourAttribute.needsUpdate = true;
