@@ -23,7 +23,11 @@ from tests.service.live import LiveServer
 from tests.service.test_end_to_end import HIP, STUDY, wait_for
 
 #: Walking's peak frame on 4 mm² elements with its finite-element twin (seconds).
-TWIN = {**HIP, "loads": {**HIP["loads"], "frames": "peak"}, "mesh": {"element_area_mm2": 4.0}, "cross_check": {"method": "fe"}}
+TWIN = HIP | {
+    "loads": HIP["loads"] | {"frames": "peak"},
+    "mesh": {"element_area_mm2": 4.0},
+    "cross_check": {"method": "fe"},
+}
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 #: Software WebGL (SwiftShader) in headless Chromium: no GPU here.
 ARGS = ["--no-sandbox", "--use-gl=angle", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"]
