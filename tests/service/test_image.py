@@ -70,7 +70,9 @@ def _wait_job(base: str, key: str, job_id: str, timeout: float = 120.0) -> dict:
 @pytest.mark.soak
 def test_the_image_builds_offline_and_runs_the_service(image):
     tag = image["tag"]
-    assert 100 < image["size_mb"] < 1500, image  # the base and the venv, nothing of this machine
+    # The base and the venv, nothing of this machine: 1,698 MB measured, of which MKL and
+    # its OpenMP (for the FE twin's PARDISO) are about 1,000 MB; 676 MB before them.
+    assert 100 < image["size_mb"] < 2600, image
     volume = f"dea-test-{uuid.uuid4().hex[:8]}"
     port = free_port()
     cid = None
@@ -111,6 +113,12 @@ def test_the_image_builds_offline_and_runs_the_service(image):
         assert _wait_job(base, key, job_id)["status"] == "succeeded"
         inside = httpx.get(f"{base}/v1/jobs/{job_id}/result", headers=auth, timeout=60).json()
         assert_results_close(inside, json.loads(json.dumps(run(HIP))), rel=1e-7, abs_=1e-9)
+        # the finite-element twin runs inside too, on MKL's PARDISO
+        twin = {**HIP, "loads": {**HIP["loads"], "frames": "peak"}, "mesh": {"element_area_mm2": 6.0}}
+        twin_id = httpx.post(f"{base}/v1/jobs", json=twin | {"cross_check": {"method": "fe"}}, headers=auth, timeout=30)
+        assert _wait_job(base, key, twin_id.json()["id"])["status"] == "succeeded"
+        fe = httpx.get(f"{base}/v1/jobs/{twin_id.json()['id']}/result", headers=auth, timeout=60).json()["cross_check"]
+        assert fe["status"] == "converged" and fe["linear_solver"] == "pardiso", fe["message"]
         # a restart keeps the jobs in the volume, and one queued across it still finishes
         queued = httpx.post(f"{base}/v1/jobs", json=HIP, headers=auth, timeout=30).json()["id"]
         docker("restart", "-t", "20", cid, timeout=120)
