@@ -142,7 +142,9 @@ class FeRefinement(ResultModel):
     splits: list[int] = Field(description="times each DEA triangle was cut in four, per level")
     layers: list[int] = Field(description="quadratic elements through the thickness, per level")
     dofs: list[int]
-    peak_pressure_mpa: list[float] = Field(description="the FE peak (per DEA element) at each level")
+    peak_pressure_mpa: list[float | None] = Field(
+        description="the FE peak (per DEA element) at each level (null where it did not converge)"
+    )
 
 
 class CrossCheckResult(ResultModel):

@@ -232,6 +232,7 @@ def test_an_fe_solve_that_does_not_converge_is_reported_and_the_dea_kept(monkeyp
     assert fe["status"] == "not_converged" and "did not settle" in fe["message"]
     assert fe["peak_pressure_mpa"] is None and fe["pressure_mpa"] is None
     assert fe["refinement"]["levels"] == 1  # it stopped at the level that failed
+    assert fe["refinement"]["peak_pressure_mpa"] == [None]
     assert result["cases"] == plain["cases"] and result["summary"] == plain["summary"]
 
 

@@ -105,6 +105,53 @@ def chosen_case(request: HipRequest, labels: tuple[str, ...], peaks: FloatArray)
     return int(np.nanargmax(peaks)) if np.any(np.isfinite(peaks)) else 0
 
 
+def solve_level(
+    request: HipRequest,
+    articulation: Articulation,
+    material_constants: tuple[float, float, float],
+    force_n: FloatArray,
+    splits: int,
+    layers: int,
+    start_mpa: FloatArray | None,
+) -> dict:
+    """One refinement level: the layer extruded, assembled and pressed. Its contact
+    solution, its pressure per DEA element (the children's area-weighted mean, MPa), its
+    contact area on the DEA's element areas (mm²), its unknowns and tetrahedra."""
+    from ..fe.contact import solve_contact
+    from ..fe.elastic import assemble
+    from ..fe.layer import extrude
+
+    youngs, poisson, winkler = material_constants
+    layer = extrude(
+        articulation.vertices_mm,
+        articulation.faces,
+        -articulation.normals,
+        request.cartilage.thickness_mm,
+        layers,
+        splits,
+    )
+    parent = layer.parent
+    if request.geometry.kind != "mesh":
+        gaps = articulation.gaps_mm[parent]
+    else:  # a refined CT triangle's own gap, along its element's normal
+        centroids = layer.points_mm[layer.front].mean(axis=1)
+        gaps = gaps_along(centroids, articulation.normals[parent], articulation.radius_mm)
+    model = assemble(layer, youngs, poisson)
+    contact = solve_contact(model, gaps, force_n, winkler, None if start_mpa is None else start_mpa[parent])
+    n = len(articulation.areas_mm2)
+    flat = np.bincount(parent, weights=model.areas_mm2, minlength=n)
+    per_element = np.bincount(parent, weights=contact.pressure_mpa * model.areas_mm2, minlength=n) / flat
+    # Contact area on the DEA's (spherical) element areas: each child's share of its element.
+    touching = np.bincount(parent, weights=(contact.pressure_mpa > 0) * model.areas_mm2, minlength=n)
+    return {
+        "contact": contact,
+        "pressure": per_element,
+        "area": float((touching / flat) @ articulation.areas_mm2),
+        "dofs": int(model.dofs),
+        "tetrahedra": int(layer.tets.shape[1]),
+    }
+
+
 def fe_twin(
     request: HipRequest,
     articulation: Articulation,
@@ -116,54 +163,22 @@ def fe_twin(
     """The contract's ``cross_check`` block for one case. ``progress(level)`` after each
     refinement level. A level that does not converge ends the check with its status and
     message; the DEA's result is not touched."""
-    from ..fe.contact import solve_contact
-    from ..fe.elastic import assemble, solver_name
-    from ..fe.layer import extrude
+    from ..fe.elastic import solver_name
 
     started = time.perf_counter()
     youngs, poisson, winkler, warnings = material(request.cartilage)
     dea_converged = solution.status == "converged"
     dea_pressure = -solution.states[0].normal_stress if dea_converged else None
     areas = articulation.areas_mm2
-    on_sphere = request.geometry.kind != "mesh"
-    start = dea_pressure
     layers = layers_for(articulation, request.cartilage.thickness_mm)
-    levels = []
+    levels: list[dict] = []
+    start = dea_pressure
     for number, splits in enumerate(LEVELS):
-        layer = extrude(
-            articulation.vertices_mm,
-            articulation.faces,
-            -articulation.normals,
-            request.cartilage.thickness_mm,
-            layers,
-            splits,
-        )
-        parent = layer.parent
-        if on_sphere:
-            gaps = articulation.gaps_mm[parent]
-        else:  # a refined CT triangle's own gap, along its element's normal
-            centroids = layer.points_mm[layer.front].mean(axis=1)
-            gaps = gaps_along(centroids, articulation.normals[parent], articulation.radius_mm)
-        model = assemble(layer, youngs, poisson)
-        contact = solve_contact(model, gaps, force_n, winkler, None if start is None else start[parent])
-        flat = np.bincount(parent, weights=model.areas_mm2, minlength=len(areas))
-        per_element = np.bincount(parent, weights=contact.pressure_mpa * model.areas_mm2, minlength=len(areas)) / flat
-        # Contact area on the DEA's (spherical) element areas: each child's share of its element.
-        touching = np.bincount(parent, weights=(contact.pressure_mpa > 0) * model.areas_mm2, minlength=len(areas))
-        levels.append(
-            {
-                "contact": contact,
-                "pressure": per_element,
-                "area": float((touching / flat) @ areas),
-                "dofs": int(model.dofs),
-                "tetrahedra": int(layer.tets.shape[1]),
-            }
-        )
-        start = per_element  # the next level starts from this one's pressures
-        del model
+        levels.append(solve_level(request, articulation, (youngs, poisson, winkler), force_n, splits, layers, start))
+        start = levels[-1]["pressure"]  # the next level starts from this one's pressures
         if progress is not None:
             progress(number + 1)
-        if contact.status != "converged":
+        if levels[-1]["contact"].status != "converged":
             break
     last = levels[-1]
     contact = last["contact"]
@@ -194,7 +209,9 @@ def fe_twin(
             "splits": list(LEVELS[: len(levels)]),
             "layers": [layers] * len(levels),
             "dofs": [x["dofs"] for x in levels],
-            "peak_pressure_mpa": [float(x["pressure"].max()) for x in levels],
+            "peak_pressure_mpa": [
+                float(x["pressure"].max()) if x["contact"].status == "converged" else None for x in levels
+            ],
             "peak_change_percent": None,
         },
         "warnings": warnings,
