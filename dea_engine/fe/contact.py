@@ -41,10 +41,15 @@ PENALTY_RATIO = 1e5
 
 @dataclass(frozen=True, eq=False)
 class ContactSolution:
-    """pressure_mpa : (m,) per front triangle ; translation_mm : (3,) the head's
-    status : "converged" or "not_converged" ; message : why, when not
-    factorisations, solves : work done ; penetration_mm : the largest left
-    force_error_n : |Σ p_T G_T − F|"""
+    """What the contact solve found.
+
+    pressure_mpa : (m,) per front triangle ; translation_mm : (3,) the head's
+    displacement_mm : (f,) the layer's free degrees of freedom
+    status : "converged" or "not_converged" ; message : why, when not ("" when converged)
+    factorisations, solves : the work done
+    penetration_mm : the largest mean penetration of a triangle left at the end
+    force_error_n : |Σ p_T G_T − F|, the force balance of the pressures (N)
+    """
 
     pressure_mpa: FloatArray
     translation_mm: FloatArray
