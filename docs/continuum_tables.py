@@ -16,7 +16,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from dea_engine import run
-from tests.test_continuum import sphere_on_flat_layer
+from tests.test_continuum import hemisphere, sphere_on_flat_layer
 
 
 def hemisphere_table() -> None:
@@ -26,14 +26,7 @@ def hemisphere_table() -> None:
     )
     print("|---|---|---|---|---|---|---|")
     for tilt in (0.0, 5.0, 10.0, 20.0, 30.0):
-        force = 2000.0 * np.array([np.sin(np.radians(tilt)), np.cos(np.radians(tilt)), 0.0])
-        req = {
-            "analysis": "hip_contact",
-            "geometry": {"kind": "spherical_cap", "radius_mm": 25.0, "half_angle_deg": 90.0},
-            "mesh": {"element_area_mm2": 2.0},
-            "loads": {"cases": [{"label": "stand", "force_n": force.tolist()}]},
-            "cross_check": {"method": "fe"},
-        }
+        req = hemisphere(tilt, 2.0)
         started = time.perf_counter()
         out = run(req)
         fe = out["cross_check"]

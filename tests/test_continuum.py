@@ -141,18 +141,25 @@ def test_fe_refinement_converges_on_three_levels(monkeypatch):
         assert change[1] / abs(values[-1]) < 0.03, values
 
 
+def hemisphere(tilt_deg: float, element_area_mm2: float) -> dict:
+    """A congruent 25 mm hemisphere under 2,000 N turned ``tilt_deg`` off its axis, with
+    its FE twin: the request."""
+    force = 2000.0 * np.array([np.sin(np.radians(tilt_deg)), np.cos(np.radians(tilt_deg)), 0.0])
+    return {
+        "analysis": "hip_contact",
+        "geometry": {"kind": "spherical_cap", "radius_mm": 25.0, "half_angle_deg": 90.0},
+        "mesh": {"element_area_mm2": element_area_mm2},
+        "loads": {"cases": [{"label": "stand", "force_n": force.tolist()}]},
+        "cross_check": {"method": "fe"},
+    }
+
+
 @pytest.mark.parametrize(("tilt_deg", "rim_within_deg"), [(0.0, 3.0), (10.0, 3.0)])
 def test_congruent_hemisphere_fe_agrees_with_dea(tilt_deg, rim_within_deg):
     """Where the springs are right: a congruent hemisphere, the load along its axis or 10°
     off it (peak within 1 %; at 20° the FE is 2.3 % higher, docs/continuum.md)."""
-    force = 2000.0 * np.array([np.sin(np.radians(tilt_deg)), np.cos(np.radians(tilt_deg)), 0.0])
-    req = {
-        "analysis": "hip_contact",
-        "geometry": {"kind": "spherical_cap", "radius_mm": 25.0, "half_angle_deg": 90.0},
-        "mesh": {"element_area_mm2": 4.0},
-        "loads": {"cases": [{"label": "stand", "force_n": force.tolist()}]},
-        "cross_check": {"method": "fe"},
-    }
+    req = hemisphere(tilt_deg, 4.0)
+    force = np.asarray(req["loads"]["cases"][0]["force_n"])
     result = run(req)
     fe = result["cross_check"]
     assert fe["status"] == "converged" and fe["case"] == "stand"

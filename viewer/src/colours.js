@@ -9,26 +9,34 @@ export function colourOf(pressure, vmax) {
 
 // A vertical colour bar in MPa on a canvas: 0 at the bottom, vmax at the top.
 export function drawColourBar(canvas, vmax) {
+  drawBar(canvas, 0, vmax, (v) => colourOf(v || 1e-12, vmax), "no contact", NO_CONTACT);
+}
+
+// A bar from low (bottom) to high (top) in colours colour(value), with five ticks, and a
+// footer (a swatch of footerColour, when given, beside it).
+function drawBar(canvas, low, high, colour, footer, footerColour) {
   const g = canvas.getContext("2d");
   const { width, height } = canvas;
   g.clearRect(0, 0, width, height);
   const top = 26;
   const bottom = height - 40;
   for (let y = top; y <= bottom; y += 1) {
-    const [r, gr, b] = colourOf(((bottom - y) / (bottom - top)) * vmax || 1e-12, vmax);
+    const [r, gr, b] = colour(low + ((bottom - y) / (bottom - top)) * (high - low));
     g.fillStyle = `rgb(${r},${gr},${b})`;
     g.fillRect(0, y, 22, 1);
   }
-  g.fillStyle = `rgb(${NO_CONTACT.join(",")})`;
-  g.fillRect(0, height - 24, 22, 14);
+  if (footerColour) {
+    g.fillStyle = `rgb(${footerColour.join(",")})`;
+    g.fillRect(0, height - 24, 22, 14);
+  }
   g.fillStyle = "#222";
   g.font = "12px sans-serif";
   for (let i = 0; i <= 4; i += 1) {
     const y = bottom - (i / 4) * (bottom - top);
-    g.fillText(`${((i / 4) * vmax).toFixed(2)}`, 28, y + 4);
+    g.fillText(`${(low + (i / 4) * (high - low)).toFixed(2)}`, 28, y + 4);
   }
   g.fillText("MPa", 28, 12);
-  g.fillText("no contact", 28, height - 13);
+  g.fillText(footer, 28, height - 13);
   canvas.dataset.top = String(top);
   canvas.dataset.bottom = String(bottom);
 }
@@ -49,24 +57,5 @@ export function differenceColourOf(value, span) {
 
 // The difference's bar: -span at the bottom, +span at the top.
 export function drawDifferenceBar(canvas, span) {
-  const g = canvas.getContext("2d");
-  const { width, height } = canvas;
-  g.clearRect(0, 0, width, height);
-  const top = 26;
-  const bottom = height - 40;
-  for (let y = top; y <= bottom; y += 1) {
-    const [r, gr, b] = differenceColourOf(span * (1 - (2 * (y - top)) / (bottom - top)), span);
-    g.fillStyle = `rgb(${r},${gr},${b})`;
-    g.fillRect(0, y, 22, 1);
-  }
-  g.fillStyle = "#222";
-  g.font = "12px sans-serif";
-  for (let i = 0; i <= 4; i += 1) {
-    const y = bottom - (i / 4) * (bottom - top);
-    g.fillText(`${(span * (i / 2 - 1)).toFixed(2)}`, 28, y + 4);
-  }
-  g.fillText("MPa", 28, 12);
-  g.fillText("DEA − FE", 28, height - 13);
-  canvas.dataset.top = String(top);
-  canvas.dataset.bottom = String(bottom);
+  drawBar(canvas, -span, span, (v) => differenceColourOf(v, span), "DEA − FE");
 }
