@@ -44,17 +44,21 @@ def image():
     docker("rmi", "-f", tag, check=False)
 
 
-def _wait_ready(base: str, cid: str, timeout: float = 90.0) -> dict:
+def _wait_ready(base: str, cid: str, workers: int = 2, timeout: float = 90.0) -> dict:
+    """The readiness once ``workers`` workers beat: ``/readyz`` says ready at the first
+    one, and the second starts a moment later (CI once read 1 here)."""
     deadline = time.monotonic() + timeout
+    ready = None
     while time.monotonic() < deadline:
         try:
             ready = httpx.get(f"{base}/readyz", timeout=2)
-            if ready.status_code == 200:
+            if ready.status_code == 200 and ready.json()["live_workers"] >= workers:
                 return ready.json()
         except httpx.TransportError:
             pass
         time.sleep(0.3)
-    pytest.fail(f"the container never became ready: {logs(cid)[-3000:]}")
+    last = ready.json() if ready is not None else None
+    pytest.fail(f"the container never had {workers} live workers (last /readyz: {last}): {logs(cid)[-3000:]}")
 
 
 def _wait_job(base: str, key: str, job_id: str, timeout: float = 120.0) -> dict:
