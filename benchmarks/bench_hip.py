@@ -6,6 +6,7 @@ Prints medians over ``--repeat`` runs (and peak RSS) of:
   ~3,700 elements): parsing, meshing, 101 solves, the contract result;
 * its stages: meshing (radiograph -> articulation), the 101 solves, building the result;
 * one frame's solve, warm-started from the previous frame (the cycle's typical step);
+* the same cycle on the ``layer`` foundation: run(), its compliance, its 101 solves;
 * 10^6 elements on a hemisphere (element area 0.0039 mm²): meshing, one solve.
 
 Usage: ``python benchmarks/bench_hip.py [--repeat 7] [--skip-million]``
@@ -75,8 +76,25 @@ def main() -> None:
         ("one frame, general solver, warm start", lambda: solve(system, peak, options, start)),
         ("one frame, general solver, cold start", lambda: solve(system, peak, options)),
     ]
+    layered = {**request, "cartilage": {**request.get("cartilage", {}), "foundation": "layer"}}
+    layer_req = parse(HipRequest, layered)
+    compliance = analysis.layer_compliance(articulation, layer_req)
+    rows += [
+        ("run(), whole cycle, foundation 'layer'", lambda: run(layered)),
+        ("  the layer's compliance (once a geometry)", lambda: analysis.layer_compliance(articulation, layer_req)),
+        (
+            "  101 solves on the layer",
+            lambda: analysis.solve_layer_frames(system, compliance, frames.forces_n, options),
+        ),
+    ]
     for name, fn in rows:
         print(f"{name:<46} {median_time(fn, args.repeat) * 1e3:9.2f} ms")
+    layer_solutions = analysis.solve_layer_frames(system, compliance, frames.forces_n, options)
+    layer_iterations = [s.iterations for s in layer_solutions]
+    print(
+        f"layer: {len(compliance.fit.poles)} resolvents (kernel fit error {compliance.fit.worst_error:.1%}), "
+        f"CG iterations per frame median {statistics.median(layer_iterations):g} (max {max(layer_iterations)})"
+    )
 
     if not args.skip_million:
         big = parse(

@@ -14,7 +14,7 @@ from __future__ import annotations
 import itertools
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, ValidationError, field_validator, model_validator
 
 from . import constants
 from .errors import FieldProblem, InputError, json_path
@@ -41,6 +41,11 @@ class ContractModel(BaseModel):
 # ---------------------------------------------------------------- cartilage and springs
 
 
+#: ``winkler``: independent springs, k = E'/h (seed eq. 10, 13). ``layer``: the springs
+#: coupled as the bonded elastic layer they stand for (``dea_engine.layer``), hip_contact only.
+Foundation = Literal["winkler", "layer"]
+
+
 class LinearCartilage(ContractModel):
     """Linear elastic layer: ``k = E'/h``, ``E' = (1−ν)E/((1+ν)(1−2ν))`` (seed eq. 10, 13)."""
 
@@ -48,6 +53,7 @@ class LinearCartilage(ContractModel):
     youngs_modulus_mpa: Positive = 11.85
     poisson_ratio: Annotated[float, Field(ge=0, lt=0.5)] = 0.45
     thickness_mm: Positive = 2.66
+    foundation: Foundation = "winkler"
 
 
 class NonlinearCartilage(ContractModel):
@@ -59,6 +65,14 @@ class NonlinearCartilage(ContractModel):
     beta: NonNegative = 0.3
     law: Literal["exact", "cubic", "log"] = "exact"
     thickness_mm: Positive = 2.66
+    foundation: Foundation = "winkler"
+
+    @field_validator("foundation")
+    @classmethod
+    def _winkler_only(cls, foundation: str) -> str:
+        if foundation == "layer":
+            raise ValueError("'layer' couples the springs as a linear elastic layer: it needs model 'linear'")
+        return foundation
 
 
 Cartilage = Annotated[LinearCartilage | NonlinearCartilage, Field(discriminator="model")]
@@ -87,6 +101,8 @@ class NormalSprings(ContractModel):
             )
         if ways[1] and any(v is None for v in elastic):
             raise ValueError("youngs_modulus_mpa, poisson_ratio and thickness_mm go together")
+        if self.cartilage is not None and self.cartilage.foundation == "layer":
+            raise ValueError("foundation 'layer' is for hip_contact; an rbsm interface's springs are independent")
         return self
 
 

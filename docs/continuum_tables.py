@@ -56,7 +56,29 @@ def flat_layer_table(grid: int) -> None:
         )
 
 
+def layer_table(grid: int) -> None:
+    """The same spheres on flat layers on the ``layer`` foundation, each against its FE."""
+    print("| h (mm) | h/a (FE) | layer peak (MPa) | FE peak (MPa) | layer − FE, peak | layer − FE, area | time |")
+    print("|---|---|---|---|---|---|---|")
+    for h in (0.1, 0.25, 0.5, 1.0, 2.66, 5.0, 9.0):
+        request = sphere_on_flat_layer(h, n=grid)
+        request["cartilage"]["foundation"] = "layer"
+        started = time.perf_counter()
+        out = run(request)
+        fe = out["cross_check"]
+        a = np.sqrt(fe["contact_area_mm2"] / np.pi)
+        print(
+            f"| {h:g} | {h / a:.2f} | {out['summary']['peak_pressure_mpa']:.3f} | {fe['peak_pressure_mpa']:.3f} | "
+            f"{fe['peak_difference_percent']:+.1f} % | {fe['area_difference_percent']:+.1f} % | "
+            f"{time.perf_counter() - started:.1f} s |"
+        )
+
+
 if __name__ == "__main__":
+    if "--layer" in sys.argv:
+        print(f"measured {datetime.date.today()} with `python docs/continuum_tables.py --layer`\n")
+        layer_table(25)
+        sys.exit()
     print(f"measured {datetime.date.today()} with `python docs/continuum_tables.py`\n")
     hemisphere_table()
     print()

@@ -20,18 +20,20 @@ from numpy.typing import NDArray
 
 from ..errors import FieldProblem, InputError
 from ..laws import cartilage_law
+from ..layer import LayerCompliance, mesh_kernel_fit, solve_layer_contact, surface_laplacian
 from ..schemas import (
     ActivityLoads,
     HipCases,
     HipGeometry,
     HipRequest,
+    LinearCartilage,
     MeshGeometry,
     RadiographGeometry,
     SphericalCapGeometry,
     parse,
 )
 from ..solver import Solution, SolverOptions, SpringSystem, solve_linear_unilateral
-from ..springs import SpringGroup
+from ..springs import GroupState, SpringGroup
 from ..version import __version__
 from . import cross_check
 from . import loads as hip_loads
@@ -182,6 +184,75 @@ def solve_frames(system: SpringSystem, forces_n: FloatArray, options: SolverOpti
     return solutions
 
 
+def layer_fit(articulation: Articulation, request: HipRequest) -> None:
+    """The check of ``layer_compliance`` without its factorisations (for validation)."""
+    c = request.cartilage
+    stiffness, weights = surface_laplacian(articulation.vertices_mm, articulation.faces)
+    lumped = np.asarray(weights.sum(axis=0)).ravel()
+    try:
+        mesh_kernel_fit(stiffness, lumped, c.thickness_mm, c.poisson_ratio)  # type: ignore[union-attr]
+    except ValueError as error:
+        raise InputError.at("cartilage.foundation", str(error)) from None
+
+
+def layer_compliance(articulation: Articulation, request: HipRequest) -> LayerCompliance:
+    """The ``layer`` foundation's compliance over the articular surface, or an
+    ``InputError`` at ``cartilage.foundation`` when the kernel cannot be fitted there."""
+    c = request.cartilage
+    assert isinstance(c, LinearCartilage)
+    try:
+        return LayerCompliance(
+            articulation.vertices_mm,
+            articulation.faces,
+            articulation.areas_mm2,
+            c.thickness_mm,
+            c.youngs_modulus_mpa,
+            c.poisson_ratio,
+        )
+    except ValueError as error:
+        raise InputError.at("cartilage.foundation", str(error)) from None
+
+
+def solve_layer_frames(
+    system: SpringSystem, compliance: LayerCompliance, forces_n: FloatArray, options: SolverOptions, progress=None
+) -> list[Solution]:
+    """Each frame on the ``layer`` foundation (``dea_engine.layer``), started from the
+    previous frame's pressures (the first from its Winkler springs' answer). A frame is
+    reported in the Winkler springs' terms: the layer's compression w as the strain
+    −w/h, the contact pressure as the normal stress −p."""
+    group = system.groups[0]
+    solutions: list[Solution] = []
+    start = None
+    for force in forces_n:
+        if start is None:
+            winkler = solve_linear_unilateral(system, force, options)
+            start = np.zeros(len(group.areas_mm2)) if winkler.states is None else -winkler.states[0].normal_stress
+        contact = solve_layer_contact(
+            compliance, group.normal_rows, group.gaps_mm, force, start, options.tolerance, options.max_iterations
+        )
+        if contact.status == "converged":
+            p, w = contact.pressure_mpa, contact.deflection_mm
+            state = GroupState(
+                strain=-w / group.thickness_mm,
+                engaged=p > 0.0,
+                shear_active=np.zeros(len(p), dtype=bool),
+                normal_stress=-p,
+                shear_slip=None,
+                shear_stress=None,
+                energy=0.5 * float(np.sum(group.areas_mm2 * p * w)),
+            )
+            solutions.append(
+                Solution("converged", None, contact.displacement_mm, (state,), contact.iterations, (0.0,), (0.0,))
+            )
+            start = p
+        else:
+            solutions.append(Solution(contact.status, contact.message, None, None, contact.iterations))
+            start = None
+        if progress is not None:
+            progress(len(solutions), len(forces_n))
+    return solutions
+
+
 def run(request: dict, progress=None) -> dict:
     """Solve a hip_contact request; the result per the contract. ``progress(done, total)``
     is called after each frame (and each level of a cross-check: ``progress_units``)."""
@@ -190,7 +261,8 @@ def run(request: dict, progress=None) -> dict:
     articulation = articulation_for(req)
     if req.cross_check is not None:
         cross_check.check(req, articulation, frames_for(req).labels)
-    return solve_request(req, articulation, progress)
+    compliance = layer_compliance(articulation, req) if req.cartilage.foundation == "layer" else None
+    return solve_request(req, articulation, progress, compliance)
 
 
 def progress_units(req: HipRequest, frames: Frames) -> int:
@@ -198,14 +270,21 @@ def progress_units(req: HipRequest, frames: Frames) -> int:
     return len(frames.labels) + (len(cross_check.LEVELS) if req.cross_check is not None else 0)
 
 
-def solve_request(req: HipRequest, articulation: Articulation, progress=None) -> dict:
-    """The result of a checked request on its (corrected) articulation."""
+def solve_request(
+    req: HipRequest, articulation: Articulation, progress=None, compliance: LayerCompliance | None = None
+) -> dict:
+    """The result of a checked request on its (corrected) articulation; ``compliance``:
+    the ``layer`` foundation's (``layer_compliance``), made here when not given."""
     frames = frames_for(req)
     system = spring_system(articulation, req)
     options = SolverOptions(req.solver.tolerance, req.solver.max_iterations)
     total = progress_units(req, frames)
     frame_progress = None if progress is None else (lambda done, _: progress(done, total))
-    solutions = solve_frames(system, frames.forces_n, options, frame_progress)
+    if req.cartilage.foundation == "layer":
+        compliance = compliance or layer_compliance(articulation, req)
+        solutions = solve_layer_frames(system, compliance, frames.forces_n, options, frame_progress)
+    else:
+        solutions = solve_frames(system, frames.forces_n, options, frame_progress)
     result = hip_result(
         articulation, frames, solutions, __version__, req.geometry.correction, req.metrics.threshold_mpa
     )
@@ -286,6 +365,8 @@ def validate(request: dict, max_elements: int | None = None) -> dict:
     articulation = articulation_for(req)
     if req.cross_check is not None:
         cross_check.check(req, articulation, frames.labels)
+    if req.cartilage.foundation == "layer":
+        layer_fit(articulation, req)
     return {
         "analysis": "hip_contact",
         "elements": len(articulation.areas_mm2),

@@ -1,0 +1,341 @@
+"""The ``layer`` foundation: the springs coupled as a thin elastic layer bonded to bone.
+
+Winkler's springs (seed eq. 10, 13) give every element the compliance h/E' of the layer
+in confined compression, which is the layer's answer to a *uniform* pressure only. A
+bonded elastic layer of thickness h (modulus E, Poisson's ratio ν), loaded by a normal
+pressure of wavenumber ξ on its free face, deflects by
+
+    w(ξ) = (h / E') K(ξh) p(ξ),
+
+    K(t) = 2(1 − ν)² / ((1 − 2ν) t) · ((3 − 4ν) sinh 2t − 2t)
+           / ((3 − 4ν) cosh 2t + 2t² + (1 + (3 − 4ν)²) / 2),
+
+the plane-strain/axisymmetric solution for a layer on a rigid base with a frictionless
+loaded face (Johnson 1985, *Contact Mechanics*, sec. 5.9 and 13.8; the same kernel as
+Jaffar 1989, J Mech Phys Solids 37:97). K(0) = 1 (Winkler), K rises to about 2.08 at
+ξh ≈ 1.8 (a localised load lets the material flow sideways: the layer is softer than
+its springs, the overshoot DEA shows on incongruent contacts) and falls as
+2(1 − ν)²/((1 − 2ν) ξh), the half-space, for a thick layer.
+
+On the surface mesh, ξ² is the spectrum of the surface Laplacian −∇² (a finite-volume
+Laplacian over the elements: ``surface_laplacian``), so the compliance operator is
+K(h √L) applied to the element pressures. K is replaced by a short sum of resolvents,
+
+    K(t) ≈ Σ_k c_k / (1 + a_k t²),      G = (h/E') Σ_k c_k (I + a_k h² L)⁻¹,
+
+fitted to the kernel itself (never to a contact answer) over the whole spectrum the
+mesh can hold, ``kernel_fit``; each resolvent is one sparse factorisation, made once per
+geometry. ``solve_layer_contact`` then finds the pressures p ≥ 0 that close the gap
+where they act and leave it open elsewhere, with the head's three translations carrying
+the load (the complementary-energy problem, solved by the conjugate-gradient method of
+Polonsky & Keer 1999, Wear 231:206, with the load's three components in place of its
+magnitude).
+
+What is assumed: the kernel is the flat layer's. On the acetabulum (h/R ≈ 0.1) the
+curvature changes it by terms of order h/R, which are left out; distances are taken
+along the mesh. Units: mm, N, MPa.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+from numpy.typing import NDArray
+from scipy.sparse.linalg import splu
+
+FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.intp]
+
+#: The poles reach at least this t, past the kernel's maximum (t ≈ 1.8), however thin the layer.
+HUMP_T = 4.0
+#: The fit's poles are spaced by this factor in a (by its square root in t).
+POLE_RATIO = 4.0
+#: The smallest t a pole stands for: below it K is within 2 % of its Taylor series.
+SMALLEST_POLE_T = 0.25
+#: The resolvent fit's worst relative error over the mesh's spectrum must stay below this.
+FIT_TOLERANCE = 0.05
+
+
+def layer_kernel(t: FloatArray | float, poisson_ratio: float) -> FloatArray:
+    """K(ξh) (dimensionless) of the bonded layer: its compliance over the springs' h/E'.
+
+    ``t`` : ξh ≥ 0, any shape. K(0) = 1; K → 2(1 − ν)²/((1 − 2ν) t) for large t.
+    """
+    t = np.asarray(t, dtype=np.float64)
+    kappa = 3.0 - 4.0 * poisson_ratio
+    half_space = 2.0 * (1.0 - poisson_ratio) ** 2 / (1.0 - 2.0 * poisson_ratio)
+    small = t < 1e-4
+    safe = np.where(small, 1.0, np.minimum(t, 30.0))  # past t = 30 the ratio is 1 to 1e-25
+    ratio = (kappa * np.sinh(2 * safe) - 2 * safe) / (kappa * np.cosh(2 * safe) + 2 * safe**2 + (1 + kappa**2) / 2)
+    ratio = np.where(t > 30.0, 1.0, ratio)
+    taylor = 1.0 + kernel_curvature(poisson_ratio) * t**2
+    return np.where(small, taylor, half_space * ratio / np.where(small, 1.0, t))
+
+
+def kernel_curvature(poisson_ratio: float) -> float:
+    """β in K(t) = 1 + β t² + O(t⁴), the thin-layer correction to Winkler's springs:
+    β = (3 − 4ν)/(3(1 − 2ν)) − 1/(1 − ν), from the series of ``layer_kernel``
+    (2.18 at ν = 0.45; 0 at ν = 0, where a thin layer is Winkler's to second order)."""
+    nu = poisson_ratio
+    return (3.0 - 4.0 * nu) / (3.0 * (1.0 - 2.0 * nu)) - 1.0 / (1.0 - nu)
+
+
+@dataclass(frozen=True)
+class KernelFit:
+    """K(t) ≈ Σ c_k / (1 + a_k t²) on 0 ≤ t ≤ t_max.
+
+    poles : (m,) a_k (dimensionless) ; weights : (m,) c_k ; t_max : the fit's range ;
+    worst_error : the largest |approximation / K − 1| on the range."""
+
+    poles: FloatArray
+    weights: FloatArray
+    t_max: float
+    worst_error: float
+
+    def __call__(self, t: FloatArray) -> FloatArray:
+        t = np.asarray(t, dtype=np.float64)
+        return (1.0 / (1.0 + np.multiply.outer(t**2, self.poles))) @ self.weights
+
+
+def kernel_fit(poisson_ratio: float, t_max: float) -> KernelFit:
+    """The resolvent sum fitted to ``layer_kernel`` in relative least squares on
+    [0, t_max], with K(0) = 1 held exactly (a uniform pressure compresses the layer by
+    exactly p h/E', as Winkler's springs do). Poles at t_max, t_max/2, t_max/4, … down to
+    ``SMALLEST_POLE_T``. Raises ValueError when the fit is worse than ``FIT_TOLERANCE``
+    or not positive (the operator would not be a compliance)."""
+    pole_t = [max(t_max, HUMP_T)]
+    while pole_t[-1] / np.sqrt(POLE_RATIO) >= SMALLEST_POLE_T:
+        pole_t.append(pole_t[-1] / np.sqrt(POLE_RATIO))
+    poles = 1.0 / np.asarray(pole_t) ** 2
+    t = np.concatenate([np.linspace(0.0, min(1.0, t_max), 60), np.geomspace(min(1.0, t_max), max(t_max, 1.0), 240)])
+    exact = layer_kernel(t, poisson_ratio)
+    basis = 1.0 / (1.0 + np.multiply.outer(t**2, poles)) / exact[:, None]
+    # K(0) = 1 exactly: eliminate the last weight, c_m = 1 − Σ_{k<m} c_k
+    reduced = basis[:, :-1] - basis[:, -1:]
+    rhs = 1.0 - basis[:, -1]
+    head, *_ = np.linalg.lstsq(reduced, rhs, rcond=None)
+    weights = np.append(head, 1.0 - head.sum())
+    fit = KernelFit(poles, weights, float(t_max), 0.0)
+    check = np.linspace(0.0, t_max, 4001)
+    error = float(np.max(np.abs(fit(check) / layer_kernel(check, poisson_ratio) - 1.0)))
+    beyond = np.geomspace(max(t_max, 1e-3), 1e3 * max(t_max, 1.0), 400)
+    if error > FIT_TOLERANCE or np.min(fit(np.concatenate([check, beyond]))) <= 0.0:
+        raise ValueError(
+            f"the layer kernel cannot be fitted on 0..{t_max:.3g} (worst error {error:.3g}): "
+            "the mesh is too fine or too coarse for the layer's thickness"
+        )
+    return KernelFit(poles, weights, float(t_max), error)
+
+
+def surface_laplacian(vertices_mm: FloatArray, faces: IntArray) -> tuple[sp.csc_matrix, sp.csr_matrix]:
+    """The cotangent (linear finite-element) −∇² on the mesh's vertices, consistent on
+    any triangulation: its stiffness ``S`` (v, v), Σ over each triangle's corners of
+    ½ cot(opposite angle) (p_i − p_j)², and the element-to-vertex weights ``W`` (n, v),
+    a third of each element's area to each corner (mm²): the vertex lumped areas are
+    M = Wᵀ1. The rim has no flux across it (natural boundary: the layer ends there)."""
+    v = len(vertices_mm)
+    corners = vertices_mm[faces]  # (n, 3, 3)
+    stiffness_rows, stiffness_cols, stiffness_vals = [], [], []
+    for k in range(3):  # the three corners of every triangle at once
+        i, j, o = faces[:, (k + 1) % 3], faces[:, (k + 2) % 3], k
+        a = corners[:, (k + 1) % 3] - corners[:, o]
+        b = corners[:, (k + 2) % 3] - corners[:, o]
+        cot = np.einsum("ij,ij->i", a, b) / np.linalg.norm(np.cross(a, b), axis=1)
+        stiffness_rows += [i, j, i, j]
+        stiffness_cols += [j, i, i, j]
+        stiffness_vals += [-0.5 * cot, -0.5 * cot, 0.5 * cot, 0.5 * cot]
+    stiffness = sp.coo_matrix(
+        (np.concatenate(stiffness_vals), (np.concatenate(stiffness_rows), np.concatenate(stiffness_cols))), (v, v)
+    ).tocsc()
+    areas = 0.5 * np.linalg.norm(np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]), axis=1)
+    n = len(faces)
+    weights = sp.coo_matrix((np.repeat(areas / 3.0, 3), (np.repeat(np.arange(n), 3), faces.ravel())), (n, v)).tocsr()
+    return stiffness, weights
+
+
+def mesh_kernel_fit(
+    stiffness: sp.spmatrix, lumped_mm2: FloatArray, thickness_mm: float, poisson_ratio: float
+) -> KernelFit:
+    """``kernel_fit`` over the spectrum this mesh holds: t up to h √λ_max, with λ_max
+    (1/mm²) of M⁻¹S bounded by Gershgorin's max_i 2 S_ii / M_i."""
+    top = float(np.max(2.0 * stiffness.diagonal() / lumped_mm2))
+    return kernel_fit(poisson_ratio, thickness_mm * np.sqrt(top))
+
+
+class LayerCompliance:
+    """G (n, n), mm/MPa: the surface deflection w = G p (mm) of the layer under element
+    pressures p (MPa), symmetric in the area-weighted inner product, positive definite.
+
+    G = (h/E') [I + A⁻¹ Wᵀ (K(h√L) − I) M⁻¹ W]: Winkler's springs exactly (the identity,
+    element by element) plus the layer's coupling, K − I, made on the vertices, where the
+    cotangent Laplacian L = M⁻¹S is consistent (``surface_laplacian``); W moves pressures
+    to the vertices and deflections back. K(h√L) = Σ_k c_k (M + a_k h² S)⁻¹ M
+    (``kernel_fit``): m resolvents, factorised once as one block-diagonal sparse LU, so a
+    product costs one triangular solve. A uniform pressure gets exactly p h/E' (K(0) = 1);
+    a pattern finer than the vertices can hold gets Winkler's answer; and since K > 0 on
+    the whole spectrum, every eigenvalue of G is positive.
+    """
+
+    def __init__(
+        self,
+        vertices_mm: FloatArray,
+        faces: IntArray,
+        areas_mm2: FloatArray,
+        thickness_mm: float,
+        youngs_modulus_mpa: float,
+        poisson_ratio: float,
+    ) -> None:
+        self.areas_mm2 = np.asarray(areas_mm2, dtype=np.float64)
+        nu = poisson_ratio
+        self.winkler_mm_per_mpa = thickness_mm * (1 + nu) * (1 - 2 * nu) / (youngs_modulus_mpa * (1 - nu))  # h/E'
+        stiffness, self._weights = surface_laplacian(vertices_mm, faces)
+        self._lumped = np.asarray(self._weights.sum(axis=0)).ravel()
+        self.fit = mesh_kernel_fit(stiffness, self._lumped, thickness_mm, poisson_ratio)
+        lumped = sp.diags(self._lumped)
+        blocks = [lumped + a * thickness_mm**2 * stiffness for a in self.fit.poles]
+        # MMD on AᵀA: the fastest triangular solves measured on the typical hip
+        self._factor = splu(sp.block_diag(blocks, format="csc"), permc_spec="MMD_ATA")
+        self._count = len(self.fit.poles)
+
+    def __call__(self, pressure: FloatArray) -> FloatArray:
+        """w = G p for p (n,) or (n, r) MPa: (n,) or (n, r) mm."""
+        vertex_load = self._weights.T @ pressure  # W p: (v,) or (v, r), N
+        stacked = self._factor.solve(np.concatenate([vertex_load] * self._count))
+        parts = stacked.reshape((self._count, len(self._lumped), *pressure.shape[1:]))
+        coupled = np.tensordot(self.fit.weights, parts, axes=1) - vertex_load / self._lumped.reshape(
+            (-1,) + (1,) * (pressure.ndim - 1)
+        )  # (K − I) M⁻¹ W p, at the vertices
+        correction = (self._weights @ coupled) / self.areas_mm2.reshape((-1,) + (1,) * (pressure.ndim - 1))
+        return self.winkler_mm_per_mpa * (pressure + correction)
+
+
+@dataclass(frozen=True, eq=False)
+class LayerContact:
+    """A layer contact's equilibrium (or why there is none).
+
+    status : converged | not_converged ; message : why not (None when converged)
+    pressure_mpa : (n,) ≥ 0 ; deflection_mm : (n,) the layer's compression w = G p
+    displacement_mm : (3,) the head's translation u ; iterations : CG steps
+    gap_mm : (n,) the gap left after deformation, s = w + N u + g (0 where p > 0)
+    """
+
+    status: str
+    message: str | None
+    pressure_mpa: FloatArray
+    deflection_mm: FloatArray
+    displacement_mm: FloatArray
+    gap_mm: FloatArray
+    iterations: int
+
+
+def _rigid_fit(normals: FloatArray, weights: FloatArray, gap: FloatArray, active: NDArray[np.bool_]) -> FloatArray:
+    """The translation u (3,) that best closes ``gap`` over the active elements:
+    min Σ_active A_i (gap_i + n_i·u)² (the Lagrange multiplier of the force balance)."""
+    rows = normals[active]
+    w = weights[active]
+    matrix = (rows * w[:, None]).T @ rows
+    return -np.linalg.lstsq(matrix, (rows * w[:, None]).T @ gap[active], rcond=None)[0]
+
+
+def solve_layer_contact(
+    compliance: LayerCompliance,
+    normals: FloatArray,
+    gaps_mm: FloatArray,
+    load_n: FloatArray,
+    start_mpa: FloatArray,
+    tolerance: float,
+    max_iterations: int,
+) -> LayerContact:
+    """Pressures p ≥ 0 (MPa) and the head's translation u (mm) such that the deformed gap
+    s = G p + N u + g is zero where p > 0 and ≥ 0 elsewhere, and the springs balance the
+    load: −Σ A_i p_i n_i = R (the sign of the Winkler springs, ``springs.group_force``).
+
+    normals : (n, 3) unit rows (the spring directions) ; gaps_mm : (n,) ; load_n : (3,)
+    start_mpa : (n,) a first guess (the Winkler pressures, or the previous frame's)
+    tolerance : the relative change of the pressures (area-weighted) that ends the
+        iteration; the answer then also meets the force balance to round-off.
+
+    The method: conjugate gradients on the complementary energy ½ pᵀA G p + pᵀA g over
+    p ≥ 0 (Polonsky & Keer 1999). Their scalar load (mean gap removed, pressures
+    scaled) becomes a vector one here: the gap's best rigid fit ``_rigid_fit`` is
+    removed, and the pressures are corrected by p_i (1 + n_i·c), which keeps zeros zero,
+    to carry the three load components.
+    """
+    areas = compliance.areas_mm2
+    target = -np.asarray(load_n, dtype=np.float64)  # Σ A p n must equal −R
+    scale = float(np.linalg.norm(target))
+    p = np.maximum(np.asarray(start_mpa, dtype=np.float64), 0.0)
+
+    def balanced(p: FloatArray) -> FloatArray | None:
+        """p corrected multiplicatively to carry the load, or None when it cannot."""
+        for _ in range(4):
+            force = (areas * p) @ normals
+            if np.linalg.norm(force - target) <= 1e-13 * scale:
+                return p
+            weighted = normals * (areas * p)[:, None]
+            # least squares: on a flat surface every normal is the same, the matrix rank 1
+            c = np.linalg.lstsq(weighted.T @ normals, target - force, rcond=None)[0]
+            p = p * np.maximum(1.0 + normals @ c, 0.0)
+        force = (areas * p) @ normals
+        return p if np.linalg.norm(force - target) <= 1e-9 * scale else None
+
+    if not np.any(p > 0):
+        p = np.maximum(-(normals @ np.linalg.lstsq(normals * areas[:, None], target, rcond=None)[0]), 0.0)
+    p = balanced(p)
+    if p is None:
+        return LayerContact("not_converged", "no contact can carry the load", *_empty(len(areas)), 0)
+    direction = np.zeros_like(p)
+    previous_norm = 1.0
+    conjugate = False
+    w = compliance(p)
+    for iteration in range(1, max_iterations + 1):
+        active = p > 0.0
+        gap = w + gaps_mm
+        u = _rigid_fit(normals, areas, gap, active)
+        s = gap + normals @ u
+        norm = float(np.sum(areas[active] * s[active] ** 2))
+        direction = np.where(active, s + (norm / previous_norm if conjugate else 0.0) * direction, 0.0)
+        # carrying no force: after a change of the contact set the old direction may
+        direction = np.where(active, direction + normals @ _rigid_fit(normals, areas, direction, active), 0.0)
+        previous_norm = norm
+        compliance_of_direction = compliance(direction)
+        q = compliance_of_direction + normals @ _rigid_fit(normals, areas, compliance_of_direction, active)
+        curvature = float(np.sum(areas * q * direction))
+        if curvature <= 0.0:
+            break
+        step = float(np.sum(areas * s * direction)) / curvature
+        before = p
+        stepped = p - step * direction
+        overlap = (~active) & (s < 0.0)
+        conjugate = not np.any(overlap)
+        if conjugate and np.all(stepped >= 0.0):
+            # The step keeps every pressure and (its direction carries no force) the load:
+            # the deflection follows from the product already made, w − τ G t.
+            p = stepped
+            w = w - step * compliance_of_direction
+        else:
+            p = balanced(np.where(overlap, -step * s, np.maximum(stepped, 0.0)))
+            if p is None:
+                break
+            w = compliance(p)
+        change = float(np.sum(areas * np.abs(p - before))) / scale
+        if change <= tolerance:
+            p = balanced(p)  # the steps' round-off, taken out of the load carried
+            if p is None:
+                break
+            w = compliance(p)  # afresh: the updates' round-off does not reach the answer
+            gap = w + gaps_mm
+            u = _rigid_fit(normals, areas, gap, p > 0.0)
+            return LayerContact("converged", None, p, w, u, gap + normals @ u, iteration)
+    return LayerContact(
+        "not_converged",
+        f"the layer contact did not settle within {max_iterations} iterations (tolerance {tolerance:g})",
+        *_empty(len(areas)),
+        max_iterations,
+    )
+
+
+def _empty(n: int) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    return np.zeros(n), np.zeros(n), np.zeros(3), np.zeros(n)
