@@ -10,40 +10,57 @@ pressure of wavenumber ξ on its free face, deflects by
     K(t) = 2(1 − ν)² / ((1 − 2ν) t) · ((3 − 4ν) sinh 2t − 2t)
            / ((3 − 4ν) cosh 2t + 2t² + (1 + (3 − 4ν)²) / 2),
 
-the plane-strain/axisymmetric solution for a layer on a rigid base with a frictionless
-loaded face (Johnson 1985, *Contact Mechanics*, sec. 5.9 and 13.8; the same kernel as
-Jaffar 1989, J Mech Phys Solids 37:97). K(0) = 1 (Winkler), K rises to about 2.08 at
+the classical solution for a layer on a rigid base with a frictionless loaded face (by
+Fourier transform of Navier's equations; ``tests/test_layer.py`` checks it against its
+thin and thick limits and against an independent solution, the spherical shell's, as
+the shell's radius grows). K(0) = 1 (Winkler), K rises to about 2.08 at
 ξh ≈ 1.8 (a localised load lets the material flow sideways: the layer is softer than
 its springs, the overshoot DEA shows on incongruent contacts) and falls as
 2(1 − ν)²/((1 − 2ν) ξh), the half-space, for a thick layer.
 
-On the surface mesh, ξ² is the spectrum of the surface Laplacian −∇² (a finite-volume
-Laplacian over the elements: ``surface_laplacian``), so the compliance operator is
-K(h √L) applied to the element pressures. K is replaced by a short sum of resolvents,
+On the surface mesh, ξ² is the spectrum of the surface Laplacian −∇² (the cotangent
+Laplacian on the vertices: ``surface_laplacian``), so the layer's coupling is K(h √L).
+K is replaced by a short sum of resolvents,
 
-    K(t) ≈ Σ_k c_k / (1 + a_k t²),      G = (h/E') Σ_k c_k (I + a_k h² L)⁻¹,
+    K(t) ≈ Σ_k c_k / (1 + a_k t²),
 
 fitted to the kernel itself (never to a contact answer) over the whole spectrum the
-mesh can hold, ``kernel_fit``; each resolvent is one sparse factorisation, made once per
-geometry. ``solve_layer_contact`` then finds the pressures p ≥ 0 that close the gap
-where they act and leave it open elsewhere, with the head's three translations carrying
-the load (the complementary-energy problem, solved by the conjugate-gradient method of
-Polonsky & Keer 1999, Wear 231:206, with the load's three components in place of its
-magnitude).
+mesh can hold (``kernel_fit``). Each resolvent is one sparse factorisation, made once
+per geometry.
 
-What is assumed: the kernel is the flat layer's. On the acetabulum (h/R ≈ 0.1) the
-curvature changes it by terms of order h/R, which are left out; distances are taken
-along the mesh. Units: mm, N, MPa.
+The kernel is the infinite layer's. The cartilage ends at its rim (and at the notch) in
+a free edge, where the nearly incompressible layer escapes sideways: under a uniform
+pressure the edge sinks 3.6 times as far as its springs say (ν = 0.45), 2.4 times at
+half a thickness in, 1.3 times at two. That excess f(s) is the plane-strain solution of
+the bonded layer's edge, solved once (``dea_engine.fe.free_edge``) and tabulated
+(``free_edge_excess``). Behind each rim edge it acts on the strip of elements that
+shares its bulge (``LayerCompliance.edge_bulge``). It is the continuum's reason for
+shedding a rim's load inward, where Winkler's springs carry it to the edge.
+
+``solve_layer_contact`` then finds the pressures p ≥ 0 that close the gap where they act
+and leave it open elsewhere, with the head's three translations carrying the load. This
+is the complementary-energy problem, solved by the conjugate-gradient method of
+Polonsky & Keer 1999 (Wear 231:206), with the load's three components in place of its
+magnitude.
+
+What is assumed: the kernel is the flat layer's. The socket's curvature changes it by
+terms of order h/R (on the 25 mm socket the exact spherical-shell compliance of the
+cos θ mode, relative to the uniform one, is 1.034 where the flat kernel says 1.048),
+and these are left out. Distances are taken along the mesh; the edge's bulge is one
+mode a strip, exact for a pressure uniform near the edge. Units: mm, N, MPa.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
 
 import numpy as np
 import scipy.sparse as sp
 from numpy.typing import NDArray
 from scipy.sparse.linalg import splu
+from scipy.spatial import cKDTree
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]
@@ -56,6 +73,8 @@ POLE_RATIO = 4.0
 SMALLEST_POLE_T = 0.25
 #: The resolvent fit's worst relative error over the mesh's spectrum must stay below this.
 FIT_TOLERANCE = 0.05
+#: The free edge's excess compliance f(s; ν), solved once by ``dea_engine.fe.free_edge``.
+FREE_EDGE_TABLE = Path(__file__).resolve().parent / "data" / "free_edge_compliance.csv"
 
 
 def layer_kernel(t: FloatArray | float, poisson_ratio: float) -> FloatArray:
@@ -102,8 +121,8 @@ class KernelFit:
 def kernel_fit(poisson_ratio: float, t_max: float) -> KernelFit:
     """The resolvent sum fitted to ``layer_kernel`` in relative least squares on
     [0, t_max], with K(0) = 1 held exactly (a uniform pressure compresses the layer by
-    exactly p h/E', as Winkler's springs do). Poles at t_max, t_max/2, t_max/4, … down to
-    ``SMALLEST_POLE_T``. Raises ValueError when the fit is worse than ``FIT_TOLERANCE``
+    exactly p h/E', as Winkler's springs do). Poles at T, T/2, T/4, … down to
+    ``SMALLEST_POLE_T``, T = max(t_max, ``HUMP_T``). Raises ValueError when the fit is worse than ``FIT_TOLERANCE``
     or not positive (the operator would not be a compliance)."""
     pole_t = [max(t_max, HUMP_T)]
     while pole_t[-1] / np.sqrt(POLE_RATIO) >= SMALLEST_POLE_T:
@@ -155,6 +174,58 @@ def surface_laplacian(vertices_mm: FloatArray, faces: IntArray) -> tuple[sp.csc_
     return stiffness, weights
 
 
+@lru_cache(maxsize=1)
+def _free_edge_table() -> tuple[FloatArray, FloatArray, FloatArray]:
+    """(ν (a,), s (b,), ln(1 + f) (a, b)) from ``FREE_EDGE_TABLE``."""
+    data = np.loadtxt(FREE_EDGE_TABLE, delimiter=",", comments="#", skiprows=2)
+    ratios, distances = np.unique(data[:, 0]), np.unique(data[:, 1])
+    return ratios, distances, np.log1p(data[:, 2].reshape(len(ratios), len(distances)))
+
+
+def free_edge_excess(distance_over_thickness: FloatArray, poisson_ratio: float) -> FloatArray:
+    """f (the distances' shape, dimensionless): how much more than p h/E' a layer sinks
+    under a uniform pressure at that distance from a free edge (in thicknesses), from
+    the plane-strain solution of ``dea_engine.fe.free_edge``; 0 past the table's last
+    distance (12 thicknesses, where f < 1e-3). Linear in the distance and in ln(1 + f)
+    between the table's Poisson's ratios; ValueError outside them (0 to 0.495)."""
+    ratios, distances, log_excess = _free_edge_table()
+    if not ratios[0] <= poisson_ratio <= ratios[-1]:
+        raise ValueError(
+            f"the free edge is tabulated for Poisson's ratios {ratios[0]:g} to {ratios[-1]:g}, not {poisson_ratio:g}"
+        )
+    k = min(int(np.searchsorted(ratios, poisson_ratio, side="right")) - 1, len(ratios) - 2)
+    weight = (poisson_ratio - ratios[k]) / (ratios[k + 1] - ratios[k])
+    row = np.expm1((1 - weight) * log_excess[k] + weight * log_excess[k + 1])
+    return np.interp(distance_over_thickness, distances, row, right=0.0)
+
+
+def rim_distances(
+    vertices_mm: FloatArray, faces: IntArray, thickness_mm: float
+) -> tuple[FloatArray, FloatArray, IntArray]:
+    """Distances (mm) from each element's centroid (n,) and corners (n, 3) to the mesh's
+    free edge (its boundary edges: the rim, a notch), inf past 12 thicknesses, and the
+    boundary edge nearest each centroid (n,), -1 where none is that near. The edge is
+    sampled every h/20, so a distance is within h/40 of the exact one."""
+    edges = np.sort(faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
+    unique, counts = np.unique(edges, axis=0, return_counts=True)
+    rim = unique[counts == 1]
+    n = len(faces)
+    if not len(rim):  # a closed surface has no free edge
+        return np.full(n, np.inf), np.full((n, 3), np.inf), np.full(n, -1, dtype=np.intp)
+    start, end = vertices_mm[rim[:, 0]], vertices_mm[rim[:, 1]]
+    pieces = np.maximum(np.ceil(np.linalg.norm(end - start, axis=1) / (thickness_mm / 20.0)), 1).astype(np.intp)
+    owner = np.repeat(np.arange(len(rim)), pieces + 1)
+    first = np.concatenate([[0], np.cumsum(pieces + 1)[:-1]])
+    fraction = (np.arange(len(owner)) - first[owner]) / pieces[owner]
+    samples = start[owner] + fraction[:, None] * (end - start)[owner]
+    tree = cKDTree(samples)
+    reach = 12.0 * thickness_mm
+    centre, nearest = tree.query(vertices_mm[faces].mean(axis=1), distance_upper_bound=reach)
+    corner, _ = tree.query(vertices_mm, distance_upper_bound=reach)
+    edge = np.where(np.isfinite(centre), owner[np.minimum(nearest, len(owner) - 1)], -1)
+    return centre, corner[faces], edge
+
+
 def mesh_kernel_fit(
     stiffness: sp.spmatrix, lumped_mm2: FloatArray, thickness_mm: float, poisson_ratio: float
 ) -> KernelFit:
@@ -168,14 +239,19 @@ class LayerCompliance:
     """G (n, n), mm/MPa: the surface deflection w = G p (mm) of the layer under element
     pressures p (MPa), symmetric in the area-weighted inner product, positive definite.
 
-    G = (h/E') [I + A⁻¹ Wᵀ (K(h√L) − I) M⁻¹ W]: Winkler's springs exactly (the identity,
-    element by element) plus the layer's coupling, K − I, made on the vertices, where the
-    cotangent Laplacian L = M⁻¹S is consistent (``surface_laplacian``); W moves pressures
-    to the vertices and deflections back. K(h√L) = Σ_k c_k (M + a_k h² S)⁻¹ M
-    (``kernel_fit``): m resolvents, factorised once as one block-diagonal sparse LU, so a
-    product costs one triangular solve. A uniform pressure gets exactly p h/E' (K(0) = 1);
-    a pattern finer than the vertices can hold gets Winkler's answer; and since K > 0 on
-    the whole spectrum, every eigenvalue of G is positive.
+    G = (h/E') [I + A⁻¹ Wᵀ (K(h√L) − I) M⁻¹ W + B]:
+
+    * I, Winkler's springs, element by element;
+    * the layer's coupling K − I, made on the vertices, where the cotangent Laplacian
+      L = M⁻¹S is consistent (``surface_laplacian``); W moves pressures to the vertices
+      and deflections back. K(h√L) = Σ_k c_k (M + a_k h² S)⁻¹ M (``kernel_fit``): m
+      resolvents, factorised once as one block-diagonal sparse LU, so a product costs
+      one triangular solve;
+    * B, the free edge's bulge (``edge_bulge``).
+
+    Far from an edge a uniform pressure gets exactly p h/E' (K(0) = 1), and a pattern
+    finer than the vertices can hold gets Winkler's answer. K > 0 on the whole spectrum
+    and B is positive semi-definite, so every eigenvalue of G is positive.
     """
 
     def __init__(
@@ -193,6 +269,20 @@ class LayerCompliance:
         stiffness, self._weights = surface_laplacian(vertices_mm, faces)
         self._lumped = np.asarray(self._weights.sum(axis=0)).ravel()
         self.fit = mesh_kernel_fit(stiffness, self._lumped, thickness_mm, poisson_ratio)
+        # The free edge's excess f, averaged over each element (centroid ½, corners ⅙
+        # each), and the strip of elements behind each rim edge that shares its bulge
+        centre, corners, strip = rim_distances(vertices_mm, faces, thickness_mm)
+        self.edge_excess = (
+            0.5 * free_edge_excess(centre / thickness_mm, nu)
+            + free_edge_excess(corners / thickness_mm, nu).sum(axis=1) / 6.0
+        )
+        near = np.flatnonzero((strip >= 0) & (self.edge_excess > 0))
+        weight = self.edge_excess[near] * self.areas_mm2[near]  # f_j A_j, mm²
+        strips = sp.coo_matrix((weight, (strip[near], near)), (int(strip.max()) + 1 if near.size else 0, len(faces)))
+        self._strips = strips.tocsr()  # (rim edges, n): Σ_j f_j A_j p_j over a strip
+        self._strip_of = np.where(self.edge_excess > 0, strip, 0)
+        strip_weight = np.asarray(self._strips.sum(axis=1)).ravel()
+        self._strip_weight = np.where(strip_weight > 0, strip_weight, 1.0)
         lumped = sp.diags(self._lumped)
         blocks = [lumped + a * thickness_mm**2 * stiffness for a in self.fit.poles]
         # MMD on AᵀA: the fastest triangular solves measured on the typical hip
@@ -201,14 +291,24 @@ class LayerCompliance:
 
     def __call__(self, pressure: FloatArray) -> FloatArray:
         """w = G p for p (n,) or (n, r) MPa: (n,) or (n, r) mm."""
+        shape = (-1,) + (1,) * (pressure.ndim - 1)  # a column per right-hand side
         vertex_load = self._weights.T @ pressure  # W p: (v,) or (v, r), N
         stacked = self._factor.solve(np.concatenate([vertex_load] * self._count))
         parts = stacked.reshape((self._count, len(self._lumped), *pressure.shape[1:]))
-        coupled = np.tensordot(self.fit.weights, parts, axes=1) - vertex_load / self._lumped.reshape(
-            (-1,) + (1,) * (pressure.ndim - 1)
-        )  # (K − I) M⁻¹ W p, at the vertices
-        correction = (self._weights @ coupled) / self.areas_mm2.reshape((-1,) + (1,) * (pressure.ndim - 1))
-        return self.winkler_mm_per_mpa * (pressure + correction)
+        # (K − I) M⁻¹ W p at the vertices, then back to the elements
+        coupled = np.tensordot(self.fit.weights, parts, axes=1) - vertex_load / self._lumped.reshape(shape)
+        correction = (self._weights @ coupled) / self.areas_mm2.reshape(shape)
+        return self.winkler_mm_per_mpa * (pressure + correction + self.edge_bulge(pressure))
+
+    def edge_bulge(self, pressure: FloatArray) -> FloatArray:
+        """The free edge's excess deflection over h/E' (the pressure's shape): in each strip
+        behind a rim edge, f_i Σ_j f_j A_j p_j / Σ_j f_j A_j. A uniform pressure gets
+        exactly f_i, the edge problem's answer (``free_edge_excess``); a pressure that
+        stays clear of the edge gets almost nothing, as the layer there is unloaded and
+        has nothing to push out. Symmetric and positive semi-definite (one rank a strip)."""
+        shape = (-1,) + (1,) * (pressure.ndim - 1)
+        mean = (self._strips @ pressure) / self._strip_weight.reshape(shape)  # f-weighted, per strip
+        return self.edge_excess.reshape(shape) * mean[self._strip_of]
 
 
 @dataclass(frozen=True, eq=False)
@@ -232,11 +332,17 @@ class LayerContact:
 
 def _rigid_fit(normals: FloatArray, weights: FloatArray, gap: FloatArray, active: NDArray[np.bool_]) -> FloatArray:
     """The translation u (3,) that best closes ``gap`` over the active elements:
-    min Σ_active A_i (gap_i + n_i·u)² (the Lagrange multiplier of the force balance)."""
-    rows = normals[active]
-    w = weights[active]
-    matrix = (rows * w[:, None]).T @ rows
-    return -np.linalg.lstsq(matrix, (rows * w[:, None]).T @ gap[active], rcond=None)[0]
+    min Σ_active A_i (gap_i + n_i·u)² (the Lagrange multiplier of the force balance).
+    Directions no active normal has (every normal alike on a flat patch) get no motion:
+    the minimum-norm answer, from the eigenvalues of the 3 × 3 normal matrix."""
+    w = np.where(active, weights, 0.0)
+    weighted = normals * w[:, None]
+    values, vectors = np.linalg.eigh(weighted.T @ normals)
+    kept = values > 1e-12 * max(values[-1], 0.0)
+    if not kept.any():
+        return np.zeros(3)
+    rhs = vectors.T @ (weighted.T @ gap)
+    return -(vectors[:, kept] @ (rhs[kept] / values[kept]))
 
 
 def solve_layer_contact(

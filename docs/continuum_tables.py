@@ -7,16 +7,18 @@ date printed). Runs in a few minutes on 2 cores.
 from __future__ import annotations
 
 import datetime
+import json
 import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
 
-from dea_engine import run
-from tests.test_continuum import hemisphere, sphere_on_flat_layer
+from dea_engine import run  # noqa: E402
+from tests.test_continuum import hemisphere, sphere_on_flat_layer  # noqa: E402
 
 
 def hemisphere_table() -> None:
@@ -56,13 +58,49 @@ def flat_layer_table(grid: int) -> None:
         )
 
 
+def layered(request: dict) -> dict:
+    return {**request, "cartilage": {**request.get("cartilage", {"model": "linear"}), "foundation": "layer"}}
+
+
+def layer_hemisphere_table() -> None:
+    """The congruent hemisphere on the ``layer`` foundation, against Winkler and the FE."""
+    print(
+        "| load off the axis | layer peak (MPa) | FE peak (MPa) | layer − FE, peak "
+        "| layer − FE, area | layer − Winkler, peak |"
+    )
+    print("|---|---|---|---|---|---|")
+    for tilt in (0.0, 5.0, 10.0, 20.0, 30.0):
+        req = hemisphere(tilt, 2.0)
+        winkler = run({k: v for k, v in req.items() if k != "cross_check"})["summary"]["peak_pressure_mpa"]
+        out = run(layered(req))
+        fe, peak = out["cross_check"], out["summary"]["peak_pressure_mpa"]
+        print(
+            f"| {tilt:g}° | {peak:.4f} | {fe['peak_pressure_mpa']:.4f} | {fe['peak_difference_percent']:+.2f} % | "
+            f"{fe['area_difference_percent']:+.2f} % | {100 * (peak / winkler - 1):+.2f} % |"
+        )
+
+
+def layer_hip_line() -> None:
+    """The typical hip's walking peak on both foundations, each against the FE."""
+    req = json.loads((ROOT / "examples" / "typical_hip_radiograph.json").read_text())
+    req["loads"]["frames"] = "peak"
+    req["cross_check"] = {"method": "fe"}
+    for name, request in (("winkler", req), ("layer", layered(req))):
+        out = run(request)
+        fe, summary = out["cross_check"], out["summary"]
+        print(
+            f"- typical hip, {name}: peak {summary['peak_pressure_mpa']:.3f} MPa ({summary['peak_region']}), "
+            f"FE {fe['peak_pressure_mpa']:.3f}; {name} − FE {fe['peak_difference_percent']:+.1f} % in peak, "
+            f"{fe['area_difference_percent']:+.1f} % in area"
+        )
+
+
 def layer_table(grid: int) -> None:
     """The same spheres on flat layers on the ``layer`` foundation, each against its FE."""
     print("| h (mm) | h/a (FE) | layer peak (MPa) | FE peak (MPa) | layer − FE, peak | layer − FE, area | time |")
     print("|---|---|---|---|---|---|---|")
     for h in (0.1, 0.25, 0.5, 1.0, 2.66, 5.0, 9.0):
-        request = sphere_on_flat_layer(h, n=grid)
-        request["cartilage"]["foundation"] = "layer"
+        request = layered(sphere_on_flat_layer(h, n=grid))
         started = time.perf_counter()
         out = run(request)
         fe = out["cross_check"]
@@ -77,7 +115,11 @@ def layer_table(grid: int) -> None:
 if __name__ == "__main__":
     if "--layer" in sys.argv:
         print(f"measured {datetime.date.today()} with `python docs/continuum_tables.py --layer`\n")
+        layer_hemisphere_table()
+        print()
         layer_table(25)
+        print()
+        layer_hip_line()
         sys.exit()
     print(f"measured {datetime.date.today()} with `python docs/continuum_tables.py`\n")
     hemisphere_table()

@@ -2,10 +2,11 @@
 
 Closed forms: the bonded layer's kernel meets Winkler (K = 1) in the thin limit and the
 Boussinesq half-space in the thick one; a uniform pressure compresses the layer by
-exactly p h/E'; a cosine pressure on a flat layer is deflected by K(ξh) h/E'. Against
-the FE twin: a sphere on a flat bonded layer within 10 % in peak and area where
-Winkler is 35 % off. Conservation: the pressures balance the load, none pulls, no
-element is penetrated.
+exactly p h/E' away from a free edge; a cosine pressure on a flat layer is deflected by
+K(ξh) h/E'; the free edge's table is the plane-strain solution it says it is. Against
+the FE twin: a sphere on a flat bonded layer within 10 % in peak and area where Winkler
+is 35 % off; the congruent hemisphere and the typical hip, where the free rim decides.
+Conservation: the pressures balance the load, none pulls, no element is penetrated.
 """
 
 from __future__ import annotations
@@ -22,9 +23,11 @@ from dea_engine.hip import analysis
 from dea_engine.layer import (
     FIT_TOLERANCE,
     LayerCompliance,
+    free_edge_excess,
     kernel_curvature,
     kernel_fit,
     layer_kernel,
+    rim_distances,
     solve_layer_contact,
     surface_laplacian,
 )
@@ -54,6 +57,48 @@ def test_the_kernel_is_winkler_when_thin_and_the_half_space_when_thick(nu):
         np.testing.assert_allclose(layer_kernel(t, nu), xi_h_compliance, rtol=1e-9)
 
 
+def shell_compliance(degree_term: float, loaded_mm: float, bonded_mm: float, nu: float) -> float:
+    """The radial compliance (mm/MPa over E = 1) of a spherical shell bonded at radius
+    ``bonded_mm`` and pressed by p Y_l (no shear) at ``loaded_mm``, for l(l + 1) =
+    ``degree_term``: Navier's equations solved exactly by the four solutions ∇(r^n Y)
+    and r²∇(r^n Y) + α r r^n Y, n = l and −l−1, α = −((4n+2)(1−2ν) + 2n)/(n + 5 − 4ν)."""
+    lam, mu = nu / ((1 + nu) * (1 - 2 * nu)), 1 / (2 * (1 + nu))
+    degree = (-1 + np.sqrt(1 + 4 * degree_term)) / 2
+
+    def radial(kind: int, n: float, r: float):  # U, V, dU/dr, dV/dr, radii over loaded_mm
+        x = r / loaded_mm
+        if kind == 0:
+            return (
+                n * x ** (n - 1),
+                x ** (n - 1),
+                n * (n - 1) * x ** (n - 2) / loaded_mm,
+                (n - 1) * x ** (n - 2) / loaded_mm,
+            )
+        a = -((4 * n + 2) * (1 - 2 * nu) + 2 * n) / (n + 5 - 4 * nu)
+        return (n + a) * x ** (n + 1), x ** (n + 1), (n + a) * (n + 1) * x**n / loaded_mm, (n + 1) * x**n / loaded_mm
+
+    kinds = [(0, degree), (1, degree), (0, -degree - 1), (1, -degree - 1)]
+    outer = [radial(k, n, bonded_mm) for k, n in kinds]
+    inner = [radial(k, n, loaded_mm) for k, n in kinds]
+    r = loaded_mm
+    normal = [lam * (du + 2 * u / r - degree_term * v / r) + 2 * mu * du for u, v, du, dv in inner]
+    shear = [mu * (dv - v / r + u / r) for u, v, du, dv in inner]
+    matrix = np.array([[o[0] for o in outer], [o[1] for o in outer], normal, shear])
+    c = np.linalg.solve(matrix, [0.0, 0.0, -1.0, 0.0])
+    return float(sum(ci * i[0] for ci, i in zip(c, inner, strict=True)))
+
+
+@pytest.mark.parametrize("xi_h", [0.3, 1.0, 2.0, 5.0])
+def test_the_kernel_is_the_flat_limit_of_the_spherical_shell(xi_h):
+    """An independent solution: a spherical shell of thickness h bonded outside, pressed
+    inside by a degree-l harmonic; as its radius grows at ξ = √(l(l+1))/R, it becomes the
+    flat layer (measured: within 2e-5 at R = 10⁴ h)."""
+    h, radius = 1.0, 1e4
+    e_prime = (1 - NU) / ((1 + NU) * (1 - 2 * NU))
+    shell = shell_compliance((xi_h / h * radius) ** 2, radius, radius + h, NU) * e_prime / h
+    np.testing.assert_allclose(shell, layer_kernel(xi_h, NU), rtol=1e-4)
+
+
 def test_the_kernel_softens_localised_loads_most_near_xi_h_of_two():
     t = np.linspace(0.0, 10.0, 2001)
     k = layer_kernel(t, NU)
@@ -81,10 +126,41 @@ def flat_compliance(n: int, half_mm: float, h: float) -> tuple[LayerCompliance, 
     return LayerCompliance(vertices, faces, areas, h, E, NU), centroids, areas
 
 
-def test_a_uniform_pressure_compresses_the_layer_by_p_h_over_e_prime():
-    h = 2.0
-    compliance, _, areas = flat_compliance(21, 10.0, h)
-    np.testing.assert_allclose(compliance(np.full(len(areas), 0.7)), 0.7 * h / E_PRIME, rtol=1e-10)
+def test_a_uniform_pressure_compresses_the_layer_by_p_h_over_e_prime_away_from_the_edge():
+    """Confined compression (Winkler's own answer) where no free edge is within 12 h; the
+    edge's excess, element by element, elsewhere; nothing else."""
+    h = 0.5
+    compliance, centroids, areas = flat_compliance(41, 10.0, h)
+    w = compliance(np.full(len(areas), 0.7))
+    np.testing.assert_allclose(w, 0.7 * h / E_PRIME * (1 + compliance.edge_excess), rtol=1e-10)
+    inner = np.max(np.abs(centroids[:, [0, 2]]), axis=1) < 10.0 - 12 * h - 1.0
+    assert inner.sum() > 100
+    np.testing.assert_allclose(w[inner], 0.7 * h / E_PRIME, rtol=1e-10)
+    rim = np.max(np.abs(centroids[:, [0, 2]]), axis=1) > 10.0 - 0.5
+    assert np.all(compliance.edge_excess[rim] > 1.0)  # an element on the edge sinks > twice as far
+
+
+def test_the_free_edge_table_is_the_plane_strain_solution():
+    """A fresh solve of the edge problem on half the table's elements agrees with the
+    table within 1 %; ν = 0 has no edge effect at all (confined compression makes no
+    lateral stress then); the excess falls to nothing far from the edge."""
+    from dea_engine.fe.free_edge import edge_profile
+
+    s, f = edge_profile(NU, along=120, through=12)
+    table = free_edge_excess(s[s <= 12], NU)
+    np.testing.assert_allclose(table, f[s <= 12], atol=0.01 * f[0])
+    assert 2.4 < table[0] < 2.7  # 2.56: the edge sinks 3.6 times as far as the springs say
+    np.testing.assert_allclose(free_edge_excess(np.linspace(0, 12, 50), 0.0), 0.0, atol=1e-9)
+    assert free_edge_excess(np.array([11.9]), NU)[0] < 1e-3 and free_edge_excess(np.array([12.5]), NU)[0] == 0.0
+
+
+def test_the_distance_to_the_rim_is_measured_along_the_surface():
+    vertices, faces = flat_surface(11, 5.0, 0.0)
+    centre, corners, _ = rim_distances(vertices, faces, 1.0)
+    centroids = vertices[faces].mean(axis=1)
+    exact = 5.0 - np.max(np.abs(centroids[:, [0, 2]]), axis=1)
+    np.testing.assert_allclose(centre, exact, atol=1.0 / 40)
+    assert corners.min() == 0.0
 
 
 def test_the_compliance_is_symmetric_and_positive_definite():
@@ -105,7 +181,7 @@ def test_a_cosine_pressure_is_deflected_by_the_kernel(wavelength_mm):
     compliance, centroids, _ = flat_compliance(81, half, h)
     xi = 2 * np.pi / wavelength_mm
     p = np.cos(xi * (centroids[:, 0] + half))
-    w = compliance(p)
+    w = compliance(p) - compliance.edge_bulge(p) * h / E_PRIME  # the coupling alone, not the edge's part
     expected = layer_kernel(xi * h, NU) * h / E_PRIME * p
     assert np.max(np.abs(w - expected)) <= 0.05 * np.max(np.abs(expected)), wavelength_mm
     winkler = h / E_PRIME * p
@@ -123,7 +199,8 @@ def test_the_laplacian_has_no_flux_across_the_rim():
 @pytest.mark.parametrize("h", [0.25, 2.66])
 def test_a_sphere_on_a_flat_layer_follows_the_continuum(h):
     """Winkler is 4 % (h 0.25) and 35 % (h 2.66) above the FE peak here (docs/continuum.md);
-    the layer is within 10 % in peak and area (measured: 0.0 % and −0.3 % in peak)."""
+    the layer is within 10 % in peak and area (measured +0.2 % and +0.8 % in peak, +0.6 %
+    and +6.7 % in area)."""
     out = run(layered(sphere_on_flat_layer(h)))
     fe = out["cross_check"]
     assert fe["status"] == "converged"
@@ -139,17 +216,37 @@ def test_in_the_thin_limit_winkler_layer_and_fe_meet():
     assert abs(layer - fe) / fe < 0.02 and abs(winkler - fe) / fe < 0.02, (winkler, layer, fe)
 
 
-@pytest.mark.parametrize("tilt_deg", [0.0, 10.0])
-def test_on_a_congruent_hemisphere_the_layer_stays_near_winkler(tilt_deg):
-    """The issue asks 1 %; measured −1.8 % in peak (0° and 10°): the flat layer's kernel
-    softens the socket-wide cos θ pattern by K(h√2/R) ≈ 1.05, a lateral flow whose
-    curvature counterpart (order h/R) the flat kernel leaves out. Held here at 2.5 %."""
+@pytest.mark.parametrize("tilt_deg", [0.0, 5.0])
+def test_on_a_congruent_hemisphere_the_layer_is_within_one_percent_of_winkler(tilt_deg):
+    """Measured +0.49 % (0°) and +0.71 % (5°) in peak: the layer's coupling alone would be
+    −1.9 % (the socket-wide cos θ pattern is softened by K(h√2/R) ≈ 1.05), the rim's free
+    edge gives it back by shedding load inward, as the continuum does."""
     req = hemisphere(tilt_deg, 2.0)
     req.pop("cross_check", None)
     winkler = run(req)["summary"]
     layer = run(layered(req))["summary"]
     change = layer["peak_pressure_mpa"] / winkler["peak_pressure_mpa"] - 1
-    assert -0.025 < change < 0.0, change
+    assert abs(change) < 0.01, change
+
+
+@pytest.mark.parametrize("tilt_deg", [0.0, 30.0])
+def test_on_a_congruent_hemisphere_the_layer_follows_the_continuum_off_the_axis(tilt_deg):
+    """Winkler − FE is −0.09 % at 0° and −5.5 % at 30° (the rim); layer − FE +0.4 % and
+    +1.4 % (docs/continuum.md)."""
+    fe = run(layered(hemisphere(tilt_deg, 2.0)))["cross_check"]
+    assert fe["status"] == "converged"
+    assert abs(fe["peak_difference_percent"]) < 2.0, fe["peak_difference_percent"]
+
+
+def test_on_the_typical_hip_the_layer_follows_the_continuum():
+    """Walking's peak frame: Winkler − FE −12.2 % in peak (its contact carries load to
+    the free rim, which the continuum sheds inward); layer − FE −0.8 % (docs)."""
+    req = json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text())
+    req["loads"]["frames"] = "peak"
+    fe = run(layered(req) | {"cross_check": {"method": "fe"}})["cross_check"]
+    assert fe["status"] == "converged"
+    assert abs(fe["peak_difference_percent"]) < 3.0, fe["peak_difference_percent"]
+    assert abs(fe["area_difference_percent"]) < 5.0, fe["area_difference_percent"]
 
 
 def layer_problem(request: dict):
@@ -184,7 +281,8 @@ def test_the_typical_hip_cycle_on_the_layer():
     winkler = run(req)
     out = run(layered(req))
     assert out["summary"]["cases_converged"] == 101
-    assert abs(out["summary"]["peak_pressure_mpa"] / winkler["summary"]["peak_pressure_mpa"] - 1) < 0.03
+    # the rim sheds load inward: the cycle's peak rises, by 13.3 % measured (the FE: +13.9 %)
+    assert 1.05 < out["summary"]["peak_pressure_mpa"] / winkler["summary"]["peak_pressure_mpa"] < 1.25
     for case in out["cases"]:
         assert min(case["pressure_mpa"]) >= 0.0
         # |F + Σ A p n|, from the reported pressures: the load carried
@@ -196,13 +294,15 @@ def test_the_typical_hip_cycle_on_the_layer():
     [
         ({"model": "nonlinear", "foundation": "layer"}, "needs model 'linear'"),
         ({"model": "linear", "foundation": "springs"}, "'winkler' or 'layer'"),
+        ({"model": "linear", "foundation": "layer", "poisson_ratio": 0.498}, "0 to 0.495"),
     ],
 )
 def test_a_foundation_that_cannot_be_is_refused_with_its_field(cartilage, words):
     req = json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text())
     with pytest.raises(InputError) as caught:
         run({**req, "cartilage": cartilage})
-    assert caught.value.problems[0].field == "cartilage.foundation"
+    field = "cartilage.poisson_ratio" if "poisson_ratio" in cartilage else "cartilage.foundation"
+    assert caught.value.problems[0].field == field
     assert words in caught.value.problems[0].message
 
 

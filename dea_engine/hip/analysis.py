@@ -20,7 +20,7 @@ from numpy.typing import NDArray
 
 from ..errors import FieldProblem, InputError
 from ..laws import cartilage_law
-from ..layer import LayerCompliance, mesh_kernel_fit, solve_layer_contact, surface_laplacian
+from ..layer import LayerCompliance, free_edge_excess, mesh_kernel_fit, solve_layer_contact, surface_laplacian
 from ..schemas import (
     ActivityLoads,
     HipCases,
@@ -184,22 +184,32 @@ def solve_frames(system: SpringSystem, forces_n: FloatArray, options: SolverOpti
     return solutions
 
 
-def layer_fit(articulation: Articulation, request: HipRequest) -> None:
-    """The check of ``layer_compliance`` without its factorisations (for validation)."""
+def _layer_cartilage(request: HipRequest) -> LinearCartilage:
+    """The linear cartilage of a ``layer`` request, its Poisson's ratio inside the free
+    edge's table (``InputError`` at ``cartilage.poisson_ratio`` otherwise)."""
     c = request.cartilage
-    stiffness, weights = surface_laplacian(articulation.vertices_mm, articulation.faces)
-    lumped = np.asarray(weights.sum(axis=0)).ravel()
+    assert isinstance(c, LinearCartilage)
     try:
-        mesh_kernel_fit(stiffness, lumped, c.thickness_mm, c.poisson_ratio)  # type: ignore[union-attr]
+        free_edge_excess(np.zeros(1), c.poisson_ratio)
+    except ValueError as error:
+        raise InputError.at("cartilage.poisson_ratio", f"{error} (foundation 'layer')") from None
+    return c
+
+
+def layer_fit(articulation: Articulation, request: HipRequest) -> None:
+    """The checks of ``layer_compliance`` without its factorisations (for validation)."""
+    c = _layer_cartilage(request)
+    stiffness, weights = surface_laplacian(articulation.vertices_mm, articulation.faces)
+    try:
+        mesh_kernel_fit(stiffness, np.asarray(weights.sum(axis=0)).ravel(), c.thickness_mm, c.poisson_ratio)
     except ValueError as error:
         raise InputError.at("cartilage.foundation", str(error)) from None
 
 
 def layer_compliance(articulation: Articulation, request: HipRequest) -> LayerCompliance:
     """The ``layer`` foundation's compliance over the articular surface, or an
-    ``InputError`` at ``cartilage.foundation`` when the kernel cannot be fitted there."""
-    c = request.cartilage
-    assert isinstance(c, LinearCartilage)
+    ``InputError`` naming the field when it cannot be made (``layer_fit``)."""
+    c = _layer_cartilage(request)
     try:
         return LayerCompliance(
             articulation.vertices_mm,
@@ -217,16 +227,19 @@ def solve_layer_frames(
     system: SpringSystem, compliance: LayerCompliance, forces_n: FloatArray, options: SolverOptions, progress=None
 ) -> list[Solution]:
     """Each frame on the ``layer`` foundation (``dea_engine.layer``), started from the
-    previous frame's pressures (the first from its Winkler springs' answer). A frame is
+    last two frames' pressures extrapolated (the first from its Winkler springs'
+    answer). A frame is
     reported in the Winkler springs' terms: the layer's compression w as the strain
     −w/h, the contact pressure as the normal stress −p."""
     group = system.groups[0]
     solutions: list[Solution] = []
-    start = None
+    last = before = None  # the last two converged frames' pressures
     for force in forces_n:
-        if start is None:
+        if last is None:
             winkler = solve_linear_unilateral(system, force, options)
             start = np.zeros(len(group.areas_mm2)) if winkler.states is None else -winkler.states[0].normal_stress
+        else:  # the last two frames extrapolated, as ``solve_frames`` does
+            start = last if before is None else np.maximum(2.0 * last - before, 0.0)
         contact = solve_layer_contact(
             compliance, group.normal_rows, group.gaps_mm, force, start, options.tolerance, options.max_iterations
         )
@@ -244,10 +257,10 @@ def solve_layer_frames(
             solutions.append(
                 Solution("converged", None, contact.displacement_mm, (state,), contact.iterations, (0.0,), (0.0,))
             )
-            start = p
+            before, last = last, p
         else:
             solutions.append(Solution(contact.status, contact.message, None, None, contact.iterations))
-            start = None
+            before = last = None
         if progress is not None:
             progress(len(solutions), len(forces_n))
     return solutions
