@@ -126,9 +126,10 @@ _LARGEST = """
 import sys, time
 import dea_engine
 from service.store import pack
-elements, cases = int(sys.argv[1]), int(sys.argv[2])
+elements, cases, foundation = int(sys.argv[1]), int(sys.argv[2]), sys.argv[3]
 request = {"analysis": "hip_contact", "geometry": {"kind": "spherical_cap", "radius_mm": 25.0},
            "mesh": {"element_area_mm2": 2 * 3.14159265 * 625 / elements},
+           "cartilage": {"model": "linear", "foundation": foundation},
            "loads": {"cases": [{"label": f"c{k}", "force_n": [10 * k, 2000, 0]} for k in range(cases)]}}
 start = time.perf_counter()
 blob = pack(dea_engine.run(request))
@@ -139,12 +140,14 @@ print(time.perf_counter() - start, peak, len(blob) / 1e6)
 
 
 def largest_jobs() -> list[str]:
-    """The compute cost of the largest jobs the default limits admit, each in a fresh
-    process with one BLAS thread, as a worker's compute process runs it."""
+    """The compute cost of the largest jobs the default limits admit, on either
+    foundation, each in a fresh process with one BLAS thread, as a worker's compute
+    process runs it."""
     lines = []
-    for elements, cases in ((99_000, 20), (19_800, 101)):
+    sizes = ((99_000, 20), (19_800, 101))
+    for foundation, (elements, cases) in [(f, size) for f in ("winkler", "layer") for size in sizes]:
         out = subprocess.run(
-            [sys.executable, "-c", _LARGEST, str(elements), str(cases)],
+            [sys.executable, "-c", _LARGEST, str(elements), str(cases), foundation],
             capture_output=True,
             text=True,
             check=True,
@@ -152,7 +155,7 @@ def largest_jobs() -> list[str]:
         ).stdout.split()
         seconds, peak, blob = (float(v) for v in out)
         lines.append(
-            f"  {elements:>6} elements x {cases:>3} frames: {seconds:5.2f} s, peak RSS {peak:4.0f} MB, "
+            f"  {foundation:<7} {elements:>6} elements x {cases:>3} frames: {seconds:6.2f} s, peak RSS {peak:4.0f} MB, "
             f"stored {blob:.1f} MB"
         )
     return lines
