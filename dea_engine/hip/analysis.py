@@ -228,9 +228,9 @@ def solve_layer_frames(
 ) -> list[Solution]:
     """Each frame on the ``layer`` foundation (``dea_engine.layer``), started from the
     last two frames' pressures extrapolated (the first from its Winkler springs'
-    answer). A frame is
-    reported in the Winkler springs' terms: the layer's compression w as the strain
-    −w/h, the contact pressure as the normal stress −p."""
+    answer). A frame is reported in the Winkler springs' terms: the layer's compression
+    w as the strain −w/h, the contact pressure as the normal stress −p, and the
+    relative force residual |R + Σ A p n| / |R| as its one residual."""
     group = system.groups[0]
     solutions: list[Solution] = []
     last = before = None  # the last two converged frames' pressures
@@ -254,8 +254,9 @@ def solve_layer_frames(
                 shear_stress=None,
                 energy=0.5 * float(np.sum(group.areas_mm2 * p * w)),
             )
+            residual = float(np.linalg.norm(force + (group.areas_mm2 * p) @ group.normal_rows) / np.linalg.norm(force))
             solutions.append(
-                Solution("converged", None, contact.displacement_mm, (state,), contact.iterations, (0.0,), (0.0,))
+                Solution("converged", None, contact.displacement_mm, (state,), contact.iterations, (residual,))
             )
             before, last = last, p
         else:
@@ -274,8 +275,7 @@ def run(request: dict, progress=None) -> dict:
     articulation = articulation_for(req)
     if req.cross_check is not None:
         cross_check.check(req, articulation, frames_for(req).labels)
-    compliance = layer_compliance(articulation, req) if req.cartilage.foundation == "layer" else None
-    return solve_request(req, articulation, progress, compliance)
+    return solve_request(req, articulation, progress)
 
 
 def progress_units(req: HipRequest, frames: Frames) -> int:
@@ -283,18 +283,16 @@ def progress_units(req: HipRequest, frames: Frames) -> int:
     return len(frames.labels) + (len(cross_check.LEVELS) if req.cross_check is not None else 0)
 
 
-def solve_request(
-    req: HipRequest, articulation: Articulation, progress=None, compliance: LayerCompliance | None = None
-) -> dict:
-    """The result of a checked request on its (corrected) articulation; ``compliance``:
-    the ``layer`` foundation's (``layer_compliance``), made here when not given."""
+def solve_request(req: HipRequest, articulation: Articulation, progress=None) -> dict:
+    """The result of a checked request on its (corrected) articulation, on its
+    foundation: Winkler's springs, or the ``layer`` (``layer_compliance``)."""
     frames = frames_for(req)
     system = spring_system(articulation, req)
     options = SolverOptions(req.solver.tolerance, req.solver.max_iterations)
     total = progress_units(req, frames)
     frame_progress = None if progress is None else (lambda done, _: progress(done, total))
     if req.cartilage.foundation == "layer":
-        compliance = compliance or layer_compliance(articulation, req)
+        compliance = layer_compliance(articulation, req)
         solutions = solve_layer_frames(system, compliance, frames.forces_n, options, frame_progress)
     else:
         solutions = solve_frames(system, frames.forces_n, options, frame_progress)
