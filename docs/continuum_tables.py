@@ -81,18 +81,20 @@ def layer_hemisphere_table() -> None:
 
 
 def layer_hip_line() -> None:
-    """The typical hip's walking peak on both foundations, each against the FE."""
-    req = json.loads((ROOT / "examples" / "typical_hip_radiograph.json").read_text())
-    req["loads"]["frames"] = "peak"
-    req["cross_check"] = {"method": "fe"}
-    for name, request in (("winkler", req), ("layer", layered(req))):
-        out = run(request)
-        fe, summary = out["cross_check"], out["summary"]
-        print(
-            f"- typical hip, {name}: peak {summary['peak_pressure_mpa']:.3f} MPa ({summary['peak_region']}), "
-            f"FE {fe['peak_pressure_mpa']:.3f}; {name} − FE {fe['peak_difference_percent']:+.1f} % in peak, "
-            f"{fe['area_difference_percent']:+.1f} % in area"
-        )
+    """The bundled hips' walking peak on both foundations, each against the FE."""
+    for hip, example in (("typical", "typical_hip_radiograph.json"), ("dysplastic", "dysplastic_hip_radiograph.json")):
+        req = json.loads((ROOT / "examples" / example).read_text())
+        req["loads"]["frames"] = "peak"
+        req["cross_check"] = {"method": "fe"}
+        for name, request in (("winkler", req), ("layer", layered(req))):
+            out = run(request)
+            fe, summary = out["cross_check"], out["summary"]
+            print(
+                f"- {hip} hip, {name}: peak {summary['peak_pressure_mpa']:.3f} MPa ({summary['peak_region']}), "
+                f"FE {fe['peak_pressure_mpa']:.3f}; {name} − FE {fe['peak_difference_percent']:+.1f} % in peak, "
+                f"{fe['area_difference_percent']:+.1f} % in area; FE refinement "
+                f"{fe['refinement']['peak_change_percent']:+.2f} %"
+            )
 
 
 def layer_table(grid: int) -> None:
