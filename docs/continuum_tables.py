@@ -98,17 +98,23 @@ def layer_hip_line() -> None:
 
 
 def layer_table(grid: int) -> None:
-    """The same spheres on flat layers on the ``layer`` foundation, each against its FE."""
-    print("| h (mm) | h/a (FE) | layer peak (MPa) | FE peak (MPa) | layer − FE, peak | layer − FE, area | time |")
-    print("|---|---|---|---|---|---|---|")
+    """The same spheres on flat layers on the ``layer`` foundation, each against its FE,
+    with Winkler's peak beside them."""
+    print(
+        "| h (mm) | h/a (FE) | Winkler − FE, peak | layer peak (MPa) | FE peak (MPa) | layer − FE, peak "
+        "| layer − FE, area | time |"
+    )
+    print("|---|---|---|---|---|---|---|---|")
     for h in (0.1, 0.25, 0.5, 1.0, 2.66, 5.0, 9.0):
-        request = layered(sphere_on_flat_layer(h, n=grid))
+        request = sphere_on_flat_layer(h, n=grid)
+        winkler = run({k: v for k, v in request.items() if k != "cross_check"})["summary"]["peak_pressure_mpa"]
         started = time.perf_counter()
-        out = run(request)
+        out = run(layered(request))
         fe = out["cross_check"]
         a = np.sqrt(fe["contact_area_mm2"] / np.pi)
         print(
-            f"| {h:g} | {h / a:.2f} | {out['summary']['peak_pressure_mpa']:.3f} | {fe['peak_pressure_mpa']:.3f} | "
+            f"| {h:g} | {h / a:.2f} | {100 * (winkler / fe['peak_pressure_mpa'] - 1):+.1f} % | "
+            f"{out['summary']['peak_pressure_mpa']:.3f} | {fe['peak_pressure_mpa']:.3f} | "
             f"{fe['peak_difference_percent']:+.1f} % | {fe['area_difference_percent']:+.1f} % | "
             f"{time.perf_counter() - started:.1f} s |"
         )

@@ -48,9 +48,9 @@ def test_the_kernel_is_winkler_when_thin_and_the_half_space_when_thick(nu):
     assert layer_kernel(0.0, nu) == 1.0
     for t in (1e-3, 1e-2):  # thin: K = 1 + β t² + O(t⁴), β from the series in closed form
         assert abs(layer_kernel(t, nu) - (1 + kernel_curvature(nu) * t**2)) < 2 * (1 + kernel_curvature(nu) ** 2) * t**4
-    t = 2e-3  # and the closed-form β against the kernel's own second difference
-    second = (layer_kernel(t, nu) - 2 * layer_kernel(0.0, nu) + layer_kernel(-t, nu)) / (2 * t**2)
-    assert abs(second - kernel_curvature(nu)) < 1e-4 * max(1.0, kernel_curvature(nu))
+    t = 1e-2  # and the closed-form β against the kernel's own (Richardson) curvature at 0
+    curvature = (16 * (layer_kernel(t, nu) - 1) - (layer_kernel(2 * t, nu) - 1)) / (12 * t**2)
+    assert abs(curvature - kernel_curvature(nu)) < 1e-5 * max(1.0, kernel_curvature(nu) ** 2)
     # Thick (t = ξh large): Boussinesq, w = 2(1 − ν²) p / (E ξ); in K's terms (h/E' K)
     for t in (25.0, 40.0, 400.0):
         xi_h_compliance = 2 * (1 - nu**2) / E * (E * (1 - nu) / ((1 + nu) * (1 - 2 * nu))) / t
