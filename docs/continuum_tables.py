@@ -105,7 +105,7 @@ def layer_table(grid: int) -> None:
         "| layer − FE, area | time |"
     )
     print("|---|---|---|---|---|---|---|---|")
-    for h in (0.1, 0.25, 0.5, 1.0, 2.66, 5.0, 9.0):
+    for h in (0.1, 0.25, 0.5, 1.0, 2.66, 5.0, 9.0, 20.0):  # 20 mm: 5 minutes and 7 GB for its FE
         request = sphere_on_flat_layer(h, n=grid)
         winkler = run({k: v for k, v in request.items() if k != "cross_check"})["summary"]["peak_pressure_mpa"]
         started = time.perf_counter()
