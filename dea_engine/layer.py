@@ -122,8 +122,9 @@ def kernel_fit(poisson_ratio: float, t_max: float) -> KernelFit:
     """The resolvent sum fitted to ``layer_kernel`` in relative least squares on
     [0, t_max], with K(0) = 1 held exactly (a uniform pressure compresses the layer by
     exactly p h/E', as Winkler's springs do). Poles at T, T/2, T/4, … down to
-    ``SMALLEST_POLE_T``, T = max(t_max, ``HUMP_T``). Raises ValueError when the fit is worse than ``FIT_TOLERANCE``
-    or not positive (the operator would not be a compliance)."""
+    ``SMALLEST_POLE_T``, T = max(t_max, ``HUMP_T``). Raises ValueError when the fit is
+    worse than ``FIT_TOLERANCE`` or not positive (the operator would not be a
+    compliance)."""
     pole_t = [max(t_max, HUMP_T)]
     while pole_t[-1] / np.sqrt(POLE_RATIO) >= SMALLEST_POLE_T:
         pole_t.append(pole_t[-1] / np.sqrt(POLE_RATIO))
@@ -239,19 +240,22 @@ class LayerCompliance:
     """G (n, n), mm/MPa: the surface deflection w = G p (mm) of the layer under element
     pressures p (MPa), symmetric in the area-weighted inner product, positive definite.
 
-    G = (h/E') [I + A⁻¹ Wᵀ (K(h√L) − I) M⁻¹ W + B]:
+    G = (h/E') [K_e I + A⁻¹ Wᵀ (K(h√L) − K_e) M⁻¹ W + B]:
 
-    * I, Winkler's springs, element by element;
-    * the layer's coupling K − I, made on the vertices, where the cotangent Laplacian
+    * K_e I, element by element: the kernel at the elements' own scale, K_e = K(π h/ℓ)
+      with ℓ = √(2 × the median element area), the finest pattern the elements hold;
+    * the layer's coupling K − K_e, made on the vertices, where the cotangent Laplacian
       L = M⁻¹S is consistent (``surface_laplacian``); W moves pressures to the vertices
       and deflections back. K(h√L) = Σ_k c_k (M + a_k h² S)⁻¹ M (``kernel_fit``): m
       resolvents, factorised once as one block-diagonal sparse LU, so a product costs
       one triangular solve;
     * B, the free edge's bulge (``edge_bulge``).
 
-    Far from an edge a uniform pressure gets exactly p h/E' (K(0) = 1), and a pattern
-    finer than the vertices can hold gets Winkler's answer. K > 0 on the whole spectrum
-    and B is positive semi-definite, so every eigenvalue of G is positive.
+    Far from an edge a uniform pressure gets exactly p h/E' (K(0) = 1). A pattern finer
+    than the vertices can hold gets K_e: on a thick layer, the half-space's stiffness
+    rather than Winkler's springs' (which spread a thick layer's contact by up to 26 %).
+    K and K_e are positive and B is positive semi-definite, so every eigenvalue of G is
+    positive (at least min(K, K_e) h/E').
     """
 
     def __init__(
@@ -269,6 +273,8 @@ class LayerCompliance:
         stiffness, self._weights = surface_laplacian(vertices_mm, faces)
         self._lumped = np.asarray(self._weights.sum(axis=0)).ravel()
         self.fit = mesh_kernel_fit(stiffness, self._lumped, thickness_mm, poisson_ratio)
+        side = np.sqrt(2.0 * np.median(self.areas_mm2))  # mm: a right triangle's leg
+        self.element_kernel = float(layer_kernel(np.pi * thickness_mm / side, nu))  # K_e
         # The free edge's excess f, averaged over each element (centroid ½, corners ⅙
         # each), and the strip of elements behind each rim edge that shares its bulge
         centre, corners, strip = rim_distances(vertices_mm, faces, thickness_mm)
@@ -295,10 +301,11 @@ class LayerCompliance:
         vertex_load = self._weights.T @ pressure  # W p: (v,) or (v, r), N
         stacked = self._factor.solve(np.concatenate([vertex_load] * self._count))
         parts = stacked.reshape((self._count, len(self._lumped), *pressure.shape[1:]))
-        # (K − I) M⁻¹ W p at the vertices, then back to the elements
-        coupled = np.tensordot(self.fit.weights, parts, axes=1) - vertex_load / self._lumped.reshape(shape)
+        # (K − K_e) M⁻¹ W p at the vertices, then back to the elements
+        smoothed = vertex_load / self._lumped.reshape(shape)  # M⁻¹ W p
+        coupled = np.tensordot(self.fit.weights, parts, axes=1) - self.element_kernel * smoothed
         correction = (self._weights @ coupled) / self.areas_mm2.reshape(shape)
-        return self.winkler_mm_per_mpa * (pressure + correction + self.edge_bulge(pressure))
+        return self.winkler_mm_per_mpa * (self.element_kernel * pressure + correction + self.edge_bulge(pressure))
 
     def edge_bulge(self, pressure: FloatArray) -> FloatArray:
         """The free edge's excess deflection over h/E' (the pressure's shape): in each strip

@@ -126,6 +126,25 @@ def flat_compliance(n: int, half_mm: float, h: float) -> tuple[LayerCompliance, 
     return LayerCompliance(vertices, faces, areas, h, E, NU), centroids, areas
 
 
+def test_a_pattern_finer_than_the_vertices_gets_the_kernel_at_the_element_scale():
+    """A pressure pattern that puts no load on any vertex (Wᵀp = 0: finer than the
+    vertices can hold) gets only the elements' own term K_e = K(π h/ℓ): on a thick
+    layer, nearly the half-space's stiffness, not Winkler's springs' (K_e < 0.5 here)."""
+    h = 4.0
+    vertices, faces = flat_surface(21, 10.0, 0.0)
+    compliance, _, areas = flat_compliance(21, 10.0, h)
+    _, weights = surface_laplacian(vertices, faces)
+    dense = weights.toarray()  # (n, v)
+    r = np.random.default_rng(7).standard_normal(len(areas))
+    p = r - dense @ np.linalg.lstsq(dense, r, rcond=None)[0]  # the part of r with Wᵀp = 0
+    np.testing.assert_allclose(dense.T @ p, 0.0, atol=1e-10)
+    w = compliance(p) - compliance.edge_bulge(p) * h / E_PRIME
+    side = np.sqrt(2 * np.median(areas))
+    assert compliance.element_kernel == pytest.approx(float(layer_kernel(np.pi * h / side, NU)))
+    assert compliance.element_kernel < 0.5
+    np.testing.assert_allclose(w, compliance.element_kernel * h / E_PRIME * p, atol=1e-9 * np.abs(w).max())
+
+
 def test_a_uniform_pressure_compresses_the_layer_by_p_h_over_e_prime_away_from_the_edge():
     """Confined compression (Winkler's own answer) where no free edge is within 12 h; the
     edge's excess, element by element, elsewhere; nothing else."""
@@ -171,19 +190,20 @@ def test_the_compliance_is_symmetric_and_positive_definite():
     assert np.linalg.eigvalsh(0.5 * (work + work.T)).min() > 0
 
 
-@pytest.mark.parametrize("wavelength_mm", [40.0, 20.0, 10.0, 5.0])
-def test_a_cosine_pressure_is_deflected_by_the_kernel(wavelength_mm):
+@pytest.mark.parametrize(("wavelength_mm", "tolerance"), [(40.0, 0.05), (20.0, 0.05), (10.0, 0.05), (5.0, 0.10)])
+def test_a_cosine_pressure_is_deflected_by_the_kernel(wavelength_mm, tolerance):
     """On a flat square (no flux across its edges), p = cos(2πx/λ) with the edges on its
     crests is a mode of the layer: w = K(2πh/λ) h/E' p (K from 1.30 to 2.07 here,
-    Winkler's 1), to the mesh's accuracy (measured 0.5 % at λ = 40 mm, 1.2 % at 10, 3.8 %
-    at 5, which is 10 elements a wavelength)."""
+    Winkler's 1), to the mesh's accuracy: measured 0.9 % at λ = 40 mm, 1.4 % at 20,
+    2.3 % at 10 and 7.3 % at 5, which is 10 elements a wavelength (the vertex average
+    damps it, and the elements' own K_e = 0.36 takes the difference)."""
     h, half = 2.66, 20.0
     compliance, centroids, _ = flat_compliance(81, half, h)
     xi = 2 * np.pi / wavelength_mm
     p = np.cos(xi * (centroids[:, 0] + half))
     w = compliance(p) - compliance.edge_bulge(p) * h / E_PRIME  # the coupling alone, not the edge's part
     expected = layer_kernel(xi * h, NU) * h / E_PRIME * p
-    assert np.max(np.abs(w - expected)) <= 0.05 * np.max(np.abs(expected)), wavelength_mm
+    assert np.max(np.abs(w - expected)) <= tolerance * np.max(np.abs(expected)), wavelength_mm
     winkler = h / E_PRIME * p
     assert np.max(np.abs(w - winkler)) > 0.25 * np.max(np.abs(winkler))  # the coupling is there
 
