@@ -219,8 +219,8 @@ def test_the_laplacian_has_no_flux_across_the_rim():
 @pytest.mark.parametrize("h", [0.25, 2.66])
 def test_a_sphere_on_a_flat_layer_follows_the_continuum(h):
     """Winkler is 4 % (h 0.25) and 35 % (h 2.66) above the FE peak here (docs/continuum.md);
-    the layer is within 10 % in peak and area (measured +0.2 % and +0.8 % in peak, +0.6 %
-    and +6.7 % in area)."""
+    the layer is within 10 % in peak and area (measured −1.7 % and +1.0 % in peak, +4.2 %
+    and +2.4 % in area)."""
     out = run(layered(sphere_on_flat_layer(h)))
     fe = out["cross_check"]
     assert fe["status"] == "converged"
@@ -238,7 +238,7 @@ def test_in_the_thin_limit_winkler_layer_and_fe_meet():
 
 @pytest.mark.parametrize("tilt_deg", [0.0, 5.0])
 def test_on_a_congruent_hemisphere_the_layer_is_within_one_percent_of_winkler(tilt_deg):
-    """Measured +0.49 % (0°) and +0.71 % (5°) in peak: the layer's coupling alone would be
+    """Measured −0.51 % (0°) and −0.28 % (5°) in peak: the layer's coupling alone would be
     −1.9 % (the socket-wide cos θ pattern is softened by K(h√2/R) ≈ 1.05), the rim's free
     edge gives it back by shedding load inward, as the continuum does."""
     req = hemisphere(tilt_deg, 2.0)
@@ -251,8 +251,8 @@ def test_on_a_congruent_hemisphere_the_layer_is_within_one_percent_of_winkler(ti
 
 @pytest.mark.parametrize("tilt_deg", [0.0, 30.0])
 def test_on_a_congruent_hemisphere_the_layer_follows_the_continuum_off_the_axis(tilt_deg):
-    """Winkler − FE is −0.09 % at 0° and −5.5 % at 30° (the rim); layer − FE +0.4 % and
-    +1.4 % (docs/continuum.md)."""
+    """Winkler − FE is −0.09 % at 0° and −5.5 % at 30° (the rim); layer − FE −0.6 % and
+    +0.7 % (docs/continuum.md)."""
     fe = run(layered(hemisphere(tilt_deg, 2.0)))["cross_check"]
     assert fe["status"] == "converged"
     assert abs(fe["peak_difference_percent"]) < 2.0, fe["peak_difference_percent"]
@@ -260,7 +260,7 @@ def test_on_a_congruent_hemisphere_the_layer_follows_the_continuum_off_the_axis(
 
 def test_on_the_typical_hip_the_layer_follows_the_continuum():
     """Walking's peak frame: Winkler − FE −12.2 % in peak (its contact carries load to
-    the free rim, which the continuum sheds inward); layer − FE −0.8 % (docs)."""
+    the free rim, which the continuum sheds inward); layer − FE −0.5 % (docs)."""
     req = json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text())
     req["loads"]["frames"] = "peak"
     fe = run(layered(req) | {"cross_check": {"method": "fe"}})["cross_check"]
