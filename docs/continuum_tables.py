@@ -19,6 +19,7 @@ sys.path.insert(0, str(ROOT))
 
 from dea_engine import run  # noqa: E402
 from tests.test_continuum import hemisphere, sphere_on_flat_layer  # noqa: E402
+from tests.test_layer import layered  # noqa: E402
 
 
 def hemisphere_table() -> None:
@@ -56,10 +57,6 @@ def flat_layer_table(grid: int) -> None:
             f"{fe['refinement']['peak_change_percent']:+.2f} % | {fe['refinement']['layers'][-1]} | "
             f"{time.perf_counter() - started:.1f} s |"
         )
-
-
-def layered(request: dict) -> dict:
-    return {**request, "cartilage": {**request.get("cartilage", {"model": "linear"}), "foundation": "layer"}}
 
 
 def layer_hemisphere_table() -> None:
