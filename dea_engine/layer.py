@@ -278,15 +278,16 @@ class LayerCompliance:
         # The free edge's excess f, averaged over each element (centroid ½, corners ⅙
         # each), and the strip of elements behind each rim edge that shares its bulge
         centre, corners, strip = rim_distances(vertices_mm, faces, thickness_mm)
-        self.edge_excess = (
+        excess = (
             0.5 * free_edge_excess(centre / thickness_mm, nu)
             + free_edge_excess(corners / thickness_mm, nu).sum(axis=1) / 6.0
         )
-        near = np.flatnonzero((strip >= 0) & (self.edge_excess > 0))
+        self.edge_excess = np.where(strip >= 0, excess, 0.0)  # no strip (no rim in reach): no bulge
+        self._strip_of = np.maximum(strip, 0)
+        near = np.flatnonzero(self.edge_excess > 0)
         weight = self.edge_excess[near] * self.areas_mm2[near]  # f_j A_j, mm²
-        strips = sp.coo_matrix((weight, (strip[near], near)), (int(strip.max()) + 1 if near.size else 0, len(faces)))
+        strips = sp.coo_matrix((weight, (strip[near], near)), (int(self._strip_of.max()) + 1, len(faces)))
         self._strips = strips.tocsr()  # (rim edges, n): Σ_j f_j A_j p_j over a strip
-        self._strip_of = np.where(self.edge_excess > 0, strip, 0)
         strip_weight = np.asarray(self._strips.sum(axis=1)).ravel()
         self._strip_weight = np.where(strip_weight > 0, strip_weight, 1.0)
         lumped = sp.diags(self._lumped)

@@ -159,6 +159,15 @@ def test_a_uniform_pressure_compresses_the_layer_by_p_h_over_e_prime_away_from_t
     assert np.all(compliance.edge_excess[rim] > 1.0)  # an element on the edge sinks > twice as far
 
 
+def test_a_closed_surface_has_no_edge_and_compresses_uniformly_by_p_h_over_e_prime():
+    import trimesh
+
+    sphere = trimesh.creation.icosphere(3, radius=25.0)
+    compliance = LayerCompliance(sphere.vertices, sphere.faces, sphere.area_faces, 2.66, E, NU)
+    assert not compliance.edge_excess.any()
+    np.testing.assert_allclose(compliance(np.full(len(sphere.faces), 0.7)), 0.7 * 2.66 / E_PRIME, rtol=1e-10)
+
+
 def test_the_free_edge_table_is_the_plane_strain_solution():
     """A fresh solve of the edge problem on half the table's elements agrees with the
     table within 1 %; ν = 0 has no edge effect at all (confined compression makes no
