@@ -100,6 +100,36 @@ def test_confined_compression_of_the_layer_is_e_prime_delta_over_h():
     np.testing.assert_allclose(delta, p * h / E_PRIME, rtol=1e-9)
 
 
+def test_contact_sets_share_one_analysis_and_give_what_fresh_factorisations_give(monkeypatch):
+    """Every contact set's matrix has one sparsity pattern, so PARDISO analyses it once a
+    level and refactorises numerically after; the pressures are those of a whole
+    factorisation of every set (where SciPy's SuperLU runs, every set is analysed)."""
+    from dea_engine.fe import elastic
+
+    seen = []
+    original = fe_contact.solve_contact
+
+    def recorded(*args, **kwargs):
+        seen.append(original(*args, **kwargs))
+        return seen[-1]
+
+    monkeypatch.setattr(fe_contact, "solve_contact", recorded)
+    req = sphere_on_flat_layer(2.66, n=9)
+    shared = run(req)["cross_check"]
+    kept = list(seen)
+    seen.clear()
+    monkeypatch.setattr(elastic, "_same_pattern", lambda a, b: False)  # analyse every set
+    fresh = run(req)["cross_check"]
+    assert shared["status"] == fresh["status"] == "converged"
+    assert [c.factorisations for c in kept] == [c.factorisations for c in seen]
+    assert all(c.analyses == c.factorisations for c in seen)
+    assert sum(c.factorisations for c in kept) > len(kept)  # some level changed its set
+    pardiso = elastic.solver_name() == "pardiso"
+    counts = [(c.analyses, c.factorisations) for c in kept]
+    assert all(analyses == (1 if pardiso else factorisations) for analyses, factorisations in counts), counts
+    np.testing.assert_allclose(shared["pressure_mpa"], fresh["pressure_mpa"], rtol=1e-9, atol=1e-12)
+
+
 def sphere_on_flat_layer(h: float, n: int = 17, force: float = 500.0) -> dict:
     """A flat square layer (a CT-like ``mesh``) pressed by the 25 mm head: the request."""
     k = E_PRIME / h

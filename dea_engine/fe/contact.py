@@ -37,6 +37,12 @@ FloatArray = NDArray[np.float64]
 #: κ over the layer's Winkler stiffness: large enough that each update of λ removes
 #: nearly all the penetration, small enough to leave the factorisation well conditioned.
 PENALTY_RATIO = 1e5
+#: Every contact set's matrix is given the same sparsity pattern, that of K plus every
+#: reachable triangle's BᵀB, so that PARDISO analyses it once a level and only
+#: refactorises numerically after (``Factorised.refactorise``). The entries a set does not
+#: fill hold this fraction of the matrix's largest entry: 14 orders of magnitude below
+#: the round-off of the factorisation itself, but not zero, which SciPy would drop.
+PATTERN_FILL = 1e-30
 
 
 @dataclass(frozen=True, eq=False)
@@ -46,7 +52,8 @@ class ContactSolution:
     pressure_mpa : (m,) per front triangle ; translation_mm : (3,) the head's
     displacement_mm : (f,) the layer's free degrees of freedom
     status : "converged" or "not_converged" ; message : why, when not ("" when converged)
-    factorisations, solves : the work done
+    factorisations, solves : the work done ; analyses : the symbolic analyses among the
+    factorisations (1 with PARDISO: every set shares the first one's pattern)
     penetration_mm : the largest mean penetration of a triangle left at the end
     force_error_n : |Σ p_T G_T − F|, the force balance of the pressures (N)
     """
@@ -57,6 +64,7 @@ class ContactSolution:
     status: str
     message: str
     factorisations: int
+    analyses: int
     solves: int
     penetration_mm: float
     force_error_n: float
@@ -90,7 +98,7 @@ def solve_contact(
     else:
         lam = np.maximum(np.asarray(start_pressure_mpa, dtype=np.float64), 0.0)
         active = reachable & (lam > 0)
-    factors = _LastFactor()
+    factors = _LastFactor(_pattern_fill(model, reachable))
     solves = 0
     try:
         while solves < max_solves:
@@ -114,6 +122,7 @@ def solve_contact(
                         "converged",
                         "",
                         factors.count,
+                        factors.analyses,
                         solves,
                         penetration,
                         float(np.linalg.norm(g.T @ pressure - force)),
@@ -127,6 +136,7 @@ def solve_contact(
             "not_converged",
             f"the contact set did not settle within {max_solves} solves",
             factors.count,
+            factors.analyses,
             solves,
             float(np.max(-gap / areas, initial=0.0)),
             float(np.linalg.norm(g.T @ pressure - force)),
@@ -135,22 +145,42 @@ def solve_contact(
         factors.close()
 
 
+def _pattern_fill(model: LayerModel, reachable: NDArray[np.bool_]) -> sp.csr_matrix:
+    """(f, f) upper triangle: ``PATTERN_FILL`` times the largest stiffness wherever K or
+    the BᵀB of a reachable triangle has an entry (built from ones: nothing cancels)."""
+    ones = model.trace[reachable].tocsr(copy=True)
+    ones.data[:] = 1.0
+    structure = model.stiffness.tocsr(copy=True)
+    structure.data[:] = 1.0
+    structure = structure + sp.triu(ones.T @ ones)
+    structure.data[:] = PATTERN_FILL * np.abs(model.stiffness.data).max()
+    return structure
+
+
 class _LastFactor:
     """The factorisation of the last contact set only (one is hundreds of MB at the
-    hip's size): the outer updates of λ reuse it; a new set replaces it."""
+    hip's size): the outer updates of λ reuse it; a new set refactorises it, on the
+    analysis of the first (every set's matrix has ``fill``'s pattern)."""
 
-    def __init__(self):
+    def __init__(self, fill: sp.csr_matrix):
+        self.fill = fill
         self.key: bytes | None = None
         self.factor: Factorised | None = None
         self.count = 0
 
     def get(self, key: bytes, matrix) -> Factorised:
         if key != self.key:
-            self.close()
-            self.factor, self.key = Factorised(matrix()), key
+            if self.factor is None:
+                self.factor = Factorised(matrix() + self.fill)
+            else:
+                self.factor.refactorise(matrix() + self.fill)
+            self.key = key
             self.count += 1
-        assert self.factor is not None
         return self.factor
+
+    @property
+    def analyses(self) -> int:
+        return self.count - (self.factor.analyses_kept if self.factor is not None else 0)
 
     def close(self) -> None:
         if self.factor is not None:
@@ -162,9 +192,7 @@ def _solve_set(model, factors, active, lam, kappa, c, g, force):
     """One Newton step on contact set ``active``: (w, d) minimising the augmented energy."""
     b = model.trace[active]
     k_a = kappa[active]
-    factor = factors.get(
-        np.packbits(active).tobytes(), lambda: (model.stiffness + sp.triu(b.T @ sp.diags(k_a) @ b)).tocsr()
-    )
+    factor = factors.get(np.packbits(active).tobytes(), lambda: model.stiffness + sp.triu(b.T @ sp.diags(k_a) @ b))
     g_a = g[active]
     coupling = -(b.T @ (k_a[:, None] * g_a))  # (f, 3)
     load = lam[active] - k_a * c[active]

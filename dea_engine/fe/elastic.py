@@ -17,6 +17,8 @@ conditions.
 
 from __future__ import annotations
 
+import functools
+import os
 from dataclasses import dataclass
 
 import numpy as np
@@ -146,6 +148,7 @@ class Factorised:
 
     def __init__(self, upper: sp.csr_matrix):
         self.size = upper.shape[0]
+        self.analyses_kept = 0
         try:
             import pypardiso
         except ImportError:  # aarch64 or a minimal install: SciPy's own
@@ -157,10 +160,35 @@ class Factorised:
             self._pardiso = None
         else:
             self.name = "pardiso"
-            self._upper = upper.tocsr()
-            self._upper.sort_indices()
+            self._upper = _sorted_csr(upper)
+            # pypardiso looks for MKL's library on every solver it makes (ldconfig, then a
+            # recursive glob of the environment: 0.2 s each here, 2 of the typical hip
+            # twin's 16 s) unless PYPARDISO_MKL_RT names it: found once, then named.
+            os.environ.setdefault("PYPARDISO_MKL_RT", _mkl_runtime())
             self._pardiso = pypardiso.PyPardisoSolver(mtype=2)  # real symmetric positive definite
             self._pardiso.factorize(self._upper)
+
+    def refactorise(self, upper: sp.csr_matrix) -> None:
+        """Factorise ``upper`` in place of the matrix held. When its sparsity pattern is the
+        one held, PARDISO redoes only its numerical phase (22) and keeps the analysis (the
+        nested-dissection ordering and the symbolic factor): on the typical hip's refined
+        layer the analysis is 0.69 of the 1.24 s of a whole factorisation here. Any other
+        pattern, or SuperLU, is factorised from the start."""
+        upper = _sorted_csr(upper) if self._pardiso is not None else upper
+        if self._pardiso is None or not _same_pattern(upper, self._upper):
+            kept = self.analyses_kept
+            self.close()
+            self.__init__(upper)
+            self.analyses_kept = kept
+            return
+        # pypardiso's public calls always analyse again (factorize is phase 12); phase 22
+        # goes through its one ctypes entry, and its record of what is factorised (which
+        # its solve compares with) is set to the matrix now held.
+        self._pardiso.set_phase(22)
+        self._pardiso._call_pardiso(upper, np.zeros((self.size, 1)))
+        self._pardiso.factorized_A = upper
+        self._upper = upper
+        self.analyses_kept += 1
 
     def solve(self, rhs: FloatArray) -> FloatArray:
         """x with A x = rhs; rhs (f,) or (f, k)."""
@@ -174,6 +202,24 @@ class Factorised:
             self._pardiso.free_memory(everything=True)
             self._pardiso = None
         self._lu = None
+
+
+def _sorted_csr(matrix: sp.spmatrix) -> sp.csr_matrix:
+    csr = matrix.tocsr()
+    csr.sort_indices()
+    return csr
+
+
+def _same_pattern(a: sp.csr_matrix, b: sp.csr_matrix) -> bool:
+    return a.shape == b.shape and np.array_equal(a.indptr, b.indptr) and np.array_equal(a.indices, b.indices)
+
+
+@functools.cache
+def _mkl_runtime() -> str:
+    """The path of the MKL runtime that pypardiso loads (its own search, done once)."""
+    import pypardiso
+
+    return pypardiso.PyPardisoSolver(mtype=2).libmkl._name
 
 
 def solver_name() -> str:

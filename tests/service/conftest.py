@@ -1,8 +1,9 @@
 """Databases for the service tests: a real SQLite file and the machine's real PostgreSQL.
 
 PostgreSQL is at DEA_TEST_POSTGRES_URL (default: 127.0.0.1:5432, trust authentication,
-database ``test``). A test that needs it and cannot reach it FAILS, saying so; it does
-not skip. ``.ci/run`` starts the server when it is down.
+database ``test``; under ``pytest -n 2`` each worker has its own database beside it,
+``test_gw0`` and ``test_gw1``). A test that needs it and cannot reach it FAILS, saying
+so; it does not skip. ``.ci/run`` starts the server when it is down.
 """
 
 from __future__ import annotations
@@ -11,12 +12,41 @@ import os
 
 import pytest
 from sqlalchemy import create_engine, text
+from sqlalchemy.engine import make_url
 
 from service.migrate import upgrade
 from service.settings import Settings
 
-POSTGRES_URL = os.environ.get("DEA_TEST_POSTGRES_URL", "postgresql+psycopg://postgres@127.0.0.1:5432/test")
 START_HINT = "start it with: pg_ctlcluster --skip-systemctl-redirect $(ls /etc/postgresql) main start"
+
+
+def worker_database(url: str, worker: str | None) -> str:
+    """The database of this pytest process: ``url`` itself, or under pytest-xdist
+    (``-n 2``) a database of the worker's own beside it (``test_gw0``, created on first
+    use), so that two workers never drop each other's tables."""
+    if not worker:
+        return url
+    base = make_url(url)
+    own = base.set(database=f"{base.database}_{worker}")
+    engine = create_engine(base, isolation_level="AUTOCOMMIT")
+    try:
+        with engine.connect() as connection:
+            exists = connection.execute(text("SELECT 1 FROM pg_database WHERE datname = :d"), {"d": own.database})
+            if exists.first() is None:
+                connection.execute(text(f'CREATE DATABASE "{own.database}"'))
+    except Exception:
+        pass  # unreachable: the tests that need PostgreSQL fail in reset_postgres, saying so
+    finally:
+        engine.dispose()
+    return own.render_as_string(hide_password=False)
+
+
+POSTGRES_URL = worker_database(
+    os.environ.get("DEA_TEST_POSTGRES_URL", "postgresql+psycopg://postgres@127.0.0.1:5432/test"),
+    os.environ.get("PYTEST_XDIST_WORKER"),
+)
+# The benchmark scripts that the tests import or run (fuzz_service, chaos_soak) read this.
+os.environ["DEA_BENCH_POSTGRES_URL"] = POSTGRES_URL
 
 
 def reset_postgres(url: str) -> None:

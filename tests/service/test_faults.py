@@ -2,6 +2,7 @@
 SIGKILL in the middle of a job, the whole service killed and started again, a job over
 its time or memory limit, and the PostgreSQL server going away and coming back."""
 
+import contextlib
 import os
 import signal
 import subprocess
@@ -106,9 +107,18 @@ def test_everything_killed_and_restarted_finishes_every_job(kind, tmp_path, live
     server = _start(live_server, url, lease=2.0)
     base = server.base
     ids = [httpx.post(f"{base}/v1/jobs", json=SLOW, timeout=60).json()["id"] for _ in range(2)]
-    ids += [httpx.post(f"{base}/v1/jobs", json=QUICK, timeout=60).json()["id"] for _ in range(20)]
     _wait(base, ids[0], {"running"})
+    # Held (SIGSTOP) so that it is surely still running when everything dies, however
+    # long the 20 queued jobs take to submit on a loaded machine.
+    held = _computing(_owner_pid(url, ids[0]))
+    assert held, "the worker has no compute process"
+    for pid in held:
+        os.kill(pid, signal.SIGSTOP)
+    ids += [httpx.post(f"{base}/v1/jobs", json=QUICK, timeout=60).json()["id"] for _ in range(20)]
     server.kill()  # the API and every worker, with no chance to clean up
+    for pid in held:  # a compute process outside the group would stay stopped for ever
+        with contextlib.suppress(ProcessLookupError):
+            os.kill(pid, signal.SIGKILL)
     time.sleep(0.5)
     server = _start(live_server, url, lease=2.0, port=server.port)
     jobs = [_wait(base, job_id, {"succeeded", "failed", "cancelled"}) for job_id in ids]
