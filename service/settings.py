@@ -36,7 +36,17 @@ class Settings(BaseSettings):
     )
     max_attempts: int = Field(3, ge=1, description="attempts before a job that keeps failing ends `failed`")
     retry_backoff_seconds: float = Field(1.0, ge=0, description="wait before a retry, doubled each attempt")
-    poll_seconds: float = Field(0.02, gt=0, le=5, description="how often an idle worker looks for work")
+    poll_seconds: float = Field(
+        0.02, gt=0, le=5, description="how soon a worker looks for work again after a job, or after finding none"
+    )
+    idle_poll_max_seconds: float = Field(
+        0.25,
+        gt=0,
+        le=5,
+        description="a worker that keeps finding no work doubles its wait from poll_seconds up to this: at 20 ms "
+        "an idle worker took 5 % of a core (measured here), at 250 ms about 1 %; a job submitted to "
+        "an idle service waits at most this long to be claimed",
+    )
     worker_heartbeat_seconds: float = Field(2.0, gt=0)
     job_timeout_seconds: float | None = Field(
         600.0, gt=0, description="a job's attempt is stopped after this long and counts as failed (None: no limit)"

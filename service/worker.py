@@ -71,6 +71,12 @@ def heartbeat(engine: Engine, worker_id: str, started: float) -> None:
         connection.execute(statement)
 
 
+def idle_wait(last: float, settings: Settings) -> float:
+    """The wait after ``last`` seconds found no work either: doubled, from
+    ``poll_seconds`` up to ``idle_poll_max_seconds`` (never below ``poll_seconds``)."""
+    return max(settings.poll_seconds, min(2.0 * last, settings.idle_poll_max_seconds))
+
+
 class JobWorker:
     """One worker: ``run_forever`` until ``stop`` is set, or ``run_once`` for one job."""
 
@@ -87,10 +93,14 @@ class JobWorker:
         if not self.computer.warm_up() and not stop.is_set():
             log.warning("worker %s: its compute process died while it started; the next job starts one", self.id)
         log.info("worker %s started", self.id)
+        wait = self.settings.poll_seconds
         while not stop.is_set():
             try:
-                if not self.run_once():
-                    stop.wait(self.settings.poll_seconds)
+                if self.run_once():
+                    wait = self.settings.poll_seconds
+                else:
+                    stop.wait(wait)
+                    wait = idle_wait(wait, self.settings)
             except DBAPIError as exc:  # the database is away or locked: wait, go on
                 log.warning("worker %s: database unavailable (%s); waiting", self.id, _reason(exc))
                 stop.wait(1.0)

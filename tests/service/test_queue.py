@@ -145,3 +145,29 @@ def test_settings_come_from_the_environment(monkeypatch):
     monkeypatch.setenv("DEA_WORKERS", "3")
     settings = Settings()
     assert settings.lease_seconds == 7.5 and settings.workers == 3
+
+
+def test_an_idle_worker_looks_less_often_and_at_once_again_after_a_job(tmp_path):
+    """The real loop on a real (empty, then not) SQLite queue: the waits double from
+    ``poll_seconds`` to ``idle_poll_max_seconds`` while nothing comes, and a job claimed
+    brings them back to ``poll_seconds``."""
+    import threading
+
+    from tests.service.conftest import fresh_settings
+
+    settings = fresh_settings("sqlite", tmp_path, poll_seconds=0.02, idle_poll_max_seconds=0.1)
+    waits: list[float] = []
+
+    class Recorded(threading.Event):
+        def wait(self, timeout=None):
+            if threading.current_thread() is not threading.main_thread():  # the heartbeat's
+                return super().wait(timeout)
+            waits.append(timeout)
+            if len(waits) == 5:
+                _enqueue(settings, 1)  # work arrives while the worker is idle
+            if len(waits) == 8:
+                self.set()
+            return self.is_set()
+
+    JobWorker(settings).run_forever(Recorded())
+    assert waits == [0.02, 0.04, 0.08, 0.1, 0.1, 0.02, 0.04, 0.08], waits
