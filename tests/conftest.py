@@ -1,7 +1,51 @@
 """The suite's processes and apps run keyless (``DEA_AUTH_MODE=keyless``, loopback only)
 unless a test says otherwise: the service's default is ``keys``, and the tests of keys
-set it, or create a key, which ends keyless mode for that database."""
+set it, or create a key, which ends keyless mode for that database.
+
+Under pytest-xdist (``-n 2 --dist loadfile``: a test file to a process) two things keep
+both cores busy and no more than busy:
+
+- each process, and every server it starts, runs one BLAS and MKL thread (as the
+  service's own workers do): two processes of two spinning threads each on two cores
+  spent 7 % more CPU for the same tests (6 min 40 s against 6 min 13 s of user time for
+  the quick suite here, one run each);
+- the files that take longest go first (``LONGEST_FIRST``), so that neither process is
+  handed a long file at the end while the other has nothing left.
+"""
 
 import os
 
+import pytest
+
 os.environ.setdefault("DEA_AUTH_MODE", "keyless")
+
+#: Test files by the time they take, longest first: the soak files (minutes each), then
+#: the others by their seconds in the quick suite under ``-n 2`` here (2026-12-15).
+LONGEST_FIRST = (
+    "tests/service/test_image.py",
+    "tests/service/test_load.py",
+    "tests/service/test_chaos.py",
+    "tests/service/test_faults.py",  # 90 s of them in the quick suite
+    "tests/service/test_fuzz.py",  # 55
+    "tests/test_layer.py",  # 52
+    "tests/test_continuum.py",  # 52
+    "tests/service/test_end_to_end.py",  # 50
+    "tests/service/test_scale.py",
+    "tests/service/test_bounds.py",  # 25
+    "tests/service/test_security.py",  # 24
+    "tests/service/test_viewer.py",  # 22
+    "tests/service/test_queue.py",  # 22
+    "tests/service/test_operations.py",  # 20
+)
+
+
+def pytest_configure(config):
+    if getattr(config.option, "numprocesses", None):  # the controller, before it starts the processes
+        for name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+            os.environ.setdefault(name, "1")
+
+
+@pytest.hookimpl(trylast=True)
+def pytest_collection_modifyitems(config, items):
+    rank = {path: k for k, path in enumerate(LONGEST_FIRST)}
+    items.sort(key=lambda item: rank.get(item.nodeid.split("::")[0], len(rank)))  # stable: the rest as collected
