@@ -98,7 +98,7 @@ def solve_contact(
     else:
         lam = np.maximum(np.asarray(start_pressure_mpa, dtype=np.float64), 0.0)
         active = reachable & (lam > 0)
-    factors = _LastFactor(_pattern_fill(model, reachable))
+    factors = _LastFactor(model.stiffness, _pattern_fill(model, reachable))
     solves = 0
     try:
         while solves < max_solves:
@@ -146,13 +146,12 @@ def solve_contact(
 
 
 def _pattern_fill(model: LayerModel, reachable: NDArray[np.bool_]) -> sp.csr_matrix:
-    """(f, f) upper triangle: ``PATTERN_FILL`` times the largest stiffness wherever K or
-    the BᵀB of a reachable triangle has an entry (built from ones: nothing cancels)."""
+    """(f, f) upper triangle: ``PATTERN_FILL`` times the largest stiffness wherever the
+    BᵀB of a reachable triangle has an entry (built from ones: nothing cancels). K's own
+    entries are in every set's matrix already."""
     ones = model.trace[reachable].tocsr(copy=True)
     ones.data[:] = 1.0
-    structure = model.stiffness.tocsr(copy=True)
-    structure.data[:] = 1.0
-    structure = structure + sp.triu(ones.T @ ones)
+    structure = sp.triu(ones.T @ ones).tocsr()
     structure.data[:] = PATTERN_FILL * np.abs(model.stiffness.data).max()
     return structure
 
@@ -162,18 +161,21 @@ class _LastFactor:
     hip's size): the outer updates of λ reuse it; a new set refactorises it, on the
     analysis of the first (every set's matrix has ``fill``'s pattern)."""
 
-    def __init__(self, fill: sp.csr_matrix):
-        self.fill = fill
+    def __init__(self, stiffness: sp.csr_matrix, fill: sp.csr_matrix):
+        self.stiffness, self.fill = stiffness, fill
         self.key: bytes | None = None
         self.factor: Factorised | None = None
         self.count = 0
 
-    def get(self, key: bytes, matrix) -> Factorised:
+    def get(self, key: bytes, coupling) -> Factorised:
+        """The factor of K + ``coupling()`` (the set's upper-triangular κBᵀB), made anew
+        only when ``key`` (the set) changes."""
         if key != self.key:
+            matrix = self.stiffness + (coupling() + self.fill)  # one matrix of K's size, not two
             if self.factor is None:
-                self.factor = Factorised(matrix() + self.fill)
+                self.factor = Factorised(matrix)
             else:
-                self.factor.refactorise(matrix() + self.fill)
+                self.factor.refactorise(matrix)
             self.key = key
             self.count += 1
         return self.factor
@@ -192,7 +194,7 @@ def _solve_set(model, factors, active, lam, kappa, c, g, force):
     """One Newton step on contact set ``active``: (w, d) minimising the augmented energy."""
     b = model.trace[active]
     k_a = kappa[active]
-    factor = factors.get(np.packbits(active).tobytes(), lambda: model.stiffness + sp.triu(b.T @ sp.diags(k_a) @ b))
+    factor = factors.get(np.packbits(active).tobytes(), lambda: sp.triu(b.T @ sp.diags(k_a) @ b))
     g_a = g[active]
     coupling = -(b.T @ (k_a[:, None] * g_a))  # (f, 3)
     load = lam[active] - k_a * c[active]

@@ -166,7 +166,7 @@ class Factorised:
             # twin's 16 s) unless PYPARDISO_MKL_RT names it: found once, then named.
             os.environ.setdefault("PYPARDISO_MKL_RT", _mkl_runtime())
             self._pardiso = pypardiso.PyPardisoSolver(mtype=2)  # real symmetric positive definite
-            self._pardiso.factorize(self._upper)
+            _pardiso_factorise(self._pardiso, self._upper, phase=12)
 
     def refactorise(self, upper: sp.csr_matrix) -> None:
         """Factorise ``upper`` in place of the matrix held. When its sparsity pattern is the
@@ -181,12 +181,7 @@ class Factorised:
             self.__init__(upper)
             self.analyses_kept = kept
             return
-        # pypardiso's public calls always analyse again (factorize is phase 12); phase 22
-        # goes through its one ctypes entry, and its record of what is factorised (which
-        # its solve compares with) is set to the matrix now held.
-        self._pardiso.set_phase(22)
-        self._pardiso._call_pardiso(upper, np.zeros((self.size, 1)))
-        self._pardiso.factorized_A = upper
+        _pardiso_factorise(self._pardiso, upper, phase=22)
         self._upper = upper
         self.analyses_kept += 1
 
@@ -202,6 +197,19 @@ class Factorised:
             self._pardiso.free_memory(everything=True)
             self._pardiso = None
         self._lu = None
+
+
+def _pardiso_factorise(solver, upper: sp.csr_matrix, phase: int) -> None:
+    """PARDISO's phase 12 (analysis and numerical factorisation) or 22 (numerical only,
+    on the analysis held) of ``upper``. pypardiso's public ``factorize`` is always phase
+    12 and keeps a copy of the matrix to compare later solves with (57 MB on the typical
+    hip's refined layer, 480 MB at 6,000 elements): its checks and its one ctypes entry
+    are called here instead, and the matrix it compares with is ``upper`` itself (held
+    by ``Factorised``, never changed)."""
+    solver._check_A(upper)
+    solver.set_phase(phase)
+    solver._call_pardiso(upper, np.zeros((upper.shape[0], 1)))
+    solver.factorized_A = upper
 
 
 def _sorted_csr(matrix: sp.spmatrix) -> sp.csr_matrix:
