@@ -58,7 +58,7 @@ class Settings(BaseSettings):
         "MemoryError (None: no cap). The largest DEA jobs the default limits below admit (100,000 elements x "
         "20 frames; 20,000 x 100) peaked at 364 and 291 MB (benchmarks/bench_bounds.py); a finite-element "
         "cross-check reserves far more: 1.7 GB of address space for the typical hip's (3,716 elements), "
-        "2.8 GB for 7,936 (benchmarks/bench_fe.py)",
+        "5.1 GB for 5,900, whose layer is two elements thick (benchmarks/bench_fe.py)",
     )
     migrations_dir: Path = Field(
         default_factory=lambda: Path(migrations.__file__).parent,
