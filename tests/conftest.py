@@ -10,7 +10,9 @@ both cores busy and no more than busy:
   spent 7 % more CPU for the same tests (6 min 40 s against 6 min 13 s of user time for
   the quick suite here, one run each);
 - the files that take longest go first (``LONGEST_FIRST``), so that neither process is
-  handed a long file at the end while the other has nothing left.
+  handed a long file at the end while the other has nothing left. Its effect was within
+  the noise here (the quick suite 244.2 s with it, 243.5 s without, one run each): it
+  guards the order rather than speeding up today's.
 """
 
 import os
