@@ -2,8 +2,8 @@
 unless a test says otherwise: the service's default is ``keys``, and the tests of keys
 set it, or create a key, which ends keyless mode for that database.
 
-Under pytest-xdist (``-n 2 --dist loadfile``: a test file to a process) two things keep
-both cores busy and no more than busy:
+Under pytest-xdist (``-n 2`` or ``-n 3`` with ``--dist loadfile``: a test file to a
+process) two things keep both cores busy and no more than busy:
 
 - each process, and every server it starts, runs one BLAS and MKL thread (as the
   service's own workers do): two processes of two spinning threads each on two cores

@@ -113,11 +113,21 @@ def test_contact_sets_share_one_analysis_and_give_what_fresh_factorisations_give
         seen.append(original(*args, **kwargs))
         return seen[-1]
 
+    phases = []  # what PARDISO was asked to do: 12 analyses and factorises, 22 only factorises
+    factorise = elastic._pardiso_factorise
+
+    def counted(solver, upper, phase):
+        phases.append(phase)
+        return factorise(solver, upper, phase)
+
     monkeypatch.setattr(fe_contact, "solve_contact", recorded)
+    monkeypatch.setattr(elastic, "_pardiso_factorise", counted)
     req = sphere_on_flat_layer(2.66, n=9)
     shared = run(req)["cross_check"]
     kept = list(seen)
     seen.clear()
+    if elastic.solver_name() == "pardiso":
+        assert phases.count(12) == len(kept) and phases.count(22) == sum(c.factorisations for c in kept) - len(kept)
     monkeypatch.setattr(elastic, "_same_pattern", lambda a, b: False)  # analyse every set
     fresh = run(req)["cross_check"]
     assert shared["status"] == fresh["status"] == "converged"

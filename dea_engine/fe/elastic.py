@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 from numpy.typing import NDArray
+from scipy.sparse.linalg import splu
 from skfem import Basis, ElementTetP2, ElementVector, FacetBasis, MeshTet
 from skfem.models.elasticity import lame_parameters
 
@@ -149,24 +150,20 @@ class Factorised:
     def __init__(self, upper: sp.csr_matrix):
         self.size = upper.shape[0]
         self.analyses_kept = 0
+        self._upper: sp.csr_matrix | None = None
+        self._lu = None
         try:
             import pypardiso
         except ImportError:  # aarch64 or a minimal install: SciPy's own
-            from scipy.sparse.linalg import splu
-
-            self.name = "superlu"
-            full = (upper + sp.triu(upper, k=1).T).tocsc()
-            self._lu = splu(full, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
-            self._pardiso = None
+            self.name, self._pardiso = "superlu", None
         else:
             self.name = "pardiso"
-            self._upper = _sorted_csr(upper)
             # pypardiso looks for MKL's library on every solver it makes (ldconfig, then a
             # recursive glob of the environment: 0.2 s each here, 2 of the typical hip
             # twin's 16 s) unless PYPARDISO_MKL_RT names it: found once, then named.
             os.environ.setdefault("PYPARDISO_MKL_RT", _mkl_runtime())
             self._pardiso = pypardiso.PyPardisoSolver(mtype=2)  # real symmetric positive definite
-            _pardiso_factorise(self._pardiso, self._upper, phase=12)
+        self.refactorise(upper)
 
     def refactorise(self, upper: sp.csr_matrix) -> None:
         """Factorise ``upper`` in place of the matrix held. When its sparsity pattern is the
@@ -174,16 +171,15 @@ class Factorised:
         nested-dissection ordering and the symbolic factor): on the typical hip's refined
         layer the analysis is 0.69 of the 1.24 s of a whole factorisation here. Any other
         pattern, or SuperLU, is factorised from the start."""
-        upper = _sorted_csr(upper) if self._pardiso is not None else upper
-        if self._pardiso is None or not _same_pattern(upper, self._upper):
-            kept = self.analyses_kept
-            self.close()
-            self.__init__(upper)
-            self.analyses_kept = kept
+        if self._pardiso is None:
+            full = (upper + sp.triu(upper, k=1).T).tocsc()
+            self._lu = splu(full, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
             return
-        _pardiso_factorise(self._pardiso, upper, phase=22)
+        upper = _sorted_csr(upper)
+        keep = self._upper is not None and _same_pattern(upper, self._upper)
+        _pardiso_factorise(self._pardiso, upper, phase=22 if keep else 12)
         self._upper = upper
-        self.analyses_kept += 1
+        self.analyses_kept += keep
 
     def solve(self, rhs: FloatArray) -> FloatArray:
         """x with A x = rhs; rhs (f,) or (f, k)."""
@@ -203,7 +199,7 @@ def _pardiso_factorise(solver, upper: sp.csr_matrix, phase: int) -> None:
     """PARDISO's phase 12 (analysis and numerical factorisation) or 22 (numerical only,
     on the analysis held) of ``upper``. pypardiso's public ``factorize`` is always phase
     12 and keeps a copy of the matrix to compare later solves with (57 MB on the typical
-    hip's refined layer, 480 MB at 6,000 elements): its checks and its one ctypes entry
+    hip's refined layer, 4.7 million entries): its checks and its one ctypes entry
     are called here instead, and the matrix it compares with is ``upper`` itself (held
     by ``Factorised``, never changed)."""
     solver._check_A(upper)

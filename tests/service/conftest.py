@@ -1,8 +1,8 @@
 """Databases for the service tests: a real SQLite file and the machine's real PostgreSQL.
 
 PostgreSQL is at DEA_TEST_POSTGRES_URL (default: 127.0.0.1:5432, trust authentication,
-database ``test``; under ``pytest -n 2`` each worker has its own database beside it,
-``test_gw0`` and ``test_gw1``). A test that needs it and cannot reach it FAILS, saying
+database ``test``; under pytest-xdist each worker has its own database beside it,
+``test_gw0``, ``test_gw1``, …). A test that needs it and cannot reach it FAILS, saying
 so; it does not skip. ``.ci/run`` starts the server when it is down.
 """
 
@@ -22,7 +22,7 @@ START_HINT = "start it with: pg_ctlcluster --skip-systemctl-redirect $(ls /etc/p
 
 def worker_database(url: str, worker: str | None) -> str:
     """The database of this pytest process: ``url`` itself, or under pytest-xdist
-    (``-n 2``) a database of the worker's own beside it (``test_gw0``, created on first
+    (``-n 2``, ``-n 3``) a database of the worker's own beside it (``test_gw0``, created on first
     use), so that two workers never drop each other's tables."""
     if not worker:
         return url

@@ -3,6 +3,7 @@ fenced by attempt, retries that end ``failed``, cancellation under a running wor
 
 import json
 import multiprocessing
+import threading
 import time
 import uuid
 
@@ -15,6 +16,7 @@ from service.jobs import create
 from service.models import Job
 from service.settings import Settings
 from service.worker import JobWorker
+from tests.service.conftest import fresh_settings
 
 SMALL = {
     "analysis": "hip_contact",
@@ -151,10 +153,6 @@ def test_an_idle_worker_looks_less_often_and_at_once_again_after_a_job(tmp_path)
     """The real loop on a real (empty, then not) SQLite queue: the waits double from
     ``poll_seconds`` to ``idle_poll_max_seconds`` while nothing comes, and a job claimed
     brings them back to ``poll_seconds``."""
-    import threading
-
-    from tests.service.conftest import fresh_settings
-
     settings = fresh_settings("sqlite", tmp_path, poll_seconds=0.02, idle_poll_max_seconds=0.1)
     waits: list[float] = []
 
