@@ -4,7 +4,8 @@ Prints medians over ``--repeat`` runs (and peak RSS) of:
 
 * ``run()`` on ``examples/typical_hip_radiograph.json`` (normal walking, 101 frames,
   ~3,700 elements): parsing, meshing, 101 solves, the contract result;
-* its stages: meshing (radiograph -> articulation), the 101 solves, building the result;
+* its stages: meshing (radiograph -> articulation), the 101 solves (as ``run`` solves them,
+  and one after another), building the result;
 * one frame's solve, warm-started from the previous frame (the cycle's typical step);
 * the same cycle on the ``layer`` foundation: run(), its compliance, its 101 solves;
 * 10^6 elements on a hemisphere (element area 0.0039 mm²): meshing, one solve.
@@ -64,7 +65,11 @@ def main() -> None:
     rows = [
         ("run() on the JSON request, whole cycle", lambda: run(request)),
         ("  meshing (radiograph -> springs)", lambda: analysis.articulation_for(req)),
-        ("  101 solves (warm-started)", lambda: analysis.solve_frames(system, frames.forces_n, options)),
+        (
+            "  101 solves (coarse in order, the rest side by side)",
+            lambda: analysis.solve_frames(system, frames.forces_n, options),
+        ),
+        ("  101 solves, one after another", lambda: analysis.solve_in_order(system, frames.forces_n, options)),
         ("  building the result", lambda: hip_result(articulation, frames, solutions, __version__)),
     ]
     k = int(np.argmax(np.linalg.norm(frames.forces_n, axis=1)))
@@ -88,7 +93,7 @@ def main() -> None:
         ),
     ]
     for name, fn in rows:
-        print(f"{name:<46} {median_time(fn, args.repeat) * 1e3:9.2f} ms")
+        print(f"{name:<56} {median_time(fn, args.repeat) * 1e3:9.2f} ms")
     layer_solutions = analysis.solve_layer_frames(system, compliance, frames.forces_n, options)
     layer_iterations = [s.iterations for s in layer_solutions]
     print(

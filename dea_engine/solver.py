@@ -27,6 +27,7 @@ multiplied by the model's length scale, so every norm is in mm (or N).
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -358,6 +359,25 @@ def _describe_direction(system: SpringSystem, direction: FloatArray) -> str:
 #: The fast path gives up (and the general solver takes over) after this many contact sets.
 FAST_PATH_MAX_SETS = 25
 
+#: ``solve_linear_unilateral_many`` works on at most this many (load, spring) values at a
+#: time (a few arrays of this size, 16 MB each, are alive at once).
+FAST_PATH_BATCH_VALUES = 2_000_000
+
+
+def fast_path_applies(system: SpringSystem) -> bool:
+    """True for the hip's kind of system: one group of linear compression-only springs
+    without shear, over all the DOFs, with finite gaps."""
+    if len(system.groups) != 1:
+        return False
+    group = system.groups[0]
+    return bool(
+        system.tangent_is_constant
+        and not system.has_shear
+        and group.behaviour == "compression_only"
+        and np.array_equal(group.columns, np.arange(system.dof_count))
+        and np.all(np.isfinite(group.gaps_mm))
+    )
+
 
 def solve_linear_unilateral(
     system: SpringSystem,
@@ -381,40 +401,133 @@ def solve_linear_unilateral(
     load = _checked_vector("load", load, system)
     if start is not None:
         start = _checked_vector("start", start, system)
-    if not (
-        len(system.groups) == 1
-        and system.tangent_is_constant
-        and not system.has_shear
-        and system.groups[0].behaviour == "compression_only"
-        and np.all(np.isfinite(system.groups[0].gaps_mm))
-    ):
-        return solve(system, load, options, start)
-    group = system.groups[0]
-    rows_t = group.normal_rows.T  # (m, n)
-    stiffness = group.areas_mm2 * group.law.modulus_mpa / group.thickness_mm  # c_i, N/mm
-    gaps = group.gaps_mm
-    scale = system.dof_scale
-    force_scale = float(np.linalg.norm(scale * load)) or 1.0
-    u = np.zeros(system.dof_count) if start is None else start
-    engaged = (u @ rows_t + gaps) <= 0.0
-    residuals: list[float] = []
-    for attempt in range(1, FAST_PATH_MAX_SETS + 1):
-        weighted = rows_t * np.where(engaged, stiffness, 0.0)  # zero weights beat a boolean copy
-        tangent = weighted @ rows_t.T
-        scaled = scale[:, None] * tangent * scale[None, :]
-        eigenvalues = np.linalg.eigvalsh(scaled)
-        if eigenvalues[0] <= constants.NULL_STIFFNESS_RATIO * max(eigenvalues[-1], 0.0) or eigenvalues[-1] <= 0:
-            break  # an unresisted direction: the general solver knows what to do
-        u = np.linalg.solve(tangent, load - weighted @ gaps)
-        now = (u @ rows_t + gaps) <= 0.0
-        if np.array_equal(now, engaged):
-            state = group_state(group, u)
-            residual = float(np.linalg.norm(scale * (internal_force(system, (state,)) - load))) / force_scale
-            residuals.append(residual)
-            if residual <= options.tolerance:
-                return Solution("converged", None, u, (state,), attempt, tuple(residuals), (0.0,), attempt - 1)
-            break
-        engaged = now
-        if attempt >= options.max_iterations:
-            break
+    if fast_path_applies(system):
+        (solution,) = solve_linear_unilateral_many(
+            system, load[None, :], options, None if start is None else start[None, :]
+        )
+        if solution is not None:
+            return solution
     return solve(system, load, options, start)
+
+
+def solve_linear_unilateral_many(
+    system: SpringSystem,
+    loads: FloatArray,
+    options: SolverOptions | None = None,
+    starts: FloatArray | None = None,
+) -> list[Solution | None]:
+    """``solve_linear_unilateral``'s active-set iteration for k loads at once, each with
+    its own contact set: loads (k, dof_count) N, starts (k, dof_count) mm or None (all
+    from u = 0). The k sets are iterated side by side as (k, n) arrays, so a cycle costs
+    a few dozen numpy calls instead of a few dozen per frame.
+
+    Returns one entry per load: its ``Solution`` where the fast path decided, None where
+    it could not (a singular tangent, a set not settled, a residual above tolerance) and
+    the caller must hand the load to ``solve``. Only for ``fast_path_applies`` systems.
+    """
+    options = options or SolverOptions()
+    loads = np.atleast_2d(np.asarray(loads, dtype=np.float64))
+    group = system.groups[0]
+    n = group.normal_rows.shape[0]
+    chunk = max(1, FAST_PATH_BATCH_VALUES // max(n, 1))
+    out: list[Solution | None] = []
+    for first in range(0, len(loads), chunk):
+        part = slice(first, first + chunk)
+        out += _fast_path_chunk(system, loads[part], options, None if starts is None else starts[part])
+    return out
+
+
+#: Per spring group, what the fast path multiplies by the engaged springs' stiffnesses
+#: (``_fast_path_products``), made once a group.
+_PRODUCTS: weakref.WeakKeyDictionary[SpringGroup, FloatArray] = weakref.WeakKeyDictionary()
+
+
+def _fast_path_products(group: SpringGroup) -> FloatArray:
+    """Per spring, its c_i n nᵀ (m² columns) beside its c_i g_i n (m columns), with
+    c_i = ΔS_i E'/h in N/mm: (n, m² + m). The engaged springs' mask (k, n), as 0 and 1,
+    times it gives each load's K_S and Σ_S c_i g_i n_i (eq. 26–28)."""
+    if group not in _PRODUCTS:
+        rows = group.normal_rows
+        n, m = rows.shape
+        stiffness = group.areas_mm2 * group.law.modulus_mpa / group.thickness_mm
+        outer = (rows[:, :, None] * rows[:, None, :]).reshape(n, m * m)
+        _PRODUCTS[group] = stiffness[:, None] * np.concatenate([outer, rows * group.gaps_mm[:, None]], axis=1)
+    return _PRODUCTS[group]
+
+
+def _fast_path_chunk(
+    system: SpringSystem, loads: FloatArray, options: SolverOptions, starts: FloatArray | None
+) -> list[Solution | None]:
+    """``solve_linear_unilateral_many`` on loads (k, m) whose (k, n) arrays fit in memory.
+    The contact sets are kept as 0.0 and 1.0, so that they multiply without a copy; the
+    (k, n) arrays are updated in place, as fresh ones of that size cost more than the
+    arithmetic."""
+    group = system.groups[0]
+    rows_t = group.normal_rows.T  # (m, n), contiguous
+    m = rows_t.shape[0]
+    products = _fast_path_products(group)
+    gaps = group.gaps_mm if np.any(group.gaps_mm) else None
+    scale = system.dof_scale
+    k = len(loads)
+    u = np.zeros((k, m)) if starts is None else np.array(starts, dtype=np.float64)
+    engaged = _engaged(u @ rows_t, gaps)  # (k, n), 1.0 where the spring is closed
+    solutions: list[Solution | None] = [None] * k
+    pending = np.arange(k)
+    for attempt in range(1, FAST_PATH_MAX_SETS + 1):
+        assembled = engaged @ products  # (p, m² + m)
+        tangent = assembled[:, : m * m].reshape(-1, m, m)
+        eigenvalues = np.linalg.eigvalsh(scale[:, None] * tangent * scale[None, :])
+        # An unresisted direction: the general solver knows what to do.
+        regular = (eigenvalues[:, 0] > constants.NULL_STIFFNESS_RATIO * np.maximum(eigenvalues[:, -1], 0.0)) & (
+            eigenvalues[:, -1] > 0
+        )
+        if not regular.all():
+            pending, engaged, tangent, assembled = (a[regular] for a in (pending, engaged, tangent, assembled))
+            if not len(pending):
+                break
+        u[pending] = np.linalg.solve(tangent, (loads[pending] - assembled[:, m * m :])[:, :, None])[:, :, 0]
+        opening = u[pending] @ rows_t  # (p, n) mm, ε h without the gaps
+        now = _engaged(opening, gaps)
+        settled = np.all(now == engaged, axis=1)
+        if settled.any():
+            _settle(system, loads, u, opening[settled], now[settled], pending[settled], attempt, options, solutions)
+            pending, now = pending[~settled], now[~settled]
+        engaged = now
+        if not len(pending) or attempt >= options.max_iterations:
+            break
+    return solutions
+
+
+def _engaged(opening: FloatArray, gaps: FloatArray | None) -> FloatArray:
+    """1.0 where a spring is closed (n·u + g ≤ 0), else 0.0; adds the gaps to ``opening``
+    in place (None: every gap is zero)."""
+    if gaps is not None:
+        opening += gaps
+    return np.less_equal(opening, 0.0).astype(np.float64)
+
+
+def _settle(system, loads, u, opening, engaged, which, attempt, options, solutions) -> None:
+    """Fill ``solutions[which]`` for loads whose contact set came back unchanged: their
+    states (as ``group_state`` makes them) and the force residual, accepted when it is
+    within ``options.tolerance`` (and left None for the general solver otherwise).
+    opening (s, n) mm, ε h with the gaps, a copy that becomes the strain; engaged (s, n)."""
+    group = system.groups[0]
+    scale = system.dof_scale
+    strain = opening
+    strain /= group.thickness_mm
+    stress = group.law.stress(strain)
+    stress *= engaged  # open springs carry nothing
+    carried = stress * group.areas_mm2  # N
+    internal = carried @ group.normal_rows  # (s, m), eq. 23
+    # The law is linear (``fast_path_applies``), so each spring's energy is ½ σ ε h ΔS.
+    energy = 0.5 * group.thickness_mm * np.einsum("ij,ij->i", carried, strain)
+    force_scale = np.linalg.norm(scale * loads[which], axis=1)
+    residual = np.linalg.norm(scale * (internal - loads[which]), axis=1) / np.where(force_scale > 0, force_scale, 1.0)
+    closed = engaged.astype(bool)
+    shear_active = closed if group.shear_mode == "in_contact" else np.ones_like(closed)
+    for j, index in enumerate(which.tolist()):  # one Solution per settled load
+        if residual[j] <= options.tolerance:
+            state = GroupState(strain[j], closed[j], shear_active[j], stress[j], None, None, float(energy[j]))
+            solutions[index] = Solution(
+                "converged", None, u[index].copy(), (state,), attempt, (float(residual[j]),), (0.0,), attempt - 1
+            )

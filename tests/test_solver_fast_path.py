@@ -1,5 +1,8 @@
 """The linear unilateral fast path (the hip's) against the general solver it stands beside."""
 
+import json
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -7,6 +10,8 @@ from dea_engine import solver
 from dea_engine.hip import analysis
 from dea_engine.schemas import HipRequest, parse
 from dea_engine.solver import SolverOptions, solve, solve_linear_unilateral
+
+EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
 
 @pytest.fixture
@@ -83,3 +88,74 @@ def test_fast_path_hands_over_when_it_cannot_decide(handovers):
     a, b = solve_linear_unilateral(nonlinear, force), solve(nonlinear, force)
     np.testing.assert_allclose(a.displacement, b.displacement)
     assert handovers == ["unstable", "converged"]
+
+
+def test_many_loads_at_once_give_what_one_at_a_time_gives(handovers):
+    """The side-by-side iteration (``solve_linear_unilateral_many``) against the fast path
+    one load at a time, which the test above holds to the general solver: loads in
+    random directions (each its own contact set), a load pulling the head out (left to
+    the caller: None), and chunks of three loads (the memory bound) as well as one."""
+    system = _system()
+    rng = np.random.default_rng(5)
+    loads = rng.normal(size=(30, 3)) * 400 + np.array([-300, 1500, -1000])
+    loads[7] = np.array([0.3, -0.6, 0.7]) * 2000  # out of the socket
+    options = SolverOptions(tolerance=1e-10)
+    one_by_one = [solve_linear_unilateral(system, load, options) for load in loads]
+    assert handovers == ["unstable"]
+    together = solver.solve_linear_unilateral_many(system, loads, options)
+    assert together[7] is None and sum(s is None for s in together) == 1
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(solver, "FAST_PATH_BATCH_VALUES", 3 * system.groups[0].size)
+        chunked = solver.solve_linear_unilateral_many(system, loads, options)
+    for k, (alone, side, chunk) in enumerate(zip(one_by_one, together, chunked, strict=True)):
+        if k == 7:
+            assert chunk is None
+            continue
+        for s in (side, chunk):
+            assert s.status == "converged" and s.iterations == alone.iterations
+            np.testing.assert_allclose(s.displacement, alone.displacement, rtol=1e-12, atol=1e-15)
+            np.testing.assert_allclose(s.states[0].normal_stress, alone.states[0].normal_stress, rtol=1e-10, atol=1e-14)
+            np.testing.assert_array_equal(s.states[0].engaged, alone.states[0].engaged)
+            assert s.states[0].energy == pytest.approx(alone.states[0].energy, rel=1e-12)
+            # The energy is ½ Σ σ ε h ΔS: the work the load does, ½ R·u, at equilibrium.
+            assert s.states[0].energy == pytest.approx(0.5 * loads[k] @ s.displacement, rel=1e-9)
+
+
+def test_a_cycle_solved_side_by_side_equals_the_cycle_solved_in_order(monkeypatch):
+    """``solve_frames`` (coarse frames in order, the rest side by side) against
+    ``solve_in_order`` on the typical hip's walking cycle, and in a clearance socket,
+    where a cold start engages no spring and the general solver must take the first
+    frame. The general solver is counted: on the congruent hip it takes no frame."""
+    taken = []
+
+    def counting(*args, **kwargs):
+        taken.append(1)
+        return solve(*args, **kwargs)
+
+    monkeypatch.setattr(analysis, "solve", counting)
+    monkeypatch.setattr(solver, "solve", counting)
+    hip = json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text())
+    clearance = {
+        **hip,
+        "geometry": {
+            "kind": "spherical_cap",
+            "radius_mm": 25.0,
+            "axis": [-0.3, 0.6, -0.7],
+            "half_angle_deg": 80,
+            "radial_clearance_mm": 0.05,
+        },
+    }
+    for request, general in ((hip, 0), (clearance, 1)):
+        req = parse(HipRequest, request)
+        system = analysis.spring_system(analysis.articulation_for(req), req)
+        forces = analysis.frames_for(req).forces_n
+        options = SolverOptions()
+        taken.clear()
+        side_by_side = analysis.solve_frames(system, forces, options)
+        assert len(taken) == general, taken
+        in_order = analysis.solve_in_order(system, forces, options)
+        assert len(side_by_side) == len(forces) == 101
+        for a, b in zip(side_by_side, in_order, strict=True):
+            assert a.status == b.status == "converged"
+            np.testing.assert_allclose(a.displacement, b.displacement, rtol=1e-9, atol=1e-13)
+            np.testing.assert_allclose(a.states[0].normal_stress, b.states[0].normal_stress, rtol=1e-8, atol=1e-12)

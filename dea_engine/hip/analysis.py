@@ -32,7 +32,15 @@ from ..schemas import (
     SphericalCapGeometry,
     parse,
 )
-from ..solver import Solution, SolverOptions, SpringSystem, solve_linear_unilateral
+from ..solver import (
+    Solution,
+    SolverOptions,
+    SpringSystem,
+    fast_path_applies,
+    solve,
+    solve_linear_unilateral,
+    solve_linear_unilateral_many,
+)
 from ..springs import GroupState, SpringGroup
 from ..version import __version__
 from . import cross_check
@@ -165,10 +173,45 @@ def spring_system(articulation: Articulation, request: HipRequest) -> SpringSyst
     )
 
 
+#: In a cycle of linear springs, every ``COARSE_STRIDE``-th frame (and the last) is solved
+#: first, in order, each from its predecessors; the frames between start from those
+#: displacements interpolated and are solved all at once (``solve_linear_unilateral_many``).
+COARSE_STRIDE = 10
+
+
 def solve_frames(system: SpringSystem, forces_n: FloatArray, options: SolverOptions, progress=None) -> list[Solution]:
-    """Solve each frame, starting from a prediction: the last two converged frames'
-    displacements extrapolated linearly (or the last one alone). Loads of a cycle change
-    smoothly, so the predicted contact set is usually the right one."""
+    """Each frame's equilibrium, in frame order. Loads of a cycle change smoothly, so a
+    frame started from its neighbours' displacements usually has the right contact set
+    at once: the coarse frames (``COARSE_STRIDE``) are solved in order as
+    ``solve_in_order`` does, and the rest side by side from the coarse ones interpolated.
+    A frame the side-by-side iteration cannot decide goes to the general ``solve``.
+    ``progress(done, total)`` counts frames."""
+    count = len(forces_n)
+    if count <= 2 or not fast_path_applies(system):
+        return solve_in_order(system, forces_n, options, progress)
+    coarse = np.unique(np.append(np.arange(0, count, COARSE_STRIDE), count - 1))
+    fine = np.setdiff1d(np.arange(count), coarse)
+    solutions: list[Solution | None] = [None] * count
+    coarse_progress = None if progress is None else (lambda done, _: progress(done, count))
+    for k, solution in zip(coarse, solve_in_order(system, forces_n[coarse], options, coarse_progress), strict=True):
+        solutions[k] = solution
+    known = [k for k in coarse if solutions[k].status == "converged"]
+    starts = None
+    if known:
+        displacements = np.array([solutions[k].displacement for k in known])
+        starts = np.stack([np.interp(fine, known, column) for column in displacements.T], axis=1)
+    for j, (k, solution) in enumerate(
+        zip(fine, solve_linear_unilateral_many(system, forces_n[fine], options, starts), strict=True)
+    ):
+        solutions[k] = solution or solve(system, forces_n[k], options, None if starts is None else starts[j])
+    if progress is not None:
+        progress(count, count)
+    return solutions  # type: ignore[return-value]
+
+
+def solve_in_order(system: SpringSystem, forces_n: FloatArray, options: SolverOptions, progress=None) -> list[Solution]:
+    """Solve each frame after the other, starting from a prediction: the last two
+    converged frames' displacements extrapolated linearly (or the last one alone)."""
     solutions = []
     last = before = None
     for force in forces_n:

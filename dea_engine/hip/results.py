@@ -32,7 +32,7 @@ def pressure_matrix(solutions: list[Solution], elements: int) -> tuple[FloatArra
     for k in np.flatnonzero(converged):
         states = solutions[k].states
         assert states is not None
-        pressure[k] = 0.0 - states[0].normal_stress
+        np.subtract(0.0, states[0].normal_stress, out=pressure[k])  # 0 − σ: no −0.0 where open
     return pressure, converged
 
 
@@ -40,10 +40,11 @@ def cycle_integral(values: FloatArray, cycle_percent: FloatArray, duration_s: fl
     """(n,) the integral over one cycle of (k, n) ``values`` sampled at the frames' cycle
     percents (k,), by the trapezoid rule with the cycle closed: the last frame joins the
     first one a cycle later (a frame at 100 % repeats the one at 0 % and adds nothing).
-    Units: those of ``values`` times seconds."""
+    Each frame's weight is half the intervals on its two sides, so the integral is one
+    product. Units: those of ``values`` times seconds."""
     t = np.asarray(cycle_percent, dtype=np.float64) / 100.0 * duration_s
-    dt = np.diff(np.append(t, t[0] + duration_s))
-    return dt @ (0.5 * (values + np.roll(values, -1, axis=0)))
+    dt = np.diff(np.append(t, t[0] + duration_s))  # dt[k]: frame k to the next
+    return (0.5 * (dt + np.roll(dt, 1))) @ values
 
 
 def cycle_metrics(
@@ -101,16 +102,18 @@ def hip_result(
     n = len(articulation.areas_mm2)
     pressure, converged = pressure_matrix(solutions, n)
     areas = articulation.areas_mm2
-    contact = pressure > 0.0
-    element_force = pressure * areas  # N, per element
-    total = element_force.sum(axis=1)
-    contact_area = (contact * areas).sum(axis=1)
+    # One pass over the (k, n) pressures gives each frame's force Σ p ΔS (N), its moment
+    # about the head centre's axes for the centre of pressure Σ p ΔS x (N·mm) and the
+    # springs' force on the head Σ p ΔS n (N): the pressures against ΔS (1, x, n).
+    sums = pressure @ (areas[:, None] * np.column_stack([np.ones(n), articulation.centroids_mm, articulation.normals]))
+    total, moment, carried = sums[:, 0], sums[:, 1:4], sums[:, 4:7]
+    contact_area = (pressure > 0.0) @ areas
     peak_index = np.argmax(pressure, axis=1)
     peak = pressure[np.arange(len(pressure)), peak_index]
     with np.errstate(invalid="ignore", divide="ignore"):
         mean = np.where(contact_area > 0, total / contact_area, 0.0)
-        centre_of_pressure = (element_force @ articulation.centroids_mm) / total[:, None]
-    balance = np.linalg.norm(frames.forces_n + element_force @ articulation.normals, axis=1)
+        centre_of_pressure = moment / total[:, None]
+    balance = np.linalg.norm(frames.forces_n + carried, axis=1)
     percent = 100.0 * contact_area / articulation.articular_area_mm2
     displacement = np.array([s.displacement if s.status == "converged" else np.zeros(3) for s in solutions])
     magnitude = np.linalg.norm(frames.forces_n, axis=1)
@@ -218,7 +221,7 @@ def hip_result(
             "faces": articulation.faces.tolist(),
             "centroids_mm": articulation.centroids_mm.tolist(),
             "areas_mm2": areas.tolist(),
-            "regions": [REGIONS[r] for r in articulation.regions],
+            "regions": np.array(REGIONS)[articulation.regions].tolist(),
             "exposure_mpa_s": None if exposure is None else exposure.tolist(),
             "overload_mpa_s": None if overload is None else overload.tolist(),
         },
