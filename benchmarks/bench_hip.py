@@ -1,6 +1,6 @@
 """Hip benchmark: a 101-frame cycle on the bundled typical hip, one frame, and 10^6 elements.
 
-Prints medians over ``--repeat`` runs (and peak RSS) of:
+Prints medians and the fastest of ``--repeat`` runs (and peak RSS) of:
 
 * ``run()`` on ``examples/typical_hip_radiograph.json`` (normal walking, 101 frames,
   ~3,700 elements): parsing, meshing, 101 solves, the contract result;
@@ -33,13 +33,19 @@ from dea_engine.solver import SolverOptions, solve, solve_linear_unilateral
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def median_time(fn, repeat: int) -> float:
+def timings(fn, repeat: int) -> tuple[float, float]:
+    """(median, fastest) seconds of ``repeat`` calls: on a shared machine the fastest
+    shows the code's cost, the median what a caller may expect."""
     times = []
     for _ in range(repeat):
         t0 = time.perf_counter()
         fn()
         times.append(time.perf_counter() - t0)
-    return statistics.median(times)
+    return statistics.median(times), min(times)
+
+
+def median_time(fn, repeat: int) -> float:
+    return timings(fn, repeat)[0]
 
 
 def main() -> None:
@@ -92,8 +98,10 @@ def main() -> None:
             lambda: analysis.solve_layer_frames(system, compliance, frames.forces_n, options),
         ),
     ]
+    print(f"{'':<56} {'median':>9}    {'fastest':>9}")
     for name, fn in rows:
-        print(f"{name:<56} {median_time(fn, args.repeat) * 1e3:9.2f} ms")
+        median, fastest = timings(fn, args.repeat)
+        print(f"{name:<56} {median * 1e3:9.2f} ms {fastest * 1e3:9.2f} ms")
     layer_solutions = analysis.solve_layer_frames(system, compliance, frames.forces_n, options)
     layer_iterations = [s.iterations for s in layer_solutions]
     print(

@@ -361,7 +361,7 @@ FAST_PATH_MAX_SETS = 25
 
 #: ``solve_linear_unilateral_many`` works on at most this many (load, spring) values at a
 #: time (a few arrays of this size, 16 MB each, are alive at once).
-FAST_PATH_BATCH_VALUES = 2_000_000
+FAST_PATH_BATCH_VALUES = 250_000
 
 
 def fast_path_applies(system: SpringSystem) -> bool:

@@ -75,15 +75,24 @@ def cycle_metrics(
 
 @contextmanager
 def _collector_paused():
-    """A result is a tree of fresh lists (375,000 numbers for the typical cycle) with no
-    reference cycles, and the cyclic garbage collector would walk it again and again as
-    it grows: 6 of the 22 ms that building the typical cycle's result took. Paused while
-    a result is built, and left as it was."""
+    """A result is a tree of fresh lists (375,000 numbers and 10,000 lists for the typical
+    cycle) with no reference cycles. The cyclic garbage collector would walk it again and
+    again as it grows, and once more, all 375,000 numbers, in the first collection after
+    (4 ms here). So the collector is paused while a result is built, and the result is
+    then moved straight to the oldest generation (``gc.freeze`` and ``gc.unfreeze``),
+    which the collector walks only in its rare full collections. That moves whatever
+    else the program made since its last collection there too (a few hundred objects at
+    most: the collector runs every 700), and is skipped when the program has frozen
+    objects of its own, which ``unfreeze`` would release. The collector is left as it
+    was."""
     enabled = gc.isenabled()
     gc.disable()
     try:
         yield
     finally:
+        if gc.get_freeze_count() == 0:
+            gc.freeze()
+            gc.unfreeze()
         if enabled:
             gc.enable()
 
