@@ -19,6 +19,7 @@ from distal to proximal (26 mm each). With only rigid bodies and springs the zon
 stresses depend on k_s/k_d and the geometry, not on k_d itself.
 
     python examples/stem_interface_2d.py            # prints the comparison with Table 1
+    python examples/stem_interface_2d.py --fe       # and the FE twin's (needs the [fe] extra)
     python examples/stem_interface_2d.py --write    # rewrites stem_interface_2d.json
 """
 
@@ -41,6 +42,12 @@ LOAD_ANGLE_DEG = 15.0
 NORMAL_STIFFNESS = 200_000.0
 ZONES_PER_SIDE = 5
 MEDIAL_FLARE_MM = 50.0
+
+#: Seed Table 1, FEM column for k_s = K_s = 0, μ = 0 (frictionless), MPa.
+SEED_TABLE_1_FEM_FRICTIONLESS = [9.91, 9.32, 2.71, 3.46, 4.25, 3.91, 4.64, 1.50, 8.74, 16.36]
+#: Seed Table 1's measure of the two methods' difference, √Σ(σ_DEA − σ_FEM)² over the ten
+#: zones, MPa, for k_s = 0 (the table calls it RMS; it is not divided by the ten zones).
+SEED_TABLE_1_DIFFERENCE_FRICTIONLESS = 8.14
 
 #: Seed Table 1, DEA columns: summed compressive stress per zone (MPa), by k_s.
 SEED_TABLE_1_DEA = {
@@ -135,9 +142,41 @@ def compare() -> list[str]:
     return lines
 
 
+def difference(a: list[float], b: list[float]) -> float:
+    """Seed Table 1's measure of two columns' difference, √Σ (a_i − b_i)², MPa."""
+    return float(np.sqrt(np.sum((np.asarray(a) - np.asarray(b)) ** 2)))
+
+
+def compare_fe() -> list[str]:
+    """The frictionless case as the seed's Table 1 has it: this engine's rbsm zones
+    beside its plane-strain FE twin's (``dea_engine.fe.stem``, with the side plate),
+    the seed's DEA and FEM columns, and each pair's difference."""
+    from dea_engine import run
+    from dea_engine.fe.stem import stem_twin
+
+    request = stem_request(0.0)
+    dea = zone_values(run(request))
+    twin = stem_twin(request)
+    fe = [twin.zone_means_mpa[str(z)] for z in range(1, 2 * ZONES_PER_SIDE + 1)]
+    seed_dea, seed_fe = SEED_TABLE_1_DEA[0], SEED_TABLE_1_FEM_FRICTIONLESS
+    lines = ["zone   ours: DEA      FE    seed: DEA      FE"]
+    lines += [
+        f"{z + 1:>4}  {dea[z]:10.2f} {fe[z]:7.2f}  {seed_dea[z]:10.2f} {seed_fe[z]:7.2f}" for z in range(len(dea))
+    ]
+    lines.append(
+        f"√Σ(DEA − FE)²: ours {difference(dea, fe):.2f} MPa, the seed's {difference(seed_dea, seed_fe):.2f} MPa "
+        f"(its Table 1 prints {SEED_TABLE_1_DIFFERENCE_FRICTIONLESS}); "
+        f"force balance of the twin {twin.force_balance_error_n:.1e} N, {twin.iterations} contact-set passes"
+    )
+    return lines
+
+
 if __name__ == "__main__":
     if "--write" in sys.argv:
         REQUEST_FILE.write_text(json.dumps(stem_request(0.0), indent=1) + "\n", encoding="utf-8")
         print(f"wrote {REQUEST_FILE}")
     else:
         print("\n".join(compare()))
+        if "--fe" in sys.argv:
+            print()
+            print("\n".join(compare_fe()))

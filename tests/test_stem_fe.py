@@ -1,9 +1,9 @@
-"""The stem's plane-strain twin (issue 13, item 4, in progress; dea_engine/fe/stem.py).
+"""The stem's plane-strain twin (issue 13, item 4; dea_engine/fe/stem.py).
 
 The twin differs from the rbsm model only by the bone's elasticity, so as the bone
 stiffens it must become the rbsm model, spring by spring, with and without shear, and
-its error must fall as 1/E. Its force balance holds to round-off. Whether its zones
-compare with the seed's FE depends on a bone geometry the seed does not give (docs).
+its error must fall as 1/E. Its force balance holds to round-off. With the seed's side
+plate its zones differ from the rbsm model's where the seed's FE differed from its DEA.
 """
 
 import sys
@@ -32,3 +32,45 @@ def test_as_the_bone_stiffens_the_twin_becomes_the_rbsm_model(shear):
         errors.append(np.abs(twin.normal_stress_mpa - springs).max())
     assert errors[-1] < 1e-5 * springs.max(), errors  # measured 1e-6 of the peak
     np.testing.assert_allclose(errors[0] / errors[1], 100.0, rtol=0.05)  # the order: 1/E
+
+
+def _zones(twin) -> np.ndarray:
+    return np.array([twin.zone_means_mpa[str(z)] for z in range(1, 11)])
+
+
+def test_the_side_plate_ties_the_walls_and_the_zones_hardly_depend_on_it():
+    """Without the seed's side plate the taper wedges the free walls apart and the tip
+    carries everything; with it the load spreads over all ten zones, and a plate 20
+    times as thick moves no zone by 1 MPa (the plate's thickness is assumed)."""
+    request = stem_interface_2d.stem_request(0.0)
+    free = _zones(stem_twin(request, plate_thickness_mm=None))
+    assert free[4] > 100 and free[5] > 100 and np.all(np.delete(free, [4, 5, 9]) < 0.5), free
+    thin, thick = (stem_twin(request, plate_thickness_mm=t) for t in (0.5, 10.0))
+    for twin in (thin, thick):
+        assert twin.force_balance_error_n < 1e-6 * 3000.0
+        assert np.all(twin.normal_stress_mpa >= 0.0)
+    assert np.all(_zones(thin) > 1.0), _zones(thin)
+    assert np.abs(_zones(thin) - _zones(thick)).max() < 1.0, (_zones(thin), _zones(thick))
+
+
+def test_the_frictionless_zones_differ_from_the_rbsm_where_the_seeds_did():
+    """Seed sec. 4.1 on its Table 1: the largest stresses in zones 1 and 10 by both
+    methods; the FE loads zones 5, 7 and 8, which the DEA leaves nearly unloaded; the
+    DEA over-estimates zone 3. This twin on the assumed geometry shows the same."""
+    request = stem_interface_2d.stem_request(0.0)
+    dea = np.array(stem_interface_2d.zone_values(run(request)))
+    fe = _zones(stem_twin(request))
+    for stresses in (dea, fe):
+        assert set(np.argsort(stresses)[-2:]) == {0, 9}, stresses  # zones 1 and 10
+    assert np.all(fe[[4, 6, 7]] > dea[[4, 6, 7]] + 2.0) and np.all(dea[[4, 6, 7]] < 1.5)
+    assert dea[2] > 1.5 * fe[2]
+    # The seed's difference measure, read off its own columns: √Σ d², which its table calls RMS.
+    seed = stem_interface_2d.difference(
+        stem_interface_2d.SEED_TABLE_1_DEA[0], stem_interface_2d.SEED_TABLE_1_FEM_FRICTIONLESS
+    )
+    assert seed == pytest.approx(stem_interface_2d.SEED_TABLE_1_DIFFERENCE_FRICTIONLESS, abs=0.01)
+
+
+def test_shear_while_closed_makes_the_elastic_bones_contact_set_cycle_and_says_so():
+    with pytest.raises(RuntimeError, match="did not settle in 50 passes"):
+        stem_twin(stem_interface_2d.stem_request(1000.0))

@@ -23,15 +23,22 @@ at E = 1e17 MPa). The bone's constants and shape are ASSUMED (the seed gives non
 E = 17 GPa, ν = 0.3, walls from a typical femur's outline (``LATERAL_WALL_MM``,
 ``MEDIAL_WALL_MM``), a 20 mm plug.
 
-IN PROGRESS (issue 13, item 4). In plane strain the stem's taper is a wedge between
-two walls that only the distal plug joins. Under walking's 2.9 kN down the stem the
-wedge opens them: a taper of 6/130 turns it into tens of kN sideways, which a real
-femur's tube carries as hoop stress and a 2D section cannot. The stem sinks until
-its tip carries everything. With the assumed femur outline, zones 5 and 6 hold
-238 and 234 MPa and the other zones nothing (docs/continuum.md, "The stem"). The
-seed's FE must have restrained the walls in some way it does not describe. Until a
-restraint can be defended, this twin is a tool to script, not a result: no example or
-service path calls it. Units: mm, N, MPa.
+The side plate (seed sec. 4.1, Fig. 5a). In plane strain, the stem's taper is a wedge
+between two walls that only the distal plug joins. Under walking's 2.9 kN down the
+stem, the wedge opens them: a taper of 6/130 turns the load into tens of kN sideways.
+A real femur's tube carries that as hoop stress, and a 2D section cannot. Left free,
+the stem sinks until its tip carries everything: zones 5 and 6 then hold 238 and
+234 MPa and the other zones nothing. The seed's FE had "a re-enforcing side plate", as
+its DEA had cortical walls that "move as a single rigid body". The twin has one too: a
+thin plate in plane stress bonded over the whole section, the stem's place included,
+so that it ties the walls together across the cavity (``plate_thickness_mm``; ASSUMED
+2 mm of steel). With it, the ten zones compare with the seed's Table 1
+(``examples/stem_interface_2d.py --fe``).
+
+Shear (k_s > 0) is modelled as in the rbsm model: elastic springs that act only while
+their spring is closed. With the bone's own stiffness, that law makes this geometry's
+contact set cycle, so the twin raises ``RuntimeError``. The seed's FE used Coulomb
+friction there (μ = 0.05 and 0.11), which the twin does not model. Units: mm, N, MPa.
 """
 
 from __future__ import annotations
@@ -55,6 +62,14 @@ BONE_POISSON = 0.3
 LATERAL_WALL_MM = (18.0, 8.0)
 MEDIAL_WALL_MM = (8.0, 8.0)
 DISTAL_MM = 20.0
+#: The side plate (seed sec. 4.1, Fig. 5a: "the FEM with re-enforcing side plate"), ASSUMED
+#: 2 mm of stainless steel: the seed gives neither. The zones hardly depend on it (within
+#: 1.4 MPa from 0.5 to 50 mm: docs/continuum.md, "The stem"); None leaves it out.
+PLATE_THICKNESS_MM = 2.0
+PLATE_MODULUS_MPA = 200_000.0
+PLATE_POISSON = 0.3
+#: The contact set's passes before the twin gives up (``RuntimeError``).
+MAX_PASSES = 50
 #: Elements across each cortex and across the cavity (the plug below the tip).
 ACROSS_CORTEX, ACROSS_CAVITY = 4, 6
 
@@ -95,6 +110,9 @@ def stem_twin(
     medial_wall_mm: tuple[float, float] = MEDIAL_WALL_MM,
     distal_mm: float = DISTAL_MM,
     thickness_mm: float = 10.0,
+    plate_thickness_mm: float | None = PLATE_THICKNESS_MM,
+    plate_modulus_mpa: float = PLATE_MODULUS_MPA,
+    plate_poisson_ratio: float = PLATE_POISSON,
 ) -> StemTwin:
     """Solve the twin of the rbsm stem request (``examples/stem_interface_2d.py``'s
     ``stem_request``: two bodies, the femur fixed, one interface whose springs run down
@@ -151,8 +169,11 @@ def stem_twin(
     a, b, c, d = index[:-1, :-1], index[:-1, 1:], index[1:, :-1], index[1:, 1:]
     cavity = np.zeros((n_rows - 1, n_cols - 1), dtype=bool)
     cavity[: rows - 1, ACROSS_CORTEX : ACROSS_CORTEX + ACROSS_CAVITY] = True  # the stem's place
-    keep = ~cavity
+    # With a side plate the cavity is meshed too, for the plate alone: it spans the
+    # stem's place and ties the walls together.
+    keep = ~cavity if plate_thickness_mm is None else np.ones_like(cavity)
     triangles = np.concatenate([np.stack([a[keep], b[keep], d[keep]]), np.stack([a[keep], d[keep], c[keep]])], axis=1)
+    in_bone = np.tile(~cavity[keep], 2)  # per triangle: bone (True) or the plate's span over the cavity
     used = np.unique(triangles)
     renumber = np.full(n_rows * n_cols, -1)
     renumber[used] = np.arange(len(used))
@@ -162,9 +183,14 @@ def stem_twin(
     clockwise = e1[0] * e2[1] - e1[1] * e2[0] < 0  # rows run downward: turn those cells round
     cells[1:, clockwise] = cells[2:0:-1, clockwise]
     mesh = MeshTri(corners, cells)
-    basis = Basis(mesh, ElementVector(ElementTriP2()), intorder=4)
+    element = ElementVector(ElementTriP2())
+    basis = Basis(mesh, element, intorder=4)
     lam, mu = lame_parameters(youngs_modulus_mpa, poisson_ratio)
-    bone = thickness_mm * asm(linear_elasticity(lam, mu), basis)  # plane strain, N/mm
+    bone_basis = basis if in_bone.all() else Basis(mesh, element, intorder=4, elements=np.flatnonzero(in_bone))
+    bone = thickness_mm * asm(linear_elasticity(lam, mu), bone_basis)  # plane strain, N/mm
+    if plate_thickness_mm is not None:  # a thin plate in plane stress: λ* = 2λμ / (λ + 2μ)
+        lam_p, mu_p = lame_parameters(plate_modulus_mpa, plate_poisson_ratio)
+        bone = bone + plate_thickness_mm * asm(linear_elasticity(2 * lam_p * mu_p / (lam_p + 2 * mu_p), mu_p), basis)
 
     # Each spring's bone point: the midpoint node of its cavity edge
     def edge_dofs(column: int, count: int) -> NDArray[np.intp]:
@@ -208,8 +234,8 @@ def stem_twin(
     passes = 0
     while True:
         passes += 1
-        if passes > 50:
-            raise RuntimeError("the stem twin's contact set did not settle in 50 passes")
+        if passes > MAX_PASSES:
+            raise RuntimeError(f"the stem twin's contact set did not settle in {MAX_PASSES} passes")
         weights = [(normal_rows, np.where(closed, k_normal * areas, 0.0))]
         if k_shear > 0:
             weights.append((shear_rows, np.where(closed, k_shear * areas, 0.0)))
