@@ -58,8 +58,10 @@ def check(request: dict, settings: Settings) -> int:
     """Check a request as the engine will, and against the service's limits, before
     anything is stored; its frame count. The engine bounds the elements from the
     request's numbers before it meshes (``DEA_MAX_ELEMENTS``); then the mesh's elements x
-    frames (the result's size) is bounded by ``DEA_MAX_RESULT_VALUES``. ``InputError``
-    on either, naming the field."""
+    frames (the result's size) is bounded by ``DEA_MAX_RESULT_VALUES``, and a
+    cross-check by its elements (``DEA_MAX_FE_ELEMENTS``) and its refined level's
+    unknowns, which set its memory (``DEA_MAX_FE_UNKNOWNS``). ``InputError`` on any,
+    naming the field."""
     described = validate(request, max_elements=settings.max_elements)
     elements, frames = described.get("elements", described.get("springs", 0)), described["cases"]
     if request.get("cross_check") is not None and elements > settings.max_fe_elements:
@@ -67,6 +69,14 @@ def check(request: dict, settings: Settings) -> int:
             "cross_check",
             f"a finite-element twin of {elements} elements; this service cross-checks at most "
             f"{settings.max_fe_elements} (DEA_MAX_FE_ELEMENTS): larger elements (mesh.element_area_mm2)",
+        )
+    unknowns = described.get("fe_unknowns")
+    if unknowns is not None and unknowns > settings.max_fe_unknowns:
+        raise InputError.at(
+            "cross_check",
+            f"a finite-element twin of {unknowns} unknowns on its refined level ({elements} elements); this "
+            f"service solves at most {settings.max_fe_unknowns} (DEA_MAX_FE_UNKNOWNS): larger elements "
+            "(mesh.element_area_mm2)",
         )
     values = described.get("result_values", elements * frames)
     if values > settings.max_result_values:

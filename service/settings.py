@@ -90,6 +90,13 @@ class Settings(BaseSettings):
         description="elements a hip_contact request with a finite-element cross_check may have (its "
         "refined layer has about 73 unknowns an element: 270,981 for the typical hip's 3,716)",
     )
+    max_fe_unknowns: int = Field(
+        350_000,
+        ge=1,
+        description="unknowns a finite-element cross_check's refined level may have, counted from the mesh "
+        "before it runs (the typical hip's is 270,981). Measured: 6.4-7.1 KB of address space an unknown "
+        "(1.73 GB for 270,981, 5.1 GB for 713,715), so the default fits DEA_JOB_MEMORY_MB's 3,072",
+    )
     max_result_values: int = Field(
         2_000_000,
         ge=1,

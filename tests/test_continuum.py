@@ -223,6 +223,9 @@ def test_a_sphere_on_a_flat_layer_winkler_overshoots_and_the_thin_limit_meets():
     """Where the springs are wrong: at h/a ≈ 0.44 the Winkler peak is about 36 % above the
     continuum's and its area 14 % smaller; as h/a → 0 they meet (h/a 0.04: 1 %)."""
     thick = run(sphere_on_flat_layer(2.66))["cross_check"]
+    # Counted before it runs (a CT-style mesh, two elements through): as the twin had them.
+    assert thick["refinement"]["layers"][0] >= 2
+    assert validate(sphere_on_flat_layer(2.66))["fe_unknowns"] == thick["dofs"]
     assert 20.0 < thick["peak_difference_percent"] < 50.0, thick["peak_difference_percent"]
     assert thick["area_difference_percent"] < -5.0, thick["area_difference_percent"]
     thin = run(sphere_on_flat_layer(0.1))["cross_check"]
@@ -248,6 +251,8 @@ def test_the_typical_hip_cross_check_on_its_peak_case():
         100 * (dea - fe["peak_pressure_mpa"]) / fe["peak_pressure_mpa"]
     )
     assert validate(req)["cases"] == 3
+    # The unknowns a service bounds before it runs are the ones the twin had.
+    assert validate(req)["fe_unknowns"] == fe["refinement"]["dofs"][-1] == fe["dofs"]
 
 
 def test_a_nonlinear_law_is_twinned_by_its_small_strain_modulus_and_says_so():

@@ -427,6 +427,9 @@ def validate(request: dict, max_elements: int | None = None) -> dict:
         "articular_area_mm2": articulation.articular_area_mm2,
         "cases": progress_units(req, frames),
         "result_values": len(articulation.areas_mm2) * (len(frames.labels) + (req.cross_check is not None)),
+        "fe_unknowns": None
+        if req.cross_check is None
+        else max(cross_check.level_unknowns(articulation, req.cartilage.thickness_mm)),
         "ce_angle_deg": articulation.ce_angle_deg,
         "warnings": list(articulation.warnings),
         "regions": REGIONS,

@@ -96,6 +96,31 @@ def layers_for(articulation: Articulation, thickness_mm: float) -> int:
     return max(1, int(np.ceil(thickness_mm / (MAX_ASPECT * edge))))
 
 
+def level_unknowns(articulation: Articulation, thickness_mm: float) -> list[int]:
+    """Each level's unknowns (the result's ``refinement.dofs``), counted from the surface
+    mesh alone, without extruding it: a cost a service can bound before it runs.
+
+    A level's surface has v vertices and e edges (a cut in four adds a vertex on every
+    edge: v + e, 2e + 3f, 4f). L prism layers cut into three tetrahedra each have
+    (L + 1) v corners, and P2 nodes on L v vertical edges, (L + 1) e edges in the
+    surfaces and L e diagonals of the side faces: (2L + 1)(v + e) nodes of 3 unknowns."""
+    faces = articulation.faces
+    pairs = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
+    v, e, f = (
+        len(articulation.vertices_mm),
+        len(np.unique(pairs[:, 0] * len(articulation.vertices_mm) + pairs[:, 1])),
+        len(faces),
+    )
+    layers = layers_for(articulation, thickness_mm)
+    counts = []
+    for splits in LEVELS:
+        vs, es, fs = v, e, f
+        for _ in range(splits):
+            vs, es, fs = vs + es, 2 * es + 3 * fs, 4 * fs
+        counts.append(3 * (2 * layers + 1) * (vs + es))
+    return counts
+
+
 def chosen_case(request: HipRequest, labels: tuple[str, ...], peaks: FloatArray) -> int:
     """Index of the case to cross-check: the label given, or the DEA's peak case (the
     converged case of highest peak; the first when none converged)."""

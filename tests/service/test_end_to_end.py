@@ -81,7 +81,8 @@ def test_typical_hip_through_the_live_service(server):
 def test_a_finite_element_cross_check_runs_on_the_workers(server):
     """The FE twin is a job like any other: progress counts its two levels after the
     frame, the result carries it, and it is the engine's own result. One twice too large
-    for DEA_MAX_FE_ELEMENTS is refused at the door."""
+    for DEA_MAX_FE_ELEMENTS is refused at the door, and so is one within it whose layer
+    has too many unknowns (DEA_MAX_FE_UNKNOWNS)."""
     request = {**HIP, "loads": {**HIP["loads"], "frames": "peak"}, "mesh": {"element_area_mm2": 4.0}}
     request["cross_check"] = {"method": "fe"}
     response = httpx.post(f"{server}/v1/jobs", json=request)
@@ -103,6 +104,12 @@ def test_a_finite_element_cross_check_runs_on_the_workers(server):
     refused = httpx.post(f"{server}/v1/jobs", json=fine)
     assert refused.status_code == 422
     assert refused.json()["errors"][0]["field"] == "cross_check", refused.json()
+    # 5,900 elements pass DEA_MAX_FE_ELEMENTS, but their layer is two elements thick:
+    # 713,715 unknowns, which took 5.1 GB. Refused at the door by DEA_MAX_FE_UNKNOWNS.
+    thick = httpx.post(f"{server}/v1/jobs", json={**request, "mesh": {"element_area_mm2": 0.62}})
+    assert thick.status_code == 422
+    error = thick.json()["errors"][0]
+    assert error["field"] == "cross_check" and "713715 unknowns" in error["message"], error
 
 
 def test_the_viewers_frames_and_the_vtk_file_of_a_live_job(server):
