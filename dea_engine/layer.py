@@ -356,7 +356,7 @@ def _rigid_fit(normals: FloatArray, weights: FloatArray, gap: FloatArray, active
     kept = values > 1e-12 * max(values[-1], 0.0)
     if not kept.any():
         return np.zeros(3)
-    rhs = vectors.T @ (weighted.T @ gap)
+    rhs = vectors.T @ (weighted.T @ np.where(active, gap, 0.0))  # an unreachable element's gap is inf
     return -(vectors[:, kept] @ (rhs[kept] / values[kept]))
 
 
@@ -387,7 +387,9 @@ def solve_layer_contact(
     areas = compliance.areas_mm2
     target = -np.asarray(load_n, dtype=np.float64)  # Σ A p n must equal −R
     scale = float(np.linalg.norm(target))
-    p = np.maximum(np.asarray(start_mpa, dtype=np.float64), 0.0)
+    # An element whose normal misses the head (an infinite gap) can never carry pressure.
+    reachable = np.isfinite(gaps_mm)
+    p = np.where(reachable, np.maximum(np.asarray(start_mpa, dtype=np.float64), 0.0), 0.0)
 
     def balanced(p: FloatArray) -> FloatArray | None:
         """p corrected multiplicatively to carry the load, or None when it cannot."""
@@ -404,6 +406,7 @@ def solve_layer_contact(
 
     if not np.any(p > 0):
         p = np.maximum(-(normals @ np.linalg.lstsq(normals * areas[:, None], target, rcond=None)[0]), 0.0)
+        p = np.where(reachable, p, 0.0)
     p = balanced(p)
     if p is None:
         return LayerContact("not_converged", "no contact can carry the load", *_empty(len(areas)), 0)
@@ -426,7 +429,7 @@ def solve_layer_contact(
         curvature = float(np.sum(areas * q * direction))
         if curvature <= 0.0:
             break
-        step = float(np.sum(areas * s * direction)) / curvature
+        step = float(np.sum(areas * np.where(active, s, 0.0) * direction)) / curvature
         before = p
         stepped = p - step * direction
         overlap = (~active) & (s < 0.0)

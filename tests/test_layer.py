@@ -237,6 +237,25 @@ def test_a_sphere_on_a_flat_layer_follows_the_continuum(h):
     assert abs(fe["area_difference_percent"]) < 10.0, fe["area_difference_percent"]
 
 
+def test_faces_the_head_can_never_reach_carry_nothing_on_the_layer():
+    """A flat layer wider than the head: its outer faces' normals miss the sphere, so
+    their gap is infinite. The layer's iteration leaves them unloaded and converges
+    (it once met 0 × inf there and stopped with a LinAlgError)."""
+    req = sphere_on_flat_layer(9.0)
+    req.pop("cross_check")
+    vertices, faces = flat_surface(31, 30.0, 25.0)  # corners 42 mm off the axis; the head's radius is 25
+    req["geometry"] |= {"vertices_mm": vertices.tolist(), "faces": faces.tolist()}
+    out = run(layered(req))
+    assert any("face away from the head" in w for w in out["geometry"]["warnings"])
+    case = out["cases"][0]
+    assert case["status"] == "converged", case["message"]
+    off_axis = np.hypot(*np.asarray(out["mesh"]["centroids_mm"])[:, [0, 2]].T)
+    unreachable = off_axis > 25.0
+    assert unreachable.sum() > 100
+    assert np.all(np.asarray(case["pressure_mpa"])[unreachable] == 0.0)
+    assert case["force_balance_error_n"] < 1e-6 * 500.0
+
+
 def test_in_the_thin_limit_winkler_layer_and_fe_meet():
     thin = sphere_on_flat_layer(0.1)
     winkler = run({k: v for k, v in thin.items() if k != "cross_check"})["summary"]["peak_pressure_mpa"]
