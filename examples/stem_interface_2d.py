@@ -43,11 +43,17 @@ NORMAL_STIFFNESS = 200_000.0
 ZONES_PER_SIDE = 5
 MEDIAL_FLARE_MM = 50.0
 
-#: Seed Table 1, FEM column for k_s = K_s = 0, μ = 0 (frictionless), MPa.
-SEED_TABLE_1_FEM_FRICTIONLESS = [9.91, 9.32, 2.71, 3.46, 4.25, 3.91, 4.64, 1.50, 8.74, 16.36]
+#: Seed Table 1, FEM columns by K_s (MPa): K_s = 0 frictionless, then K_s = 1000 with
+#: μ = 0.05 and K_s = 2000 with μ = 0.11 (``SEED_FEM_FRICTION``).
+SEED_TABLE_1_FEM = {
+    0: [9.91, 9.32, 2.71, 3.46, 4.25, 3.91, 4.64, 1.50, 8.74, 16.36],
+    1000: [8.12, 7.51, 2.15, 2.72, 3.43, 2.99, 3.59, 1.12, 6.53, 13.86],
+    2000: [6.87, 6.24, 1.76, 2.21, 2.84, 2.35, 2.86, 0.85, 5.02, 12.13],
+}
+SEED_FEM_FRICTION = {0: None, 1000: 0.05, 2000: 0.11}
 #: Seed Table 1's measure of the two methods' difference, √Σ(σ_DEA − σ_FEM)² over the ten
-#: zones, MPa, for k_s = 0 (the table calls it RMS; it is not divided by the ten zones).
-SEED_TABLE_1_DIFFERENCE_FRICTIONLESS = 8.14
+#: zones, MPa, by k_s (the table calls it RMS; it is not divided by the ten zones).
+SEED_TABLE_1_DIFFERENCE = {0: 8.14, 1000: 6.47, 2000: 5.41}
 
 #: Seed Table 1, DEA columns: summed compressive stress per zone (MPa), by k_s.
 SEED_TABLE_1_DEA = {
@@ -148,26 +154,30 @@ def difference(a: list[float], b: list[float]) -> float:
 
 
 def compare_fe() -> list[str]:
-    """The frictionless case as the seed's Table 1 has it: this engine's rbsm zones
-    beside its plane-strain FE twin's (``dea_engine.fe.stem``, with the side plate),
-    the seed's DEA and FEM columns, and each pair's difference."""
+    """Table 1 as the seed made it: for each shear column, this engine's rbsm zones
+    beside its plane-strain FE twin's (``dea_engine.fe.stem``, with the side plate and
+    the seed's friction), the seed's DEA and FEM columns, and each pair's difference."""
     from dea_engine import run
     from dea_engine.fe.stem import stem_twin
 
-    request = stem_request(0.0)
-    dea = zone_values(run(request))
-    twin = stem_twin(request)
-    fe = [twin.zone_means_mpa[str(z)] for z in range(1, 2 * ZONES_PER_SIDE + 1)]
-    seed_dea, seed_fe = SEED_TABLE_1_DEA[0], SEED_TABLE_1_FEM_FRICTIONLESS
-    lines = ["zone   ours: DEA      FE    seed: DEA      FE"]
-    lines += [
-        f"{z + 1:>4}  {dea[z]:10.2f} {fe[z]:7.2f}  {seed_dea[z]:10.2f} {seed_fe[z]:7.2f}" for z in range(len(dea))
-    ]
-    lines.append(
-        f"√Σ(DEA − FE)²: ours {difference(dea, fe):.2f} MPa, the seed's {difference(seed_dea, seed_fe):.2f} MPa "
-        f"(its Table 1 prints {SEED_TABLE_1_DIFFERENCE_FRICTIONLESS}); "
-        f"force balance of the twin {twin.force_balance_error_n:.1e} N, {twin.iterations} contact-set passes"
-    )
+    lines = []
+    for k in SEED_TABLE_1_DEA:
+        request = stem_request(float(k))
+        dea = zone_values(run(request))
+        twin = stem_twin(request, friction=SEED_FEM_FRICTION[k])
+        fe = [twin.zone_means_mpa[str(z)] for z in range(1, 2 * ZONES_PER_SIDE + 1)]
+        seed_dea, seed_fe = SEED_TABLE_1_DEA[k], SEED_TABLE_1_FEM[k]
+        friction = SEED_FEM_FRICTION[k]
+        lines += ["", f"k_s = K_s = {k}, FE friction μ = {friction if friction is not None else 0}"]
+        lines.append("zone   ours: DEA      FE    seed: DEA      FE")
+        lines += [
+            f"{z + 1:>4}  {dea[z]:10.2f} {fe[z]:7.2f}  {seed_dea[z]:10.2f} {seed_fe[z]:7.2f}" for z in range(len(dea))
+        ]
+        lines.append(
+            f"√Σ(DEA − FE)²: ours {difference(dea, fe):.2f} MPa, the seed's {difference(seed_dea, seed_fe):.2f} MPa "
+            f"(its Table 1 prints {SEED_TABLE_1_DIFFERENCE[k]}); the twin's force balance "
+            f"{twin.force_balance_error_n:.1e} N, {twin.iterations} contact-set passes"
+        )
     return lines
 
 
@@ -178,5 +188,4 @@ if __name__ == "__main__":
     else:
         print("\n".join(compare()))
         if "--fe" in sys.argv:
-            print()
             print("\n".join(compare_fe()))

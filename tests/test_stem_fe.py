@@ -65,12 +65,44 @@ def test_the_frictionless_zones_differ_from_the_rbsm_where_the_seeds_did():
     assert np.all(fe[[4, 6, 7]] > dea[[4, 6, 7]] + 2.0) and np.all(dea[[4, 6, 7]] < 1.5)
     assert dea[2] > 1.5 * fe[2]
     # The seed's difference measure, read off its own columns: √Σ d², which its table calls RMS.
-    seed = stem_interface_2d.difference(
-        stem_interface_2d.SEED_TABLE_1_DEA[0], stem_interface_2d.SEED_TABLE_1_FEM_FRICTIONLESS
-    )
-    assert seed == pytest.approx(stem_interface_2d.SEED_TABLE_1_DIFFERENCE_FRICTIONLESS, abs=0.01)
+    seed = stem_interface_2d.difference(stem_interface_2d.SEED_TABLE_1_DEA[0], stem_interface_2d.SEED_TABLE_1_FEM[0])
+    assert seed == pytest.approx(stem_interface_2d.SEED_TABLE_1_DIFFERENCE[0], abs=0.01)
 
 
 def test_shear_while_closed_makes_the_elastic_bones_contact_set_cycle_and_says_so():
     with pytest.raises(RuntimeError, match="did not settle in 50 passes"):
         stem_twin(stem_interface_2d.stem_request(1000.0))
+
+
+def test_with_the_seeds_friction_the_shear_columns_settle_within_coulombs_limit():
+    """The seed's FE limited the shear by friction (μ 0.05 at K_s 1000, 0.11 at 2000).
+    With it the twin settles, every closed spring within |τ| ≤ μσ (at the seed's μ
+    every one slips; at μ = 2 some stick and some slip), the load balanced. DEA and FE
+    then differ less as the shear rises, as in the seed's Table 1 (8.14, 6.47, 5.41 MPa)."""
+
+    def within_coulomb(twin, mu) -> tuple[int, int]:
+        """(closed springs, springs slipping at the limit), after checking |τ| ≤ μσ."""
+        sigma, tau = twin.normal_stress_mpa, np.abs(twin.shear_stress_mpa)
+        closed = sigma > 0
+        assert np.all(tau[closed] <= mu * sigma[closed] * (1 + 1e-9) + 1e-12)
+        assert np.all(tau[~closed] == 0.0)
+        return int(closed.sum()), int((np.isclose(tau, mu * sigma, rtol=1e-9) & closed).sum())
+
+    differences = []
+    for k_s in (0, 1000, 2000):
+        request = stem_interface_2d.stem_request(float(k_s))
+        mu = stem_interface_2d.SEED_FEM_FRICTION[k_s]
+        twin = stem_twin(request, friction=mu)
+        assert twin.force_balance_error_n < 1e-6 * 3000.0
+        if mu is not None:
+            closed, slipping = within_coulomb(twin, mu)
+            assert slipping == closed > 200, (closed, slipping)
+        dea = stem_interface_2d.zone_values(run(request))
+        differences.append(stem_interface_2d.difference(dea, list(_zones(twin))))
+    sticky = stem_twin(stem_interface_2d.stem_request(1000.0), friction=2.0)
+    assert sticky.force_balance_error_n < 1e-6 * 3000.0
+    closed, slipping = within_coulomb(sticky, 2.0)
+    assert 0 < slipping < closed, (closed, slipping)  # measured 101 of 150
+    assert differences[0] > differences[1] > differences[2], differences
+    seed = [stem_interface_2d.SEED_TABLE_1_DIFFERENCE[k] for k in (0, 1000, 2000)]
+    assert seed[0] > seed[1] > seed[2]

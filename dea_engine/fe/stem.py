@@ -37,8 +37,12 @@ so that it ties the walls together across the cavity (``plate_thickness_mm``; AS
 
 Shear (k_s > 0) is modelled as in the rbsm model: elastic springs that act only while
 their spring is closed. With the bone's own stiffness, that law makes this geometry's
-contact set cycle, so the twin raises ``RuntimeError``. The seed's FE used Coulomb
-friction there (μ = 0.05 and 0.11), which the twin does not model. Units: mm, N, MPa.
+contact set cycle, so the twin raises ``RuntimeError``. The seed's FE limited the shear
+by Coulomb friction (μ = 0.05 at K_s = 1000, 0.11 at 2000), and so does the twin when
+``friction`` is given: a closed spring sticks (τ = k_s × slip) while that stays within
+μσ, and slips at τ = μσ otherwise, a shear row tied to the normal spring's opening (the
+matrix is then not symmetric). The friction limit is continuous as a spring opens, and
+the sets settle in a few passes. Units: mm, N, MPa.
 """
 
 from __future__ import annotations
@@ -77,11 +81,13 @@ ACROSS_CORTEX, ACROSS_CAVITY = 4, 6
 @dataclass(frozen=True)
 class StemTwin:
     """normal_stress_mpa : (m,) compressive stress of each interface spring, the rbsm
-    order ; zone_means_mpa : {zone name: mean of its springs' stresses} ; stem motion
-    (u_x, u_y mm, θ rad) ; force_balance_error_n : |Σ spring forces on the stem − load| ;
-    iterations : active-set passes ; dofs : the bone's unknowns."""
+    order ; shear_stress_mpa : (m,) its shear stress, resisting the slip (0 without
+    shear) ; zone_means_mpa : {zone name: mean of its springs' normal stresses} ; stem
+    motion (u_x, u_y mm, θ rad) ; force_balance_error_n : |Σ spring forces on the stem −
+    load| ; iterations : contact-set passes ; dofs : the bone's unknowns."""
 
     normal_stress_mpa: FloatArray
+    shear_stress_mpa: FloatArray
     zone_means_mpa: dict[str, float]
     stem_motion: FloatArray
     force_balance_error_n: float
@@ -113,10 +119,14 @@ def stem_twin(
     plate_thickness_mm: float | None = PLATE_THICKNESS_MM,
     plate_modulus_mpa: float = PLATE_MODULUS_MPA,
     plate_poisson_ratio: float = PLATE_POISSON,
+    friction: float | None = None,
 ) -> StemTwin:
     """Solve the twin of the rbsm stem request (``examples/stem_interface_2d.py``'s
     ``stem_request``: two bodies, the femur fixed, one interface whose springs run down
-    the lateral side and up the medial one, one load case on the stem)."""
+    the lateral side and up the medial one, one load case on the stem).
+
+    plate_thickness_mm : the side plate (None: none) ; friction : μ of Coulomb's limit on
+    the shear springs (None: elastic shear while closed, as the rbsm model has it)."""
     from skfem import Basis, ElementTriP2, ElementVector, MeshTri, asm
     from skfem.models.elasticity import lame_parameters, linear_elasticity
 
@@ -231,35 +241,52 @@ def stem_twin(
     rhs = np.zeros(size)
     rhs[stem_columns] = load
     closed = np.ones(len(points), dtype=bool)
+    slipping = np.zeros(len(points), dtype=bool)  # closed springs at their friction limit
+    direction = np.ones(len(points))  # the sign of a slipping spring's slip
     passes = 0
     while True:
         passes += 1
         if passes > MAX_PASSES:
             raise RuntimeError(f"the stem twin's contact set did not settle in {MAX_PASSES} passes")
-        weights = [(normal_rows, np.where(closed, k_normal * areas, 0.0))]
+        # (rows, columns' coefficients, weight): symmetric springs, and friction's τ = μσ,
+        # whose shear row takes the normal spring's opening (not symmetric)
+        terms = [(normal_rows, normal_rows, np.where(closed, k_normal * areas, 0.0))]
         if k_shear > 0:
-            weights.append((shear_rows, np.where(closed, k_shear * areas, 0.0)))
+            terms.append((shear_rows, shear_rows, np.where(closed & ~slipping, k_shear * areas, 0.0)))
+        if friction is not None:
+            terms.append((shear_rows, normal_rows, np.where(slipping, -friction * k_normal * direction * areas, 0.0)))
         blocks = [
             sp.coo_matrix(
                 (
-                    (w[:, None, None] * r[:, :, None] * r[:, None, :]).ravel(),
+                    (w[:, None, None] * r[:, :, None] * c[:, None, :]).ravel(),
                     (np.repeat(columns, 5, axis=1).ravel(), np.tile(columns, (1, 5)).ravel()),
                 ),
                 shape=(size, size),
             )
-            for r, w in weights
+            for r, c, w in terms
         ]
         solution = splu((base + sum(blocks)).tocsc()).solve(rhs)
         opening = np.einsum("mk,mk->m", normal_rows, solution[columns])
+        slip = np.einsum("mk,mk->m", shear_rows, solution[columns])
         now = opening < 0.0  # the stem moves into the bone: the spring closes
-        if np.array_equal(now, closed):
+        now_slipping = np.zeros_like(now)
+        if friction is not None:  # the elastic shear would exceed μσ: the spring slips
+            now_slipping = now & (k_shear * np.abs(slip) > friction * k_normal * -opening)
+        now_direction = np.where(now_slipping, np.sign(slip), direction)
+        if (
+            np.array_equal(now, closed)
+            and np.array_equal(now_slipping, slipping)
+            and np.array_equal(now_direction, direction)
+        ):
             break
-        closed = now
+        closed, slipping, direction = now, now_slipping, now_direction
     stress = np.where(closed, -k_normal * opening, 0.0)  # compressive, MPa
     spring_force = (stress * areas)[:, None] * normals  # on the stem, along n (away from the bone)
+    shear = np.zeros(len(points))
     if k_shear > 0:
-        slip = np.einsum("mk,mk->m", shear_rows, solution[columns])
-        spring_force -= (np.where(closed, k_shear * slip, 0.0) * areas)[:, None] * tangents
+        limited = friction * stress * direction if friction is not None else 0.0  # μσ, along the slip
+        shear = np.where(closed, np.where(slipping, limited, k_shear * slip), 0.0)
+        spring_force -= (shear * areas)[:, None] * tangents
     total = np.array(
         [
             spring_force[:, 0].sum(),
@@ -269,5 +296,5 @@ def stem_twin(
     )
     zones = {z["name"]: float(np.mean(stress[z["springs"]])) for z in interface.get("zones", [])}
     return StemTwin(
-        stress, zones, solution[stem_columns], float(np.linalg.norm(total[:2] + load[:2])), passes, len(free)
+        stress, shear, zones, solution[stem_columns], float(np.linalg.norm(total[:2] + load[:2])), passes, len(free)
     )
