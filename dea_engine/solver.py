@@ -360,7 +360,8 @@ def _describe_direction(system: SpringSystem, direction: FloatArray) -> str:
 FAST_PATH_MAX_SETS = 25
 
 #: ``solve_linear_unilateral_many`` works on at most this many (load, spring) values at a
-#: time (a few arrays of this size, 16 MB each, are alive at once).
+#: time: its (k, n) arrays, 2 MB each, then stay in a core's cache (measured: 7.5 ms for
+#: the typical cycle's 90 frames against 9.1 ms as one block of 2.7 MB arrays).
 FAST_PATH_BATCH_VALUES = 250_000
 
 
@@ -458,10 +459,9 @@ def _fast_path_products(group: SpringGroup) -> FloatArray:
 def _fast_path_chunk(
     system: SpringSystem, loads: FloatArray, options: SolverOptions, starts: FloatArray | None
 ) -> list[Solution | None]:
-    """``solve_linear_unilateral_many`` on loads (k, m) whose (k, n) arrays fit in memory.
-    The contact sets are kept as 0.0 and 1.0, so that they multiply without a copy; the
-    (k, n) arrays are updated in place, as fresh ones of that size cost more than the
-    arithmetic."""
+    """``solve_linear_unilateral_many`` on loads (k, m) whose (k, n) arrays fit in the
+    cache (``FAST_PATH_BATCH_VALUES``). The contact sets are kept as 0.0 and 1.0, so that
+    they multiply without a copy, and the gaps are added in place."""
     group = system.groups[0]
     rows_t = group.normal_rows.T  # (m, n), contiguous
     m = rows_t.shape[0]

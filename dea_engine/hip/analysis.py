@@ -203,7 +203,9 @@ def solve_frames(system: SpringSystem, forces_n: FloatArray, options: SolverOpti
     for j, (k, solution) in enumerate(
         zip(fine, solve_linear_unilateral_many(system, forces_n[fine], options, starts), strict=True)
     ):
-        solutions[k] = solution or solve(system, forces_n[k], options, None if starts is None else starts[j])
+        if solution is None:  # the side-by-side iteration could not decide: the general solver
+            solution = solve(system, forces_n[k], options, None if starts is None else starts[j])
+        solutions[k] = solution
     if progress is not None:
         progress(count, count)
     return solutions  # type: ignore[return-value]

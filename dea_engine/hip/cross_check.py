@@ -105,12 +105,9 @@ def level_unknowns(articulation: Articulation, thickness_mm: float) -> list[int]
     (L + 1) v corners, and P2 nodes on L v vertical edges, (L + 1) e edges in the
     surfaces and L e diagonals of the side faces: (2L + 1)(v + e) nodes of 3 unknowns."""
     faces = articulation.faces
+    v, f = len(articulation.vertices_mm), len(faces)
     pairs = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
-    v, e, f = (
-        len(articulation.vertices_mm),
-        len(np.unique(pairs[:, 0] * len(articulation.vertices_mm) + pairs[:, 1])),
-        len(faces),
-    )
+    e = len(np.unique(pairs[:, 0] * v + pairs[:, 1]))  # one integer per edge
     layers = layers_for(articulation, thickness_mm)
     counts = []
     for splits in LEVELS:
