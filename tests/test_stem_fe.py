@@ -69,8 +69,13 @@ def test_the_frictionless_zones_differ_from_the_rbsm_where_the_seeds_did():
     assert seed == pytest.approx(stem_interface_2d.SEED_TABLE_1_DIFFERENCE[0], abs=0.01)
 
 
-def test_shear_while_closed_makes_the_elastic_bones_contact_set_cycle_and_says_so():
-    with pytest.raises(RuntimeError, match="did not settle in 50 passes"):
+def test_shear_while_closed_makes_the_elastic_bones_contact_set_cycle_and_says_so(monkeypatch):
+    """The rbsm model's shear law (elastic while closed) on the elastic bone: the set
+    falls into a cycle of three by its seventh pass (measured), so twelve passes show it."""
+    from dea_engine.fe import stem
+
+    monkeypatch.setattr(stem, "MAX_PASSES", 12)
+    with pytest.raises(RuntimeError, match="did not settle in 12 passes"):
         stem_twin(stem_interface_2d.stem_request(1000.0))
 
 
