@@ -76,23 +76,18 @@ def cycle_metrics(
 @contextmanager
 def _collector_paused():
     """A result is a tree of fresh lists (375,000 numbers and 10,000 lists for the typical
-    cycle) with no reference cycles. The cyclic garbage collector would walk it again and
-    again as it grows, and once more, all 375,000 numbers, in the first collection after
-    (4 ms here). So the collector is paused while a result is built, and the result is
-    then moved straight to the oldest generation (``gc.freeze`` and ``gc.unfreeze``),
-    which the collector walks only in its rare full collections. That moves whatever
-    else the program made since its last collection there too (a few hundred objects at
-    most: the collector runs every 700), and is skipped when the program has frozen
-    objects of its own, which ``unfreeze`` would release. The collector is left as it
-    was."""
+    cycle) with no reference cycles, and the cyclic garbage collector would walk it again
+    and again as it grows: 6 of the 22 ms that building the typical cycle's result took.
+    Paused while a result is built, and left as it was. (Moving the result straight to
+    the oldest generation with ``gc.freeze``/``gc.unfreeze`` saved another 2.5–4 ms, but
+    it moved other young objects there too, where the collector seldom looks: a
+    service's compute process then grew by 40–60 MB over 1,000 jobs, which
+    ``tests/service/test_load.py`` caught.)"""
     enabled = gc.isenabled()
     gc.disable()
     try:
         yield
     finally:
-        if gc.get_freeze_count() == 0:
-            gc.freeze()
-            gc.unfreeze()
         if enabled:
             gc.enable()
 
