@@ -68,7 +68,7 @@ MEDIAL_WALL_MM = (8.0, 8.0)
 DISTAL_MM = 20.0
 #: The side plate (seed sec. 4.1, Fig. 5a: "the FEM with re-enforcing side plate"), ASSUMED
 #: 2 mm of stainless steel: the seed gives neither. The zones hardly depend on it (within
-#: 1.4 MPa from 0.5 to 50 mm: docs/continuum.md, "The stem"); None leaves it out.
+#: 1.5 MPa from 0.5 to 50 mm: docs/continuum.md, "The stem"); None leaves it out.
 PLATE_THICKNESS_MM = 2.0
 PLATE_MODULUS_MPA = 200_000.0
 PLATE_POISSON = 0.3

@@ -80,9 +80,9 @@ def _collector_paused():
     and again as it grows: 6 of the 22 ms that building the typical cycle's result took.
     Paused while a result is built, and left as it was. (Moving the result straight to
     the oldest generation with ``gc.freeze``/``gc.unfreeze`` saved another 2.5–4 ms, but
-    it moved other young objects there too, where the collector seldom looks: a
-    service's compute process then grew by 40–60 MB over 1,000 jobs, which
-    ``tests/service/test_load.py`` caught.)"""
+    it moved other young objects there too, where the collector seldom looks: in the
+    2,000-job soak of ``tests/service/test_load.py`` the compute processes then grew
+    from 154 to 192–214 MB, where they stay at 116 MB without it.)"""
     enabled = gc.isenabled()
     gc.disable()
     try:
@@ -106,9 +106,9 @@ def hip_result(
     n = len(articulation.areas_mm2)
     pressure, converged = pressure_matrix(solutions, n)
     areas = articulation.areas_mm2
-    # One pass over the (k, n) pressures gives each frame's force Σ p ΔS (N), its moment
-    # about the head centre's axes for the centre of pressure Σ p ΔS x (N·mm) and the
-    # springs' force on the head Σ p ΔS n (N): the pressures against ΔS (1, x, n).
+    # One pass over the (k, n) pressures gives each frame's total Σ p ΔS (N), its first
+    # moment Σ p ΔS x (N·mm; over the total, the centre of pressure) and the springs'
+    # force on the head Σ p ΔS n (N): the pressures against ΔS (1, x, n).
     sums = pressure @ (areas[:, None] * np.column_stack([np.ones(n), articulation.centroids_mm, articulation.normals]))
     total, moment, carried = sums[:, 0], sums[:, 1:4], sums[:, 4:7]
     contact_area = (pressure > 0.0) @ areas
