@@ -87,6 +87,7 @@ class Computer:
         self.progress = self.context.Array("q", 2, lock=False)
         self.memory_mb = memory_mb
         self._pool: ProcessPoolExecutor | None = None
+        self._retired: list[threading.Thread] = []  # the manager threads of killed pools, still ending
 
     def _ensure(self) -> ProcessPoolExecutor:
         """The pool, its child started and its imports done (a second), so that no job's
@@ -120,7 +121,25 @@ class Computer:
         for process in list(getattr(pool, "_processes", {}).values()):
             if process.is_alive():
                 process.kill()
+        manager = getattr(pool, "_executor_manager_thread", None)
         pool.shutdown(wait=False, cancel_futures=True)
+        self._retired = [thread for thread in self._retired if thread.is_alive()]
+        if manager is not None:
+            self._retired.append(manager)
+
+    def close(self, timeout_seconds: float = 5.0) -> None:
+        """Kill the child, then wait (at most ``timeout_seconds``) for the pools' manager
+        threads to end, as the worker stops. A manager thread ends by closing its wake-up
+        pipe, and concurrent.futures' exit hook writes to that pipe: on Python 3.11 the
+        two race, and an exit in between printed ``OSError: [Errno 9] Bad file
+        descriptor`` with a traceback (seen once in CI, on ``docker restart``). Waiting
+        here takes the exit out of the race. A manager thread that never ends (a result
+        half-written by a child killed mid-send) is left to ``end_worker_process``."""
+        self.kill()
+        deadline = time.monotonic() + timeout_seconds
+        for thread in self._retired:
+            thread.join(max(0.0, deadline - time.monotonic()))
+        self._retired = [thread for thread in self._retired if thread.is_alive()]
 
     def solve(
         self, request_gz: bytes, timeout_seconds: float | None, should_stop: Callable[[], bool]

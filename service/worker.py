@@ -107,7 +107,7 @@ class JobWorker:
             except Exception:
                 log.exception("worker %s: error outside a job", self.id)
                 stop.wait(1.0)
-        self.computer.kill()
+        self.computer.close()
         log.info("worker %s stopped", self.id)
 
     def _beat(self, stop: threading.Event) -> None:

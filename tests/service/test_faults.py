@@ -251,6 +251,36 @@ def test_a_compute_process_killed_while_idle_is_replaced_for_the_next_job(backen
         worker.computer.kill()
 
 
+def test_a_stopped_worker_waits_for_its_compute_pools_to_end_before_it_exits(tmp_path):
+    """Found by the image test in CI, on `docker restart`: a worker that stopped printed
+    `OSError: [Errno 9] Bad file descriptor` and a traceback at exit. Its killed pool's
+    manager thread was still ending, closing its wake-up pipe, as the interpreter's exit
+    hook wrote to that pipe (Python 3.11). A stopped worker now waits for every pool it
+    killed to end, the last one included, before it returns."""
+    import threading
+
+    from service.worker import JobWorker
+    from tests.service.conftest import fresh_settings
+
+    settings = fresh_settings("sqlite", tmp_path, retry_backoff_seconds=0.0)
+    worker = JobWorker(settings, "w")
+    try:
+        for stopped_mid_job in (True, False):
+            job_id = _enqueue(settings, QUICK)
+            assert worker.run_once() and _job(settings, job_id).status == "succeeded"
+            manager = worker.computer._pool._executor_manager_thread
+            if stopped_mid_job:  # a stop mid-job kills the pool first, then the loop ends
+                worker.computer.kill()
+                worker.computer.close()
+            else:  # a stop between jobs: what a SIGTERM to an idle worker leads to
+                stop = threading.Event()
+                stop.set()
+                worker.run_forever(stop)
+            assert not manager.is_alive(), f"stopped mid-job: {stopped_mid_job}"
+    finally:
+        worker.computer.kill()
+
+
 def test_out_of_memory_fails_the_job_and_the_worker_goes_on(backend, tmp_path):
     from service.worker import JobWorker
     from tests.service.conftest import fresh_settings
