@@ -62,6 +62,8 @@ from numpy.typing import NDArray
 from scipy.sparse.linalg import splu
 from scipy.spatial import cKDTree
 
+from .mesh_edges import boundary_edges
+
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]
 
@@ -207,9 +209,7 @@ def rim_distances(
     free edge (its boundary edges: the rim, a notch), inf past 12 thicknesses, and the
     boundary edge nearest each centroid (n,), -1 where none is that near. The edge is
     sampled every h/20, so a distance is within h/40 of the exact one."""
-    edges = np.sort(faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
-    unique, counts = np.unique(edges, axis=0, return_counts=True)
-    rim = unique[counts == 1]
+    rim = boundary_edges(faces)
     n = len(faces)
     if not len(rim):  # a closed surface has no free edge
         return np.full(n, np.inf), np.full((n, 3), np.inf), np.full(n, -1, dtype=np.intp)

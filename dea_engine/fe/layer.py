@@ -25,6 +25,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from ..mesh_edges import unique_edges
+
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]
 
@@ -65,9 +67,8 @@ def split_triangles(
     face's old face (4n,). Midpoints go onto the sphere when ``on_sphere``.
     """
     n, nv = len(faces), len(vertices)
-    edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
-    unique, which = np.unique(edges, axis=0, return_inverse=True)
-    which = which.reshape(3, n) + nv  # midpoint vertex of edges ab, bc, ca
+    unique, which = unique_edges(faces)
+    which = which + nv  # midpoint vertex of edges ab, bc, ca
     mid = 0.5 * (vertices[unique[:, 0]] + vertices[unique[:, 1]])
     mid_dir = directions[unique[:, 0]] + directions[unique[:, 1]]
     mid_dir /= np.linalg.norm(mid_dir, axis=1, keepdims=True)

@@ -29,6 +29,7 @@ from numpy.typing import NDArray
 
 from ..errors import InputError
 from ..laws import elastic_layer_moduli
+from ..mesh_edges import unique_edges
 from ..schemas import HipRequest, LinearCartilage
 from ..solver import Solution
 from .geometry import Articulation, gaps_along
@@ -106,8 +107,7 @@ def level_unknowns(articulation: Articulation, thickness_mm: float) -> list[int]
     surfaces and L e diagonals of the side faces: (2L + 1)(v + e) nodes of 3 unknowns."""
     faces = articulation.faces
     v, f = len(articulation.vertices_mm), len(faces)
-    pairs = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
-    e = len(np.unique(pairs[:, 0] * v + pairs[:, 1]))  # one integer per edge
+    e = len(unique_edges(faces)[0])
     layers = layers_for(articulation, thickness_mm)
     counts = []
     for splits in LEVELS:

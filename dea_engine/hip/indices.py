@@ -38,6 +38,7 @@ from numpy.typing import NDArray
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
+from ..mesh_edges import boundary_edges
 from .geometry import Articulation
 
 FloatArray = NDArray[np.float64]
@@ -55,13 +56,8 @@ PLANE_INDICES: dict[str, tuple[FloatArray, FloatArray, FloatArray]] = {
 
 def rim_edges(articulation: Articulation) -> NDArray[np.intp]:
     """(k, 2) vertex pairs of the rim: the boundary loop farthest from the pole."""
-    faces = articulation.faces
     vertices = len(articulation.vertices_mm)
-    edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
-    # One integer per edge: a 1-D unique is ten times faster than np.unique(axis=0).
-    keys, counts = np.unique(edges[:, 0].astype(np.int64) * vertices + edges[:, 1], return_counts=True)
-    once = keys[counts == 1]
-    boundary = np.stack([once // vertices, once % vertices], axis=1).astype(np.intp)
+    boundary = boundary_edges(articulation.faces)
     if len(boundary) == 0:
         return boundary
     graph = coo_matrix((np.ones(len(boundary)), (boundary[:, 0], boundary[:, 1])), shape=(vertices, vertices))
