@@ -1,7 +1,8 @@
 """The tables of docs/continuum.md, measured: ``python docs/continuum_tables.py``.
 
 Each table is printed as Markdown with the command's own figures (this machine, the
-date printed). Runs in a few minutes on 2 cores.
+date printed). Runs in a few minutes on 2 cores; ``--layer``, the ``layer`` foundation's
+tables, longer (its h = 20 mm row alone took 522 s); ``--wide``, the thick layer on a wide square, in about 20 and 12 GB.
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from dea_engine import run  # noqa: E402
-from tests.test_continuum import hemisphere, sphere_on_flat_layer  # noqa: E402
+from tests.test_continuum import hemisphere, sphere_on_flat_layer, wide_square  # noqa: E402
 from tests.test_layer import layered  # noqa: E402
 
 
@@ -117,7 +118,53 @@ def layer_table(grid: int) -> None:
         )
 
 
+def wide_layer_table(fe_layers: tuple[int, ...] = (5, 9, 13)) -> None:
+    """h = 20 mm (h/a ≈ 2.4) on the wide square: the FE on 25 × 25 vertices with more and
+    more element layers through the thickness (the cross-check refines the surface, not
+    the depth), then Winkler and ``layer`` on finer and finer meshes of the same square."""
+    from dea_engine.hip import cross_check
+
+    request = sphere_on_flat_layer(20.0, n=5)
+    vertices, faces = wide_square(25)
+    request["geometry"] |= {"vertices_mm": vertices.tolist(), "faces": faces.tolist()}
+    print("| FE layers | unknowns | FE peak (MPa) | FE area (mm²) | FE surface refinement, peak | time |")
+    print("|---|---|---|---|---|---|")
+    original = cross_check.layers_for
+    try:
+        for layers in fe_layers:
+            cross_check.layers_for = lambda *_, n=layers: n
+            started = time.perf_counter()
+            fe = run(layered(request))["cross_check"]
+            print(
+                f"| {layers} | {fe['refinement']['dofs'][-1]:,} | {fe['peak_pressure_mpa']:.3f} | "
+                f"{fe['contact_area_mm2']:.1f} | {fe['refinement']['peak_change_percent']:+.2f} % | "
+                f"{time.perf_counter() - started:.0f} s |"
+            )
+    finally:
+        cross_check.layers_for = original
+    print()
+    print(
+        "| vertices | centre spacing (mm) | Winkler peak (MPa) | Winkler area (mm²) "
+        "| layer peak (MPa) | layer area (mm²) |"
+    )
+    print("|---|---|---|---|---|---|")
+    del request["cross_check"]
+    for n in (17, 25, 49, 97, 193):
+        vertices, faces = wide_square(n)
+        request["geometry"] |= {"vertices_mm": vertices.tolist(), "faces": faces.tolist()}
+        winkler, layer = run(request)["summary"], run(layered(request))["summary"]
+        spacing = vertices[n // 2 + 1, 0] - vertices[n // 2, 0]
+        print(
+            f"| {n} × {n} | {spacing:.3f} | {winkler['peak_pressure_mpa']:.3f} | {winkler['contact_area_mm2']:.1f} | "
+            f"{layer['peak_pressure_mpa']:.3f} | {layer['contact_area_mm2']:.1f} |"
+        )
+
+
 if __name__ == "__main__":
+    if "--wide" in sys.argv:  # 13 FE layers: about 10 minutes and 10 GB
+        print(f"measured {datetime.date.today()} with `python docs/continuum_tables.py --wide`\n")
+        wide_layer_table()
+        sys.exit()
     if "--layer" in sys.argv:
         print(f"measured {datetime.date.today()} with `python docs/continuum_tables.py --layer`\n")
         layer_hemisphere_table()

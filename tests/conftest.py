@@ -26,10 +26,10 @@ os.environ.setdefault("DEA_AUTH_MODE", "keyless")
 LONGEST_FIRST = (
     "tests/service/test_image.py",
     "tests/service/test_load.py",
+    "tests/test_layer.py",  # its h = 20 mm FE alone takes about 4 minutes
     "tests/service/test_chaos.py",
     "tests/service/test_faults.py",  # 90 s of them in the quick suite
     "tests/service/test_fuzz.py",  # 55
-    "tests/test_layer.py",  # 52
     "tests/test_continuum.py",  # 52
     "tests/service/test_end_to_end.py",  # 50
     "tests/service/test_scale.py",

@@ -65,6 +65,21 @@ def flat_surface(n: int, half_mm: float, y_mm: float) -> tuple[np.ndarray, np.nd
     return vertices, np.concatenate([np.stack([a, b, d], 1), np.stack([a, d, c], 1)])
 
 
+#: A wide layer for h = 20 mm: a square 57.2 mm across (2.9 h; twice the width that
+#: ``sphere_on_flat_layer`` gives it), its vertices spaced as sinh(β ξ), 1.27 mm at the
+#: centre and 5.0 mm at the edge on 25 × 25 vertices.
+WIDE_HALF_MM, WIDE_GRADING = 28.6, 2.08
+
+
+def wide_square(n: int, y_mm: float = 25.0) -> tuple[np.ndarray, np.ndarray]:
+    """The wide layer's front face (the plane y = y_mm) on n × n graded vertices."""
+    x = WIDE_HALF_MM * np.sinh(WIDE_GRADING * np.linspace(-1.0, 1.0, n)) / np.sinh(WIDE_GRADING)
+    gx, gz = np.meshgrid(x, x)
+    vertices = np.stack([gx.ravel(), np.full(gx.size, y_mm), gz.ravel()], axis=1)
+    _, faces = flat_surface(n, 1.0, y_mm)  # the same grid's triangles
+    return vertices, faces
+
+
 def test_confined_compression_of_the_layer_is_e_prime_delta_over_h():
     h = 2.0
     vertices, faces = flat_surface(7, 5.0, 0.0)

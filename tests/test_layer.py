@@ -32,7 +32,7 @@ from dea_engine.layer import (
     surface_laplacian,
 )
 from dea_engine.schemas import HipRequest, parse
-from tests.test_continuum import flat_surface, hemisphere, sphere_on_flat_layer
+from tests.test_continuum import flat_surface, hemisphere, sphere_on_flat_layer, wide_square
 
 E, NU = 11.85, 0.45
 E_PRIME = E * (1 - NU) / ((1 + NU) * (1 - 2 * NU))
@@ -235,6 +235,32 @@ def test_a_sphere_on_a_flat_layer_follows_the_continuum(h):
     assert fe["status"] == "converged"
     assert abs(fe["peak_difference_percent"]) < 10.0, fe["peak_difference_percent"]
     assert abs(fe["area_difference_percent"]) < 10.0, fe["area_difference_percent"]
+
+
+@pytest.mark.soak
+def test_a_sphere_on_a_thick_wide_layer_follows_the_continuum(monkeypatch):
+    """The thick end of the issue's range, h/a ≈ 2.4 (h = 20 mm), on a layer 2.9 h wide:
+    the layer within 10 % of the FE in peak and area where Winkler is 9 % and 27 % off
+    (measured −4.1 % and +4.9 %; Winkler +9.1 % and +27.0 %). The FE gets 9 quadratic
+    layers through the 20 mm, not the cross-check's 5 (its peak then moves −4.8 %, more
+    than its surface refinement says). About 4 minutes and 7 GB."""
+    from dea_engine.hip import cross_check
+
+    monkeypatch.setattr(cross_check, "layers_for", lambda *_: 9)
+    req = sphere_on_flat_layer(20.0, n=5)
+    vertices, faces = wide_square(25)
+    req["geometry"] |= {"vertices_mm": vertices.tolist(), "faces": faces.tolist()}
+    out = run(layered(req))
+    fe = out["cross_check"]
+    assert fe["status"] == "converged" and fe["refinement"]["layers"] == [9, 9]
+    h_over_a = 20.0 / np.sqrt(fe["contact_area_mm2"] / np.pi)
+    assert 2.2 < h_over_a < 2.6, h_over_a
+    assert abs(fe["peak_difference_percent"]) < 10.0, fe["peak_difference_percent"]
+    assert abs(fe["area_difference_percent"]) < 10.0, fe["area_difference_percent"]
+    winkler = run({k: v for k, v in req.items() if k != "cross_check"})["summary"]
+    assert winkler["peak_pressure_mpa"] > 1.05 * fe["peak_pressure_mpa"]  # where Winkler is off, the layer is not
+    assert winkler["contact_area_mm2"] > 1.2 * fe["contact_area_mm2"]
+    assert out["cases"][0]["force_balance_error_n"] < 1e-6 * 500.0
 
 
 def test_faces_the_head_can_never_reach_carry_nothing_on_the_layer():
