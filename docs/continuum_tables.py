@@ -1,8 +1,9 @@
 """The tables of docs/continuum.md, measured: ``python docs/continuum_tables.py``.
 
 Each table is printed as Markdown with the command's own figures (this machine, the
-date printed). Runs in a few minutes on 2 cores; ``--layer``, the ``layer`` foundation's
-tables, longer (its h = 20 mm row alone took 522 s); ``--wide``, the thick layer on a wide square, in about 20 and 12 GB.
+date printed). Runs in a few minutes on 2 cores. ``--layer``, the ``layer`` foundation's
+tables, takes longer (its h = 20 mm row alone took 522 s); ``--wide``, the thick layer
+on a wide square, about 20 minutes and 12 GB.
 """
 
 from __future__ import annotations
