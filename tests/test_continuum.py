@@ -261,6 +261,7 @@ def test_the_typical_hip_cross_check_on_its_peak_case():
     assert len(fe["pressure_mpa"]) == result["geometry"]["elements"]
     assert min(fe["pressure_mpa"]) >= 0.0
     assert fe["refinement"]["levels"] == 2 and fe["refinement"]["peak_change_percent"] is not None
+    assert fe["warnings"] == []  # 2.66 mm under a contact about 27 mm across: the depth is resolved
     dea = result["summary"]["peak_pressure_mpa"]
     assert fe["peak_difference_percent"] == pytest.approx(
         100 * (dea - fe["peak_pressure_mpa"]) / fe["peak_pressure_mpa"]
@@ -268,6 +269,17 @@ def test_the_typical_hip_cross_check_on_its_peak_case():
     assert validate(req)["cases"] == 3
     # The unknowns a service bounds before it runs are the ones the twin had.
     assert validate(req)["fe_unknowns"] == fe["refinement"]["dofs"][-1] == fe["dofs"]
+
+
+def test_a_layer_thicker_than_the_contact_is_wide_is_said_to_leave_out_the_depth():
+    """h > a = √(area/π): the refinement figure does not cover the depth, and the warning says so."""
+    from dea_engine.hip.cross_check import depth_warning
+
+    said = depth_warning(20.0, np.pi * 8.0**2, 5)
+    assert "h/a = 2.50" in said and "5 element layers" in said and "peak_change_percent" in said
+    assert depth_warning(8.0, np.pi * 8.0**2, 4) is None  # as thick as the contact's radius: not thicker
+    assert depth_warning(2.66, 2300.0, 1) is None
+    assert depth_warning(2.66, 0.0, 1) is None  # no contact, nothing to say about its depth
 
 
 def test_a_nonlinear_law_is_twinned_by_its_small_strain_modulus_and_says_so():

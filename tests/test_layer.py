@@ -253,6 +253,7 @@ def test_a_sphere_on_a_thick_wide_layer_follows_the_continuum(monkeypatch):
     out = run(layered(req))
     fe = out["cross_check"]
     assert fe["status"] == "converged" and fe["refinement"]["layers"] == [9, 9]
+    assert any("thicker than the FE's contact radius" in w for w in fe["warnings"])
     h_over_a = 20.0 / np.sqrt(fe["contact_area_mm2"] / np.pi)
     assert 2.2 < h_over_a < 2.6, h_over_a
     assert abs(fe["peak_difference_percent"]) < 10.0, fe["peak_difference_percent"]

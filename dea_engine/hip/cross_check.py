@@ -17,7 +17,8 @@ through the thickness as keep them no thicker than ``MAX_ASPECT`` times the medi
 level's pressures. The result is the last level's, per DEA element (its children's
 area-weighted mean); ``refinement.peak_change_percent`` is how far its peak moved on
 that last refinement (in plane; ``docs/continuum.md`` shows the change through the
-thickness too).
+thickness too). Where the cartilage is thicker than the FE's contact radius, a warning
+says that this figure leaves out the depth (``depth_warning``).
 """
 
 from __future__ import annotations
@@ -88,6 +89,23 @@ def check(request: HipRequest, articulation: Articulation, labels: tuple[str, ..
     except LayerError as exc:
         field = "geometry.faces" if request.geometry.kind == "mesh" else "cartilage.thickness_mm"
         raise InputError.at(field, str(exc)) from None
+
+
+def depth_warning(thickness_mm: float, contact_area_mm2: float, layers: int) -> str | None:
+    """What the refinement figure leaves out when the layer is thicker than the contact
+    is wide (h > a, a = √(area/π)): the refinement cuts the surface and keeps the layers,
+    and there the depth is not resolved. At h/a = 2.45 (docs/continuum.md, the wide
+    layer) 5, 9 and 13 layers moved the FE peak −4.8 % and −1.4 %, where the surface's
+    refinement said −0.6 %; on the hips (h/a 0.2–0.5) 1 to 2 layers moved it −0.9 %."""
+    radius = float(np.sqrt(contact_area_mm2 / np.pi))
+    if contact_area_mm2 <= 0.0 or thickness_mm <= radius:
+        return None
+    return (
+        f"the cartilage ({thickness_mm:g} mm) is thicker than the FE's contact radius ({radius:.3g} mm; "
+        f"h/a = {thickness_mm / radius:.2f}): its {layers} element layers through the thickness were not "
+        "refined, so refinement.peak_change_percent leaves out the depth's error (at h/a 2.45, going from "
+        "5 to 9 layers moved the FE peak by -4.8 %)"
+    )
 
 
 def layers_for(articulation: Articulation, thickness_mm: float) -> int:
@@ -249,6 +267,9 @@ def fe_twin(
             "contact_area_percent": 100.0 * last["area"] / articulation.articular_area_mm2,
             "pressure_mpa": pressure.tolist(),
         }
+        deep = depth_warning(request.cartilage.thickness_mm, last["area"], layers)
+        if deep is not None:
+            out["warnings"] = [*warnings, deep]
         if len(levels) > 1:
             before = levels[-2]["pressure"].max()
             out["refinement"]["peak_change_percent"] = float(100.0 * (peak - before) / peak)
