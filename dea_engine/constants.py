@@ -44,3 +44,8 @@ MAX_VARIANTS = 400
 
 #: Frames at most in one hip_study, over all its variants (400 whole cycles are 40,400).
 MAX_STUDY_FRAMES = 50_000
+
+#: Element layers at most through the FE twin's thickness (``cross_check.layers``): 13
+#: resolved h/a = 2.45 to 1.4 % (docs/continuum.md); the unknowns a service admits
+#: (DEA_MAX_FE_UNKNOWNS) bound a request long before this does.
+MAX_FE_LAYERS = 32

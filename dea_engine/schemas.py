@@ -479,10 +479,14 @@ class Metrics(ContractModel):
 class CrossCheck(ContractModel):
     """The finite-element twin of the DEA model on one case (docs/continuum.md): ``case``
     is ``"peak"`` (the summary's peak case) or a case label. Seconds of work, not
-    milliseconds: the typical hip's takes about 20 s."""
+    milliseconds: the typical hip's takes about 20 s. ``layers``: quadratic elements
+    through the thickness, on both refinement levels; by default as many as keep each
+    no thicker than two median surface edges (one on the typical hip). More resolve a
+    layer thicker than the contact is wide, where a warning asks for them."""
 
     method: Literal["fe"]
     case: Name = "peak"
+    layers: Annotated[int, Field(ge=1, le=constants.MAX_FE_LAYERS)] | None = None
 
 
 class HipRequest(ContractModel):

@@ -121,28 +121,22 @@ def layer_table(grid: int) -> None:
 
 def wide_layer_table(fe_layers: tuple[int, ...] = (5, 9, 13)) -> None:
     """h = 20 mm (h/a ≈ 2.4) on the wide square: the FE on 25 × 25 vertices with more and
-    more element layers through the thickness (the cross-check refines the surface, not
-    the depth), then Winkler and ``layer`` on finer and finer meshes of the same square."""
-    from dea_engine.hip import cross_check
-
+    more element layers through the thickness (``cross_check.layers``: the cross-check
+    refines the surface, not the depth), then Winkler and ``layer`` on finer and finer
+    meshes of the same square."""
     request = sphere_on_flat_layer(20.0, n=5)
     vertices, faces = wide_square(25)
     request["geometry"] |= {"vertices_mm": vertices.tolist(), "faces": faces.tolist()}
     print("| FE layers | unknowns | FE peak (MPa) | FE area (mm²) | FE surface refinement, peak | time |")
     print("|---|---|---|---|---|---|")
-    original = cross_check.layers_for
-    try:
-        for layers in fe_layers:
-            cross_check.layers_for = lambda *_, n=layers: n
-            started = time.perf_counter()
-            fe = run(layered(request))["cross_check"]
-            print(
-                f"| {layers} | {fe['refinement']['dofs'][-1]:,} | {fe['peak_pressure_mpa']:.3f} | "
-                f"{fe['contact_area_mm2']:.1f} | {fe['refinement']['peak_change_percent']:+.2f} % | "
-                f"{time.perf_counter() - started:.0f} s |"
-            )
-    finally:
-        cross_check.layers_for = original
+    for layers in fe_layers:
+        started = time.perf_counter()
+        fe = run(layered(request | {"cross_check": {"method": "fe", "layers": layers}}))["cross_check"]
+        print(
+            f"| {layers} | {fe['refinement']['dofs'][-1]:,} | {fe['peak_pressure_mpa']:.3f} | "
+            f"{fe['contact_area_mm2']:.1f} | {fe['refinement']['peak_change_percent']:+.2f} % | "
+            f"{time.perf_counter() - started:.0f} s |"
+        )
     print()
     print(
         "| vertices | centre spacing (mm) | Winkler peak (MPa) | Winkler area (mm²) "

@@ -184,9 +184,8 @@ def test_fe_refinement_converges_on_three_levels(monkeypatch):
     peaks, travel = [], []
     for splits, layers in ((0, 1), (1, 2), (2, 4)):
         monkeypatch.setattr(cross_check, "LEVELS", (splits,))
-        monkeypatch.setattr(cross_check, "layers_for", lambda *_, n=layers: n)
-        out = run(req)["cross_check"]
-        assert out["status"] == "converged"
+        out = run(req | {"cross_check": {"method": "fe", "layers": layers}})["cross_check"]
+        assert out["status"] == "converged" and out["refinement"]["layers"] == [layers]
         peaks.append(out["peak_pressure_mpa"])
         travel.append(out["head_displacement_mm"][1])
     for values in (peaks, travel):
@@ -269,6 +268,9 @@ def test_the_typical_hip_cross_check_on_its_peak_case():
     assert validate(req)["cases"] == 3
     # The unknowns a service bounds before it runs are the ones the twin had.
     assert validate(req)["fe_unknowns"] == fe["refinement"]["dofs"][-1] == fe["dofs"]
+    # With the layers asked for: (2L + 1) nodes through the thickness, 3 unknowns each.
+    deeper = validate(req | {"cross_check": {"method": "fe", "layers": 4}})["fe_unknowns"]
+    assert deeper == fe["dofs"] // 3 * 9
 
 
 def test_a_layer_thicker_than_the_contact_is_wide_is_said_to_leave_out_the_depth():
@@ -348,6 +350,9 @@ def hip_peak(**changes) -> dict:
         ({"cross_check": {"method": "fe", "case": "stairs 3%"}}, "cross_check.case", "no case is labelled"),
         ({"cross_check": {"method": "fea"}}, "cross_check.method", "'fe'"),
         ({"cross_check": {"method": "fe", "levels": 3}}, "cross_check.levels", "unknown field"),
+        ({"cross_check": {"method": "fe", "layers": 0}}, "cross_check.layers", "greater than or equal to 1"),
+        ({"cross_check": {"method": "fe", "layers": 33}}, "cross_check.layers", "less than or equal to 32"),
+        ({"cross_check": {"method": "fe", "layers": 2.5}}, "cross_check.layers", "integer"),
     ],
 )
 def test_a_cross_check_that_cannot_be_made_is_refused_before_anything_runs(request_changes, field, words):

@@ -238,22 +238,20 @@ def test_a_sphere_on_a_flat_layer_follows_the_continuum(h):
 
 
 @pytest.mark.soak
-def test_a_sphere_on_a_thick_wide_layer_follows_the_continuum(monkeypatch):
+def test_a_sphere_on_a_thick_wide_layer_follows_the_continuum():
     """The thick end of the issue's range, h/a ≈ 2.4 (h = 20 mm), on a layer 2.9 h wide:
     the layer within 10 % of the FE in peak and area where Winkler is 9 % and 27 % off
     (measured −4.1 % and +4.9 %; Winkler +9.1 % and +27.0 %). The FE gets 9 quadratic
-    layers through the 20 mm, not the cross-check's 5 (its peak then moves −4.8 %, more
-    than its surface refinement says). About 4 minutes and 7 GB."""
-    from dea_engine.hip import cross_check
-
-    monkeypatch.setattr(cross_check, "layers_for", lambda *_: 9)
+    layers through the 20 mm (``cross_check.layers``), not the default 5 (its peak then
+    moves −4.8 %, more than its surface refinement says). About 4 minutes and 7 GB."""
     req = sphere_on_flat_layer(20.0, n=5)
     vertices, faces = wide_square(25)
     req["geometry"] |= {"vertices_mm": vertices.tolist(), "faces": faces.tolist()}
+    req["cross_check"]["layers"] = 9
     out = run(layered(req))
     fe = out["cross_check"]
     assert fe["status"] == "converged" and fe["refinement"]["layers"] == [9, 9]
-    assert any("thicker than the FE's contact radius" in w for w in fe["warnings"])
+    assert any("thicker than the FE's contact radius" in w for w in fe["warnings"])  # 9 do not silence it
     h_over_a = 20.0 / np.sqrt(fe["contact_area_mm2"] / np.pi)
     assert 2.2 < h_over_a < 2.6, h_over_a
     assert abs(fe["peak_difference_percent"]) < 10.0, fe["peak_difference_percent"]

@@ -431,7 +431,7 @@ def validate(request: dict, max_elements: int | None = None) -> dict:
         "result_values": len(articulation.areas_mm2) * (len(frames.labels) + (req.cross_check is not None)),
         "fe_unknowns": None
         if req.cross_check is None
-        else max(cross_check.level_unknowns(articulation, req.cartilage.thickness_mm)),
+        else max(cross_check.level_unknowns(articulation, req.cartilage.thickness_mm, req.cross_check.layers)),
         "ce_angle_deg": articulation.ce_angle_deg,
         "warnings": list(articulation.warnings),
         "regions": REGIONS,

@@ -104,18 +104,21 @@ def depth_warning(thickness_mm: float, contact_area_mm2: float, layers: int) -> 
         f"the cartilage ({thickness_mm:g} mm) is thicker than the FE's contact radius ({radius:.3g} mm; "
         f"h/a = {thickness_mm / radius:.2f}): its {layers} element layers through the thickness were not "
         "refined, so refinement.peak_change_percent leaves out the depth's error (at h/a 2.45, going from "
-        "5 to 9 layers moved the FE peak by -4.8 %)"
+        "5 to 9 layers moved the FE peak by -4.8 %); compare a run with more (cross_check.layers)"
     )
 
 
-def layers_for(articulation: Articulation, thickness_mm: float) -> int:
-    """Quadratic elements through the thickness (``MAX_ASPECT``)."""
+def layers_for(articulation: Articulation, thickness_mm: float, requested: int | None = None) -> int:
+    """Quadratic elements through the thickness: the request's ``cross_check.layers``,
+    else as many as keep each no thicker than ``MAX_ASPECT`` median edges."""
+    if requested is not None:
+        return requested
     corners = articulation.vertices_mm[articulation.faces]
     edge = float(np.median(np.linalg.norm(corners - np.roll(corners, 1, axis=1), axis=2)))
     return max(1, int(np.ceil(thickness_mm / (MAX_ASPECT * edge))))
 
 
-def level_unknowns(articulation: Articulation, thickness_mm: float) -> list[int]:
+def level_unknowns(articulation: Articulation, thickness_mm: float, layers: int | None = None) -> list[int]:
     """Each level's unknowns (the result's ``refinement.dofs``), counted from the surface
     mesh alone, without extruding it: a cost a service can bound before it runs.
 
@@ -126,7 +129,7 @@ def level_unknowns(articulation: Articulation, thickness_mm: float) -> list[int]
     faces = articulation.faces
     v, f = len(articulation.vertices_mm), len(faces)
     e = len(unique_edges(faces)[0])
-    layers = layers_for(articulation, thickness_mm)
+    layers = layers_for(articulation, thickness_mm, layers)
     counts = []
     for splits in LEVELS:
         vs, es, fs = v, e, f
@@ -210,7 +213,8 @@ def fe_twin(
     dea_converged = solution.status == "converged"
     dea_pressure = -solution.states[0].normal_stress if dea_converged else None
     areas = articulation.areas_mm2
-    layers = layers_for(articulation, request.cartilage.thickness_mm)
+    assert request.cross_check is not None
+    layers = layers_for(articulation, request.cartilage.thickness_mm, request.cross_check.layers)
     levels: list[dict] = []
     start = dea_pressure
     for number, splits in enumerate(LEVELS):

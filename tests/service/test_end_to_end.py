@@ -82,7 +82,7 @@ def test_a_finite_element_cross_check_runs_on_the_workers(server):
     """The FE twin is a job like any other: progress counts its two levels after the
     frame, the result carries it, and it is the engine's own result. One twice too large
     for DEA_MAX_FE_ELEMENTS is refused at the door, and so is one within it whose layer
-    has too many unknowns (DEA_MAX_FE_UNKNOWNS)."""
+    has too many unknowns (DEA_MAX_FE_UNKNOWNS), or whose layers asked for give it too many."""
     request = {**HIP, "loads": {**HIP["loads"], "frames": "peak"}, "mesh": {"element_area_mm2": 4.0}}
     request["cross_check"] = {"method": "fe"}
     response = httpx.post(f"{server}/v1/jobs", json=request)
@@ -110,6 +110,12 @@ def test_a_finite_element_cross_check_runs_on_the_workers(server):
     assert thick.status_code == 422
     error = thick.json()["errors"][0]
     assert error["field"] == "cross_check" and "713715 unknowns" in error["message"], error
+    # The layers asked for count too: 7 through the typical hip's 2.66 mm, 390,825 unknowns.
+    deep = httpx.post(f"{server}/v1/jobs", json={**request, "cross_check": {"method": "fe", "layers": 7}})
+    assert deep.status_code == 422
+    error = deep.json()["errors"][0]
+    assert error["field"] == "cross_check.layers" and "390825 unknowns" in error["message"], error
+    assert "fewer layers" in error["message"], error
 
 
 def test_the_viewers_frames_and_the_vtk_file_of_a_live_job(server):
