@@ -260,7 +260,7 @@ def test_the_typical_hip_cross_check_on_its_peak_case():
     assert len(fe["pressure_mpa"]) == result["geometry"]["elements"]
     assert min(fe["pressure_mpa"]) >= 0.0
     assert fe["refinement"]["levels"] == 2 and fe["refinement"]["peak_change_percent"] is not None
-    assert fe["warnings"] == []  # 2.66 mm under a contact about 27 mm across: the depth is resolved
+    assert fe["warnings"] == []  # 2.66 mm against a contact radius √(area/π) of about 27 mm: resolved
     dea = result["summary"]["peak_pressure_mpa"]
     assert fe["peak_difference_percent"] == pytest.approx(
         100 * (dea - fe["peak_pressure_mpa"]) / fe["peak_pressure_mpa"]
