@@ -20,7 +20,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from dea_engine import run  # noqa: E402
-from tests.test_continuum import hemisphere, sphere_on_flat_layer, wide_square  # noqa: E402
+from tests.test_continuum import hemisphere, sphere_on_flat_layer, sphere_on_wide_layer  # noqa: E402
 from tests.test_layer import layered  # noqa: E402
 
 
@@ -124,14 +124,11 @@ def wide_layer_table(fe_layers: tuple[int, ...] = (5, 9, 13)) -> None:
     more element layers through the thickness (``cross_check.layers``: the cross-check
     refines the surface, not the depth), then Winkler and ``layer`` on finer and finer
     meshes of the same square."""
-    request = sphere_on_flat_layer(20.0, n=5)
-    vertices, faces = wide_square(25)
-    request["geometry"] |= {"vertices_mm": vertices.tolist(), "faces": faces.tolist()}
     print("| FE layers | unknowns | FE peak (MPa) | FE area (mm²) | FE surface refinement, peak | time |")
     print("|---|---|---|---|---|---|")
     for layers in fe_layers:
         started = time.perf_counter()
-        fe = run(layered(request | {"cross_check": {"method": "fe", "layers": layers}}))["cross_check"]
+        fe = run(layered(sphere_on_wide_layer(25, layers)))["cross_check"]
         print(
             f"| {layers} | {fe['refinement']['dofs'][-1]:,} | {fe['peak_pressure_mpa']:.3f} | "
             f"{fe['contact_area_mm2']:.1f} | {fe['refinement']['peak_change_percent']:+.2f} % | "
@@ -143,12 +140,12 @@ def wide_layer_table(fe_layers: tuple[int, ...] = (5, 9, 13)) -> None:
         "| layer peak (MPa) | layer area (mm²) |"
     )
     print("|---|---|---|---|---|---|")
-    del request["cross_check"]
     for n in (17, 25, 49, 97, 193):
-        vertices, faces = wide_square(n)
-        request["geometry"] |= {"vertices_mm": vertices.tolist(), "faces": faces.tolist()}
+        request = sphere_on_wide_layer(n)
+        del request["cross_check"]
         winkler, layer = run(request)["summary"], run(layered(request))["summary"]
-        spacing = vertices[n // 2 + 1, 0] - vertices[n // 2, 0]
+        x = request["geometry"]["vertices_mm"]
+        spacing = x[n // 2 + 1][0] - x[n // 2][0]
         print(
             f"| {n} × {n} | {spacing:.3f} | {winkler['peak_pressure_mpa']:.3f} | {winkler['contact_area_mm2']:.1f} | "
             f"{layer['peak_pressure_mpa']:.3f} | {layer['contact_area_mm2']:.1f} |"
@@ -156,7 +153,7 @@ def wide_layer_table(fe_layers: tuple[int, ...] = (5, 9, 13)) -> None:
 
 
 if __name__ == "__main__":
-    if "--wide" in sys.argv:  # 13 FE layers: about 10 minutes and 10 GB
+    if "--wide" in sys.argv:  # its 13-layer FE alone took 756 s and 12 GB
         print(f"measured {datetime.date.today()} with `python docs/continuum_tables.py --wide`\n")
         wide_layer_table()
         sys.exit()

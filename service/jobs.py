@@ -72,13 +72,17 @@ def check(request: dict, settings: Settings) -> int:
         )
     unknowns = described.get("fe_unknowns")
     if unknowns is not None and unknowns > settings.max_fe_unknowns:
-        layers = request["cross_check"].get("layers")
+        layers = request["cross_check"].get("layers")  # asked for: they are the field to change
+        field, counted, remedy = (
+            ("cross_check", "", "")
+            if layers is None
+            else ("cross_check.layers", f", {layers} layers", " or fewer layers (cross_check.layers)")
+        )
         raise InputError.at(
-            "cross_check" if layers is None else "cross_check.layers",
-            f"a finite-element twin of {unknowns} unknowns on its refined level ({elements} elements"
-            + ("" if layers is None else f", {layers} layers")
-            + f"); this service solves at most {settings.max_fe_unknowns} (DEA_MAX_FE_UNKNOWNS): larger elements "
-            "(mesh.element_area_mm2)" + ("" if layers is None else " or fewer layers (cross_check.layers)"),
+            field,
+            f"a finite-element twin of {unknowns} unknowns on its refined level ({elements} elements{counted}); "
+            f"this service solves at most {settings.max_fe_unknowns} (DEA_MAX_FE_UNKNOWNS): larger elements "
+            f"(mesh.element_area_mm2){remedy}",
         )
     values = described.get("result_values", elements * frames)
     if values > settings.max_result_values:

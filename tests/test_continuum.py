@@ -80,6 +80,17 @@ def wide_square(n: int, y_mm: float = 25.0) -> tuple[np.ndarray, np.ndarray]:
     return vertices, faces
 
 
+def sphere_on_wide_layer(n: int = 25, layers: int | None = None) -> dict:
+    """The 25 mm head on the wide layer, h = 20 mm (h/a ≈ 2.4), n × n vertices, its FE
+    twin with ``layers`` through the thickness (None: the cross-check's own): the request."""
+    request = sphere_on_flat_layer(20.0)
+    vertices, faces = wide_square(n)
+    request["geometry"] |= {"vertices_mm": vertices.tolist(), "faces": faces.tolist()}  # its square, widened
+    if layers is not None:
+        request["cross_check"]["layers"] = layers
+    return request
+
+
 def test_confined_compression_of_the_layer_is_e_prime_delta_over_h():
     h = 2.0
     vertices, faces = flat_surface(7, 5.0, 0.0)
@@ -269,8 +280,9 @@ def test_the_typical_hip_cross_check_on_its_peak_case():
     # The unknowns a service bounds before it runs are the ones the twin had.
     assert validate(req)["fe_unknowns"] == fe["refinement"]["dofs"][-1] == fe["dofs"]
     # With the layers asked for: (2L + 1) nodes through the thickness, 3 unknowns each.
+    assert fe["refinement"]["layers"] == [1, 1]
     deeper = validate(req | {"cross_check": {"method": "fe", "layers": 4}})["fe_unknowns"]
-    assert deeper == fe["dofs"] // 3 * 9
+    assert deeper == fe["dofs"] // (2 * 1 + 1) * (2 * 4 + 1)
 
 
 def test_a_layer_thicker_than_the_contact_is_wide_is_said_to_leave_out_the_depth():

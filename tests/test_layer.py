@@ -32,7 +32,7 @@ from dea_engine.layer import (
     surface_laplacian,
 )
 from dea_engine.schemas import HipRequest, parse
-from tests.test_continuum import flat_surface, hemisphere, sphere_on_flat_layer, wide_square
+from tests.test_continuum import flat_surface, hemisphere, sphere_on_flat_layer, sphere_on_wide_layer
 
 E, NU = 11.85, 0.45
 E_PRIME = E * (1 - NU) / ((1 + NU) * (1 - 2 * NU))
@@ -244,10 +244,7 @@ def test_a_sphere_on_a_thick_wide_layer_follows_the_continuum():
     (measured −4.1 % and +4.9 %; Winkler +9.1 % and +27.0 %). The FE gets 9 quadratic
     layers through the 20 mm (``cross_check.layers``), not the default 5 (its peak then
     moves −4.8 %, more than its surface refinement says). About 4 minutes and 7 GB."""
-    req = sphere_on_flat_layer(20.0, n=5)
-    vertices, faces = wide_square(25)
-    req["geometry"] |= {"vertices_mm": vertices.tolist(), "faces": faces.tolist()}
-    req["cross_check"]["layers"] = 9
+    req = sphere_on_wide_layer(25, layers=9)
     out = run(layered(req))
     fe = out["cross_check"]
     assert fe["status"] == "converged" and fe["refinement"]["layers"] == [9, 9]
