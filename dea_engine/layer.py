@@ -405,8 +405,10 @@ def solve_layer_contact(
         return p if np.linalg.norm(force - target) <= 1e-9 * scale else None
 
     if not np.any(p > 0):
-        p = np.maximum(-(normals @ np.linalg.lstsq(normals * areas[:, None], target, rcond=None)[0]), 0.0)
-        p = np.where(reachable, p, 0.0)
+        # No start: the pressures p = N c that carry the load, (Σ A_i n_i n_iᵀ) c = −R, where they press
+        weighted = np.where(reachable, areas, 0.0)[:, None] * normals
+        c = np.linalg.lstsq(weighted.T @ normals, target, rcond=None)[0]
+        p = np.where(reachable, np.maximum(normals @ c, 0.0), 0.0)
     p = balanced(p)
     if p is None:
         return LayerContact("not_converged", "no contact can carry the load", *_empty(len(areas)), 0)

@@ -329,6 +329,38 @@ def test_an_fe_solve_that_does_not_converge_is_reported_and_the_dea_kept(monkeyp
     assert result["cases"] == plain["cases"] and result["summary"] == plain["summary"]
 
 
+def test_a_case_without_an_equilibrium_is_not_solved_by_the_fe_either(monkeypatch):
+    """A 60° cap loaded along its rim plane: the DEA finds it unstable, and the FE twin,
+    pressing on the same surface, cannot carry the force either. It says so before its
+    first solve (it once ran its 80 solves and reported a head 1,880 mm away)."""
+    req = {
+        "analysis": "hip_contact",
+        "geometry": {"kind": "spherical_cap", "radius_mm": 25.0, "half_angle_deg": 60.0},
+        "mesh": {"element_area_mm2": 2.0},
+        "loads": {"cases": [{"label": "sideways", "force_n": [2000.0, 0.0, 0.0]}]},
+        "cross_check": {"method": "fe"},
+    }
+    solves = []
+    original = fe_contact.solve_contact
+
+    def counted(*args, **kwargs):
+        solution = original(*args, **kwargs)
+        solves.append(solution.solves)
+        return solution
+
+    monkeypatch.setattr(fe_contact, "solve_contact", counted)
+    result = run(req)
+    assert result["cases"][0]["status"] == "unstable"
+    fe = result["cross_check"]
+    assert fe["status"] == "not_converged" and fe["message"].startswith("no equilibrium exists"), fe["message"]
+    assert solves == [0] and fe["refinement"]["levels"] == 1
+    assert fe["force_balance_error_n"] == 2000.0 and fe["head_displacement_mm"] == [0.0, 0.0, 0.0]
+    assert fe["pressure_mpa"] is None and fe["peak_difference_percent"] is None
+    # the same surface carries a load along its axis: the check lets that one through
+    req["loads"]["cases"][0]["force_n"] = [0.0, 2000.0, 0.0]
+    assert run(req)["cross_check"]["status"] == "converged"
+
+
 def test_contact_has_no_tension_and_no_penetration():
     vertices, faces = flat_surface(9, 4.0, 25.0)
     layer = extrude(vertices, faces, np.tile([0.0, 1.0, 0.0], (len(faces), 1)), 2.0)

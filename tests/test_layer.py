@@ -346,6 +346,71 @@ def test_the_pressures_balance_the_load_pull_nowhere_and_penetrate_nothing(reque
     np.testing.assert_allclose(contact.deflection_mm, compliance(p), rtol=1e-12, atol=1e-15)
 
 
+def test_from_no_start_the_layer_finds_the_same_contact():
+    """Without a first guess (all pressures zero: the Winkler springs found none) the
+    iteration starts from the pressures that carry the load along their normals, and
+    ends where it ends from the Winkler springs' answer."""
+    articulation, compliance, forces = layer_problem(hemisphere(30.0, 2.0) | {"cross_check": None})
+    n = len(articulation.areas_mm2)
+    args = (compliance, articulation.normals, articulation.gaps_mm, forces[0])
+    cold = solve_layer_contact(*args, np.zeros(n), 1e-8, 500)
+    warm = solve_layer_contact(*args, np.full(n, 0.5), 1e-8, 500)
+    assert cold.status == warm.status == "converged", (cold.message, warm.message)
+    np.testing.assert_allclose(cold.pressure_mpa, warm.pressure_mpa, atol=1e-6 * warm.pressure_mpa.max())
+    resultant = -(articulation.areas_mm2 * cold.pressure_mpa) @ articulation.normals
+    np.testing.assert_allclose(resultant, forces[0], atol=1e-9 * np.linalg.norm(forces[0]))
+
+
+def test_a_load_the_socket_cannot_carry_is_unstable_on_the_layer_and_the_cycle_goes_on():
+    """A 60° cap loaded along its rim plane: no position of the head lets its springs,
+    or its layer, carry the load. That frame is ``unstable`` with the springs' reason
+    (it once stopped the whole run with a LinAlgError), and the frame after it is
+    solved afresh, as if it stood alone."""
+    along_axis, sideways = [0.0, 2000.0, 0.0], [2000.0, 0.0, 0.0]
+    cap = {
+        "analysis": "hip_contact",
+        "geometry": {"kind": "spherical_cap", "radius_mm": 25.0, "half_angle_deg": 60.0},
+        "mesh": {"element_area_mm2": 2.0},
+    }
+    cases = [{"label": label, "force_n": f} for label, f in [("a", along_axis), ("b", sideways), ("c", along_axis)]]
+    out = run(layered(cap | {"loads": {"cases": cases}}))
+    winkler = run(cap | {"loads": {"cases": cases[1:2]}})["cases"][0]
+    statuses = [case["status"] for case in out["cases"]]
+    assert statuses == ["converged", "unstable", "converged"], statuses
+    assert out["cases"][1]["message"] == winkler["message"] and "cannot carry the load" in winkler["message"]
+    assert out["cases"][1]["pressure_mpa"] is None and out["cases"][1]["peak_pressure_mpa"] is None
+    alone = run(layered(cap | {"loads": {"cases": cases[2:]}}))["cases"][0]
+    np.testing.assert_allclose(out["cases"][2]["pressure_mpa"], alone["pressure_mpa"], rtol=0, atol=1e-12)
+    assert out["summary"]["cases_converged"] == 2
+
+
+def test_a_study_on_the_layer_goes_on_past_a_variant_without_an_equilibrium():
+    """A 40° cap cannot carry a load 45° off its axis, a 100° one can: the study reports
+    the first as a row with its reason and picks the second (it once stopped the whole
+    study with a LinAlgError)."""
+    base = {
+        "analysis": "hip_contact",
+        "geometry": {"kind": "spherical_cap", "radius_mm": 25.0, "half_angle_deg": 60.0},
+        "cartilage": {"model": "linear", "foundation": "layer"},
+        "mesh": {"element_area_mm2": 2.0},
+        "loads": {"cases": [{"label": "a", "force_n": [1000.0, 1000.0, 0.0]}]},
+    }
+    study = run(
+        {
+            "analysis": "hip_study",
+            "base": base,
+            "vary": [{"path": "geometry.half_angle_deg", "values": [40, 100]}],
+            "objective": {"minimise": "peak_pressure_mpa"},
+        }
+    )
+    shallow, deep = study["variants"]
+    assert shallow["status"] == "not_converged" and not shallow["feasible"]
+    assert "'a': unstable: the springs cannot carry the load" in shallow["message"]
+    assert deep["status"] == "converged" and study["best"]["values"] == [100.0]
+    alone = run(base | {"geometry": base["geometry"] | {"half_angle_deg": 100.0}})["summary"]
+    assert deep["summary"]["peak_pressure_mpa"] == alone["peak_pressure_mpa"]
+
+
 def test_the_typical_hip_cycle_on_the_layer():
     req = json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text())
     winkler = run(req)

@@ -29,6 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 from numpy.typing import NDArray
+from scipy.optimize import nnls
 
 from .elastic import Factorised, LayerModel
 
@@ -92,6 +93,21 @@ def solve_contact(
     c = np.where(reachable, gaps_mm, 0.0) * areas
     kappa = PENALTY_RATIO * winkler_mpa_per_mm / areas
     force = np.asarray(force_n, dtype=np.float64)
+    if not _carriable(g[reachable], force):
+        # No equilibrium exists, so the iteration below could only run out of solves.
+        return ContactSolution(
+            np.zeros(len(areas)),
+            np.zeros(3),
+            np.zeros(model.stiffness.shape[0]),
+            "not_converged",
+            "no equilibrium exists: no pressures on the faces the head can reach carry this force "
+            "(it points out of the surface's cover, and the head would slide out); nothing was solved",
+            0,
+            0,
+            0,
+            float(np.max(-c / areas, initial=0.0)) + 0.0,  # the head where it started (+ 0.0: no −0.0)
+            float(np.linalg.norm(force)),  # no pressure: the whole force unbalanced
+        )
     if start_pressure_mpa is None or not np.any(np.asarray(start_pressure_mpa) > 0):
         lam = np.zeros(len(areas))
         active = reachable & (gaps_mm <= np.min(gaps_mm[reachable]) + 1e-9)
@@ -143,6 +159,25 @@ def solve_contact(
         )
     finally:
         factors.close()
+
+
+#: A force farther than this fraction of itself from every sum of pressures on the
+#: reachable triangles cannot be carried (``_carriable``).
+UNCARRIED_RATIO = 1e-6
+
+
+def _carriable(g_reachable: FloatArray, force: FloatArray) -> bool:
+    """Whether pressures p ≥ 0 on the triangles G (k, 3) (n_T A_T, mm²) can carry
+    ``force`` (3,) N, Σ p_T G_T = F: whether F lies in the cone of the G_T (non-negative
+    least squares on the 3 × k system). A part of F along a direction that no triangle
+    faces (a flat patch's tangent) is left out, as the solve leaves it: the head's
+    minimum-norm motion does not move along it."""
+    if len(g_reachable) == 0:
+        return False
+    _, singular, directions = np.linalg.svd(g_reachable, full_matrices=False)
+    faced = directions[singular > 1e-9 * singular[0]]
+    _, residual = nnls(g_reachable.T / singular[0], faced.T @ (faced @ force))
+    return residual <= UNCARRIED_RATIO * float(np.linalg.norm(force))
 
 
 def _pattern_fill(model: LayerModel, reachable: NDArray[np.bool_]) -> sp.csr_matrix:

@@ -275,20 +275,25 @@ def solve_layer_frames(
     last two frames' pressures extrapolated (the first from its Winkler springs'
     answer). A frame is reported in the Winkler springs' terms: the layer's compression
     w as the strain −w/h, the contact pressure as the normal stress −p, and the
-    relative force residual |R + Σ A p n| / |R| as its one residual."""
+    relative force residual |R + Σ A p n| / |R| as its one residual. A frame that the
+    springs find ``unstable`` is so on the layer (with their message), and the frame
+    after one without an equilibrium starts afresh."""
     group = system.groups[0]
     solutions: list[Solution] = []
     last = before = None  # the last two converged frames' pressures
     for force in forces_n:
+        springs = None  # the Winkler springs' answer to this frame, where it was needed
         if last is None:
-            winkler = solve_linear_unilateral(system, force, options)
-            start = np.zeros(len(group.areas_mm2)) if winkler.states is None else -winkler.states[0].normal_stress
+            springs = solve_linear_unilateral(system, force, options)
+            start = np.zeros(len(group.areas_mm2)) if springs.states is None else -springs.states[0].normal_stress
         else:  # the last two frames extrapolated, as ``solve_frames`` does
             start = last if before is None else np.maximum(2.0 * last - before, 0.0)
-        contact = solve_layer_contact(
-            compliance, group.normal_rows, group.gaps_mm, force, start, options.tolerance, options.max_iterations
-        )
-        if contact.status == "converged":
+        contact = None
+        if springs is None or springs.status != "unstable":
+            contact = solve_layer_contact(
+                compliance, group.normal_rows, group.gaps_mm, force, start, options.tolerance, options.max_iterations
+            )
+        if contact is not None and contact.status == "converged":
             p, w = contact.pressure_mpa, contact.deflection_mm
             state = GroupState(
                 strain=-w / group.thickness_mm,
@@ -305,7 +310,15 @@ def solve_layer_frames(
             )
             before, last = last, p
         else:
-            solutions.append(Solution(contact.status, contact.message, None, None, contact.iterations))
+            # The layer presses along the springs' normals on the faces they reach, so it
+            # can carry a load only where the springs can: a frame that no position of the
+            # head lets the springs carry is unstable on the layer too, for their reason.
+            springs = springs or solve_linear_unilateral(system, force, options)
+            if springs.status == "unstable":
+                solutions.append(Solution("unstable", springs.message, None, None, springs.iterations))
+            else:
+                assert contact is not None
+                solutions.append(Solution(contact.status, contact.message, None, None, contact.iterations))
             before = last = None
         if progress is not None:
             progress(len(solutions), len(forces_n))
