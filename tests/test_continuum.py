@@ -361,6 +361,17 @@ def test_a_case_without_an_equilibrium_is_not_solved_by_the_fe_either(monkeypatc
     assert run(req)["cross_check"]["status"] == "converged"
 
 
+def test_a_flat_layer_carries_no_sideways_force_in_the_fe_either():
+    """Frictionless contact on a flat layer resists only the force along its normal. The
+    DEA's springs find a load with a sideways part unstable, and the FE twin finds no
+    equilibrium (it once said "converged" and left 100 N of the 510 N unbalanced)."""
+    req = sphere_on_flat_layer(2.66)
+    req["loads"]["cases"][0]["force_n"] = [100.0, 500.0, 0.0]
+    result = run(req)
+    assert result["cases"][0]["status"] == "unstable"
+    assert result["cross_check"]["message"].startswith("no equilibrium exists"), result["cross_check"]["message"]
+
+
 def test_contact_has_no_tension_and_no_penetration():
     vertices, faces = flat_surface(9, 4.0, 25.0)
     layer = extrude(vertices, faces, np.tile([0.0, 1.0, 0.0], (len(faces), 1)), 2.0)
@@ -369,8 +380,10 @@ def test_contact_has_no_tension_and_no_penetration():
     from dea_engine.hip.geometry import gaps_along
 
     gaps = gaps_along(centroids, -layer.outward, 25.0)
-    out = solve_contact(model, gaps, np.array([10.0, 300.0, -5.0]), E_PRIME / 2.0)
+    force = np.array([0.0, 300.0, 0.0])  # along the normals: the flat layer resists nothing else
+    out = solve_contact(model, gaps, force, E_PRIME / 2.0)
     assert out.status == "converged"
+    assert out.force_error_n <= 1e-9 * 300.0
     assert out.pressure_mpa.min() >= 0.0
     gap = model.trace @ out.displacement_mm - (layer.outward * model.areas_mm2[:, None]) @ out.translation_mm
     gap = gap / model.areas_mm2 + gaps

@@ -169,14 +169,12 @@ UNCARRIED_RATIO = 1e-6
 def _carriable(g_reachable: FloatArray, force: FloatArray) -> bool:
     """Whether pressures p ≥ 0 on the triangles G (k, 3) (n_T A_T, mm²) can carry
     ``force`` (3,) N, Σ p_T G_T = F: whether F lies in the cone of the G_T (non-negative
-    least squares on the 3 × k system). A part of F along a direction that no triangle
-    faces (a flat patch's tangent) is left out, as the solve leaves it: the head's
-    minimum-norm motion does not move along it."""
+    least squares on the 3 × k system). A force along a direction that no triangle faces
+    (a flat patch's tangent) cannot be: frictionless contact does not resist it, and the
+    DEA's springs find such a load unstable too."""
     if len(g_reachable) == 0:
         return False
-    _, singular, directions = np.linalg.svd(g_reachable, full_matrices=False)
-    faced = directions[singular > 1e-9 * singular[0]]
-    _, residual = nnls(g_reachable.T / singular[0], faced.T @ (faced @ force))
+    _, residual = nnls(g_reachable.T / float(np.abs(g_reachable).max()), force)
     return residual <= UNCARRIED_RATIO * float(np.linalg.norm(force))
 
 
