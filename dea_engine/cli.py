@@ -80,28 +80,39 @@ def _safe(label: str) -> str:
     return "_".join(part for part in text.split("_") if part) or "case"
 
 
-def write_pictures(result: dict, png_dir: str | None, glb_file: str | None, case: str | None, every: bool) -> list[str]:
-    """Write the hip pictures asked for; returns the files written. For a study: its
-    grid (``study.png``), and the baseline's and the best's pictures (and the refined
-    one's) in folders of those names; the GLB is the best's (the baseline's without one)."""
+def write_pictures(
+    result: dict, png_dir: str | None, glb_file: str | None, case: str | None, every: bool
+) -> tuple[list[str], list[str]]:
+    """Write the hip pictures asked for; returns the files written and notes on those
+    not drawn (a result with no converged case has no pressure to draw). For a study:
+    its grid (``study.png``), and the baseline's and the best's pictures (and the
+    refined one's) in folders of those names; the GLB is the best's (the baseline's
+    without one)."""
     from .hip import pictures
 
+    written: list[str] = []
+    notes: list[str] = []
     if result["analysis"] == "hip_study":
-        written = []
         if png_dir is not None:
             Path(png_dir).mkdir(parents=True, exist_ok=True)
             target = Path(png_dir) / "study.png"
             target.write_bytes(pictures.study_png(result))
             written.append(str(target))
-        for which in pictures.STUDY_MEMBERS:
-            member = result[pictures.STUDY_MEMBERS[which]]
-            if member is not None and png_dir is not None:
-                written += write_pictures(member, str(Path(png_dir) / which), None, case, every)
+        # (member, its PNG folder, its GLB file): each member's maps, the GLB the best's
+        drawn: list[tuple[dict | None, str | None, str | None]] = []
+        if png_dir is not None:
+            drawn += [(result[key], str(Path(png_dir) / which), None) for which, key in pictures.STUDY_MEMBERS.items()]
         if glb_file is not None:
-            member = result["best_result"] or result["baseline"]
-            written += write_pictures(member, None, glb_file, case, every)
-        return written
-    written = []
+            drawn.append((result["best_result"] or result["baseline"], None, glb_file))
+        for member, folder, glb in drawn:
+            if member is not None:
+                files, not_drawn = write_pictures(member, folder, glb, case, every)
+                written += files
+                notes += not_drawn
+        return written, notes
+    if not any(c["status"] == "converged" for c in result["cases"]):
+        where = " and ".join(name for name in (png_dir, glb_file) if name is not None)
+        return [], [f"no pictures in {where}: no case of this result converged"]
     if png_dir is not None:
         folder = Path(png_dir)
         folder.mkdir(parents=True, exist_ok=True)
@@ -128,7 +139,7 @@ def write_pictures(result: dict, png_dir: str | None, glb_file: str | None, case
     if glb_file is not None:
         Path(glb_file).write_bytes(pictures.pressure_glb(result, case))
         written.append(glb_file)
-    return written
+    return written, notes
 
 
 def write_vtk(result: dict, target: str) -> str:
@@ -378,24 +389,38 @@ def run_command(args: argparse.Namespace) -> int:
             print(json.dumps({"valid": True} | validate(request)))
             return 0
         result = run(request)
-        pictures = (args.png, args.glb, args.case, args.png_all)
-        if (any(pictures[:2]) or args.vtk) and result["analysis"] not in ("hip_contact", "hip_study"):
-            raise InputError.at("", "--png, --glb and --vtk draw hip_contact and hip_study results only")
-        written = write_pictures(result, args.png, args.glb, args.case, args.png_all) if any(pictures[:2]) else []
-        if args.vtk:
-            written.append(write_vtk(result, args.vtk))
     except InputError as exc:
-        print("dea: bad input:", file=sys.stderr)
-        for problem in exc.problems:
-            print(f"  {problem}", file=sys.stderr)
-        return EXIT_BAD_INPUT
+        return bad_input(exc)
+    # The result first: a picture that cannot be drawn (a --case no case has) loses nothing.
     _write(result, args.output, sys.stdout)
     stream = sys.stderr if args.output in (None, "-") else sys.stdout
     if args.summary:
         print("\n".join(summary_lines(result)), file=stream)
+    written: list[str] = []
+    notes: list[str] = []
+    try:
+        if args.png or args.glb or args.vtk:
+            if result["analysis"] not in ("hip_contact", "hip_study"):
+                raise InputError.at("", "--png, --glb and --vtk draw hip_contact and hip_study results only")
+            if args.png or args.glb:
+                written, notes = write_pictures(result, args.png, args.glb, args.case, args.png_all)
+            if args.vtk:
+                written.append(write_vtk(result, args.vtk))
+    except InputError as exc:
+        return bad_input(exc)
     for name in written:
         print(f"wrote {name}", file=stream)
+    for note in notes:
+        print(note, file=stream)
     return 0
+
+
+def bad_input(exc: InputError) -> int:
+    """Every problem on stderr, a field to a line; the exit status for bad input."""
+    print("dea: bad input:", file=sys.stderr)
+    for problem in exc.problems:
+        print(f"  {problem}", file=sys.stderr)
+    return EXIT_BAD_INPUT
 
 
 if __name__ == "__main__":  # pragma: no cover

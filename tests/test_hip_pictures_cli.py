@@ -93,6 +93,43 @@ def test_cli_solve_with_pictures(tmp_path):
     assert json.loads((tmp_path / "r.json").read_text())["summary"]["peak_region"] == "lateral_roof"
 
 
+def test_cli_keeps_the_result_when_it_cannot_draw_it(tmp_path):
+    """A load the socket cannot carry: nothing converged, so there is nothing to draw.
+    The result is written and the command says why no picture was (it once exited 2,
+    "bad input", and wrote nothing). A --case that no case has is bad input, and the
+    result is still written."""
+    request = tmp_path / "sideways.json"
+    request.write_text(
+        json.dumps(
+            {
+                "analysis": "hip_contact",
+                "geometry": {"kind": "spherical_cap", "radius_mm": 25.0, "half_angle_deg": 60.0},
+                "mesh": {"element_area_mm2": 4.0},
+                "loads": {"cases": [{"label": "sideways", "force_n": [2000.0, 0.0, 0.0]}]},
+            }
+        )
+    )
+    out = tmp_path / "res.json"
+    maps, glb = tmp_path / "maps", tmp_path / "hip.glb"
+
+    def solve(*args):
+        command = [sys.executable, "-m", "dea_engine.cli", "solve", str(request), "-o", str(out), *args]
+        return subprocess.run(command, capture_output=True, text=True, cwd=ROOT, timeout=120)
+
+    done = solve("--png", str(maps), "--glb", str(glb))
+    assert done.returncode == 0, done.stderr
+    assert json.loads(out.read_text())["cases"][0]["status"] == "unstable"
+    assert f"no pictures in {maps} and {glb}: no case of this result converged" in done.stdout
+    assert not glb.exists() and not any(maps.glob("*.png"))
+    out.unlink()
+    request.write_text(
+        json.dumps(json.loads(request.read_text()) | {"loads": {"cases": [{"label": "up", "force_n": [0, 2000.0, 0]}]}})
+    )
+    done = solve("--png", str(maps), "--case", "nope")
+    assert done.returncode == 2 and "no converged case labelled 'nope'" in done.stderr, done.stderr
+    assert json.loads(out.read_text())["cases"][0]["status"] == "converged"
+
+
 def test_cli_reads_a_mesh_file(tmp_path):
     """An STL socket (a hemisphere of radius 25.1 around a 25 mm head) through geometry.file."""
     sphere = trimesh.creation.icosphere(subdivisions=4, radius=25.1)

@@ -223,6 +223,10 @@ def test_an_index_whose_plane_the_rim_misses_is_null_with_a_warning():
     assert indices["lateral_ce_deg"] == pytest.approx(30.0, abs=0.2)
     warned = [w for w in result["geometry"]["warnings"] if "sector" in w]
     assert len(warned) == 2
+    # its opening faces straight down: the anteversion has no direction (atan2 of
+    # round-off gave 0° or −180° from one mesh to the next)
+    assert indices["inclination_deg"] == pytest.approx(0.0, abs=1e-6) and indices["anteversion_deg"] is None
+    assert any("anteversion is undefined" in w for w in result["geometry"]["warnings"])
 
 
 def test_preview_reports_the_indices_after_the_correction():

@@ -25,7 +25,8 @@ index                        plane (m)     from (r)   toward (t)
 The opening axis n is the unit normal of the rim's least-squares plane (the rim edges'
 midpoints weighted by their lengths), pointing out of the socket (n · pole < 0).
 ``inclination_deg`` is the angle between n and inferior (−y) and ``anteversion_deg`` is
-atan2(n_x, n_z) (Murray's anatomic definitions). ``head_coverage_percent`` is the
+atan2(n_x, n_z) (Murray's anatomic definitions); it is null when n points straight
+down, where it has no direction. ``head_coverage_percent`` is the
 articular area (fossa excluded) over the hemisphere's 2πR², in per cent.
 
 An index whose plane the rim does not cross is null, and a warning says so.
@@ -100,6 +101,11 @@ def opening_axis(points: FloatArray, edges: NDArray[np.intp], pole: FloatArray) 
     return -normal if normal @ pole > 0 else normal
 
 
+#: An opening axis whose horizontal part is below this (a sine) faces straight down,
+#: and has no anteversion: 1e-9 is an inclination of 6e-8 degrees.
+LEVEL_OPENING = 1e-9
+
+
 def coverage_indices(articulation: Articulation) -> tuple[dict[str, float | None], list[str]]:
     """The indices of the module docstring, and warnings for those that are null."""
     edges = rim_edges(articulation)
@@ -116,7 +122,11 @@ def coverage_indices(articulation: Articulation) -> tuple[dict[str, float | None
                 warnings.append(f"the rim does not cross the plane of {name} (through the head centre): it is null")
         n = opening_axis(points, edges, pole)
         indices["inclination_deg"] = float(np.degrees(np.arccos(np.clip(-n[1], -1.0, 1.0))))
-        indices["anteversion_deg"] = float(np.degrees(np.arctan2(n[0], n[2])))
+        if np.hypot(n[0], n[2]) > LEVEL_OPENING:
+            indices["anteversion_deg"] = float(np.degrees(np.arctan2(n[0], n[2])))
+        else:  # atan2 of round-off: it came out 0° or −180° from one mesh to the next
+            indices["anteversion_deg"] = None
+            warnings.append("the opening faces straight down (inclination 0°): its anteversion is undefined, null")
     indices["head_coverage_percent"] = float(
         100.0 * articulation.articular_area_mm2 / (2.0 * np.pi * articulation.radius_mm**2)
     )

@@ -24,8 +24,9 @@ router = APIRouter(prefix="/v1/jobs/{job_id}", tags=["jobs"])
 
 NOT_READY = documented("the job has not succeeded: not finished, failed or cancelled")
 NOT_DRAWN = documented(
-    "the job has not succeeded, is not a hip_contact or hip_study result, has more elements than "
-    "DEA_MAX_PICTURE_ELEMENTS, or (compare=fe) has no converged finite-element cross-check"
+    "the job has not succeeded, is not a hip_contact or hip_study result, has no case that converged "
+    "(pictures), has more elements than DEA_MAX_PICTURE_ELEMENTS, or (compare=fe) has no converged "
+    "finite-element cross-check"
 )
 #: A case label, as the contract's ``Name`` (1 to 200 characters).
 CaseLabel = Annotated[str | None, Query(min_length=1, max_length=200, description="a case label (default: the peak)")]
@@ -92,6 +93,7 @@ def get_result_png(
         return Response(cross_check_png(result, reference=reference), media_type="image/png")
     if result["analysis"] == "hip_study":
         return Response(study_png(result), media_type="image/png")
+    _require_a_converged_case(result)
     return Response(pressure_map_png(result, case, reference=reference), media_type="image/png")
 
 
@@ -113,6 +115,7 @@ def get_result_glb(
     from dea_engine.hip.pictures import pressure_glb
 
     result, _ = _drawable_result(database, settings, job_id, client_id, variant, whole_study=False)
+    _require_a_converged_case(result)
     return Response(pressure_glb(result, case), media_type="model/gltf-binary")
 
 
@@ -163,6 +166,13 @@ def get_result_vtp(
         media_type="application/vnd.vtk+xml",
         headers={"Content-Disposition": f'attachment; filename="{job_id}.vtp"'},
     )
+
+
+def _require_a_converged_case(result: dict) -> None:
+    """A picture of a case needs one with pressures: without one it is the result's state
+    (a 409), not the client's mistake (the exports, VTP and frames, still serve the mesh)."""
+    if not any(case["status"] == "converged" for case in result["cases"]):
+        raise jobs.Conflict("no case of this result converged: there is no pressure map to draw")
 
 
 def _drawable_result(

@@ -197,6 +197,22 @@ def test_pictures_of_a_result(client, settings):
     assert client.get(f"/v1/jobs/{job['id']}/result.png", params={"case": "nope"}).status_code == 422
 
 
+def test_a_result_without_a_converged_case_has_no_pictures_and_says_why(client, settings):
+    """A load the socket cannot carry: the job succeeds with an unstable case, and its
+    pictures are a 409 that says so (the result's state), not a 422 at a ``case`` the
+    client never sent. The VTP export still serves its mesh."""
+    sideways = {**SMALL, "geometry": {**SMALL["geometry"], "half_angle_deg": 60.0}}
+    sideways["loads"] = {"cases": [{"label": "sideways", "force_n": [2000.0, 0.0, 0.0]}]}
+    job = client.post("/v1/jobs", json=sideways).json()
+    assert JobWorker(settings, "w").run_once()
+    assert client.get(f"/v1/jobs/{job['id']}/result").json()["cases"][0]["status"] == "unstable"
+    for path in ("/result.png", "/result.glb"):
+        answer = client.get(f"/v1/jobs/{job['id']}{path}")
+        assert answer.status_code == 409, (path, answer.status_code)
+        assert "no case of this result converged" in answer.json()["detail"], path
+    assert client.get(f"/v1/jobs/{job['id']}/result.vtp").status_code == 200  # the mesh, for ParaView
+
+
 def test_activities_preview_health_and_readiness(client, settings):
     activities = client.get("/v1/activities").json()
     assert len(activities) == 8 and all("assumed" in a["posture_is"] for a in activities)
