@@ -313,7 +313,8 @@ def solve_layer_frames(
             # The layer presses along the springs' normals on the faces they reach, so it
             # can carry a load only where the springs can: a frame that no position of the
             # head lets the springs carry is unstable on the layer too, for their reason.
-            springs = springs or solve_linear_unilateral(system, force, options)
+            if springs is None:
+                springs = solve_linear_unilateral(system, force, options)
             if springs.status == "unstable":
                 solutions.append(Solution("unstable", springs.message, None, None, springs.iterations))
             else:

@@ -26,8 +26,8 @@ The opening axis n is the unit normal of the rim's least-squares plane (the rim 
 midpoints weighted by their lengths), pointing out of the socket (n · pole < 0).
 ``inclination_deg`` is the angle between n and inferior (−y) and ``anteversion_deg`` is
 atan2(n_x, n_z) (Murray's anatomic definitions); it is null when n points straight
-down, where it has no direction. ``head_coverage_percent`` is the
-articular area (fossa excluded) over the hemisphere's 2πR², in per cent.
+down, where it has no direction. ``head_coverage_percent`` is the articular area
+(fossa excluded) over the hemisphere's 2πR², in per cent.
 
 An index whose plane the rim does not cross is null, and a warning says so.
 """
