@@ -312,3 +312,19 @@ def test_a_path_into_no_field_is_refused_at_the_path():
     plan["vary"][0]["path"] = "geometry.correction_deg"
     (problem,) = _refused(plan)
     assert problem.field == "vary[0].path" and "unknown field" in problem.message
+
+
+def test_an_axis_that_repeats_a_path_or_a_value_is_refused():
+    """Two axes on one path made variants whose rows gave both values while the request
+    had only the second; a value given twice made the same row twice. Both are refused
+    at the field, before anything is built."""
+    plan = peak_plan()
+    plan["vary"] = [
+        {"path": "geometry.correction.lateral_deg", "values": [0, 10]},
+        {"path": "geometry.correction.lateral_deg", "values": [5]},
+    ]
+    (problem,) = _refused(plan)
+    assert problem.field == "vary[1].path" and "already varied by vary[0]" in problem.message
+    plan["vary"] = [{"path": "geometry.correction.lateral_deg", "values": [0, 5, 5.0, 10, 0]}]
+    (problem,) = _refused(plan)
+    assert problem.field == "vary[0].values" and problem.message.startswith("0, 5 given more than once")

@@ -25,6 +25,7 @@ from __future__ import annotations
 import copy
 import itertools
 import json
+from collections import Counter
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -171,7 +172,22 @@ def _blame(study: HipStudyRequest, values: tuple[float, ...], problem: FieldProb
 
 
 def grid(study: HipStudyRequest) -> list[tuple[float, ...]]:
-    """The variants' values, the Cartesian product of the axes (first axis slowest)."""
+    """The variants' values, the Cartesian product of the axes (first axis slowest). An
+    axis whose path another axis has, or that repeats a value, is refused: its variants
+    would be the same request under different values, or the same row twice."""
+    problems = []
+    for i, axis in enumerate(study.vary):
+        first = next(j for j, other in enumerate(study.vary) if other.path == axis.path)
+        if first < i:
+            problems.append(FieldProblem(f"vary[{i}].path", f"{axis.path} is already varied by vary[{first}]"))
+        repeated = sorted(v for v, n in Counter(axis.values).items() if n > 1)
+        if repeated:
+            listed = ", ".join(f"{v:g}" for v in repeated)
+            problems.append(
+                FieldProblem(f"vary[{i}].values", f"{listed} given more than once: the variants would repeat")
+            )
+    if problems:
+        raise InputError(problems)
     count = int(np.prod([len(a.values) for a in study.vary]))
     if count > constants.MAX_VARIANTS:
         raise InputError.at("vary", f"{count} variants; a study has at most {constants.MAX_VARIANTS}")
