@@ -15,16 +15,16 @@ from .errors import FieldProblem, InputError
 from .version import __version__
 
 if TYPE_CHECKING:
-    from .api import run, validate
+    from .api import meshing_estimate, run, validate
 
-__all__ = ["FieldProblem", "InputError", "__version__", "run", "validate"]
+__all__ = ["FieldProblem", "InputError", "__version__", "meshing_estimate", "run", "validate"]
 
 
 def __getattr__(name: str):
     """``run`` and ``validate`` load the engine (numpy, scipy, trimesh: about a second)
     when first used, not on ``import dea_engine``: the ``dea`` command, and every worker
     process spawned from it, starts without paying for what it may not need (PEP 562)."""
-    if name in ("run", "validate"):
+    if name in ("run", "validate", "meshing_estimate"):
         from . import api
 
         return getattr(api, name)

@@ -56,3 +56,19 @@ def validate(request: dict, max_elements: int | None = None) -> dict:
             "cases": len(model.load_labels),
         }
     return {"analysis": name}
+
+
+def meshing_estimate(request: dict) -> int:
+    """Elements (springs) that ``validate(request)`` will mesh or build, from the request's
+    numbers alone and in microseconds: what a service weighs before it lets a check run
+    (an upper bound for a study whose geometry varies). 0 for a request that does not
+    parse: ``validate`` refuses it before it meshes anything."""
+    try:
+        name = _analysis(request)
+        if name == "hip_contact":
+            return hip.meshing_estimate(request)
+        if name == "hip_study":
+            return study.meshing_estimate(request)
+        return rbsm.count_springs(request)
+    except InputError:
+        return 0

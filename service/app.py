@@ -21,7 +21,7 @@ from .auth import Authenticator, Gate, RateLimiter
 from .db import is_sqlite, make_engine, session_factory
 from .dependencies import Database
 from .errors import install_error_handlers, send_refusal
-from .middleware import BodyGuard, Cors, Failsafe, HeavyWork, PrivateResponses
+from .middleware import BodyGuard, Cors, Downloads, Failsafe, HeavyGate, HeavyWork, PrivateResponses
 from .migrate import head_revision
 from .routes import ROUTERS
 from .settings import Settings, get_settings
@@ -58,6 +58,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.engine = database.engine
     app.state.migrations_head = head_revision(settings)  # cannot change while the process runs
     app.state.authenticator = Authenticator(settings.auth_mode, database.read_factory)
+    app.state.heavy_gate = HeavyGate(settings.heavy_requests)
     _add_middleware(app, settings)
     install_error_handlers(app)
     for router in ROUTERS:
@@ -80,8 +81,11 @@ def _database(settings: Settings) -> Database:
 def _add_middleware(app: FastAPI, settings: Settings) -> None:
     """Added innermost first: a request meets them in the reverse order."""
     app.add_middleware(Failsafe)
-    app.add_middleware(HeavyWork, slots=settings.heavy_requests, suffixes=HEAVY_SUFFIXES)
+    app.add_middleware(HeavyWork, gate=app.state.heavy_gate, suffixes=HEAVY_SUFFIXES)
     app.add_middleware(BodyGuard, limit=settings.max_body_bytes, timeout_seconds=settings.body_timeout_seconds)
+    app.add_middleware(
+        Downloads, per_key=settings.max_downloads_per_key, per_address=settings.max_downloads_per_address
+    )
     app.add_middleware(
         Gate,
         authenticator=app.state.authenticator,

@@ -20,7 +20,7 @@ from dea_engine.schemas import describe_error, field_path
 
 from . import jobs
 from .auth import Forbidden, RateLimited, Unauthorized
-from .middleware import send_response
+from .middleware import Busy, busy_response, send_response
 from .problems import documented, problem
 
 log = logging.getLogger("dea.api")
@@ -35,7 +35,10 @@ ERRORS = {
     413: documented("the request body is over DEA_MAX_BODY_BYTES"),
     415: documented("the body is not sent as application/json"),
     422: documented("bad input: each bad field named by its JSON path"),
-    429: documented("this key's rate limit, or too many failed keys from this address; see Retry-After"),
+    429: documented(
+        "this key's rate limit, too many failed keys from this address, or too many answers being sent to this "
+        "key or address (DEA_MAX_DOWNLOADS_PER_KEY, DEA_MAX_DOWNLOADS_PER_ADDRESS); see Retry-After"
+    ),
     503: documented("the database did not answer, or the service is busy; see Retry-After"),
 }
 
@@ -110,6 +113,10 @@ async def _conflict(_request: Request, exc: jobs.Conflict) -> JSONResponse:
     return problem(409, "Conflict", str(exc))
 
 
+async def _busy(_request: Request, _exc: Busy) -> JSONResponse:
+    return busy_response()
+
+
 async def _database_down(_request: Request, exc: DBAPIError) -> JSONResponse:
     return refusal(exc)
 
@@ -127,5 +134,6 @@ def install_error_handlers(app: FastAPI) -> None:
     app.add_exception_handler(InputError, _bad_input)
     app.add_exception_handler(jobs.NotFound, _not_found)
     app.add_exception_handler(jobs.Conflict, _conflict)
+    app.add_exception_handler(Busy, _busy)
     app.add_exception_handler(DBAPIError, _database_down)
     app.add_exception_handler(StarletteHTTPException, _http)

@@ -240,15 +240,23 @@ def delete_job(session: Session, job_id: str, client_id: str | None = None) -> J
 
 def result_blob(session: Session, job_id: str, client_id: str | None = None) -> bytes:
     """The stored, compressed contract result; ``Conflict`` until the job has succeeded."""
+    job = succeeded(session, job_id, client_id)
+    assert job.result_gz is not None
+    return job.result_gz
+
+
+def succeeded(session: Session, job_id: str, client_id: str | None = None) -> Job:
+    """The job, if it is this client's and has succeeded (its result is stored, not read);
+    ``Conflict`` until then."""
     job = get(session, job_id, client_id)
-    if job.status != "succeeded" or job.result_gz is None:
+    if job.status != "succeeded":
         detail = f"job {job_id} is {job.status}"
         if job.status in ("queued", "running"):
             detail += ": its result is not ready yet"
         elif job.error:
             detail += f": {job.error}"
         raise Conflict(detail)
-    return job.result_gz
+    return job
 
 
 def prune(session: Session, older_than_seconds: float) -> int:

@@ -1,7 +1,8 @@
 """ASGI middleware, outermost first as ``create_app`` stacks them:
 
-``PrivateResponses`` (no-store, nosniff on every answer) -> ``Cors`` -> ``auth.Gate`` (the key,
-from the headers) -> ``BodyGuard`` (the body whole, within its size and time) ->
+``PrivateResponses`` (no-store, nosniff on every answer; a CSP on the API's own pages) ->
+``Cors`` -> ``auth.Gate`` (the key, from the headers) -> ``Downloads`` (results being sent,
+per key and address) -> ``BodyGuard`` (the body whole, within its size and time) ->
 ``HeavyWork`` (meshing, drawing, large bodies: a few at a time) -> ``Failsafe`` (an
 unexpected error is a 500 problem, never a reset connection) -> the routes.
 
@@ -11,12 +12,17 @@ it guards has begun.
 
 from __future__ import annotations
 
+import collections
 import logging
+from collections.abc import Iterator
+from contextlib import contextmanager
 
 import anyio
+import anyio.from_thread
 from starlette.middleware.cors import CORSMiddleware
 
 from .problems import problem
+from .streaming import ResponseCut
 
 log = logging.getLogger("dea.api")
 
@@ -116,32 +122,126 @@ class BodyGuard:
         return problem(413, "Request body too large", f"the limit is {self.limit} bytes (DEA_MAX_BODY_BYTES)")
 
 
-class HeavyWork:
-    """At most ``slots`` heavy requests at once in this process: those on ``paths``
-    (meshing a preview, drawing a picture) and those with a large body (parsing it).
-    The others wait on the event loop, holding no thread, up to ``HEAVY_WAIT_SECONDS``;
-    then 503 with Retry-After. This is what bounds the API process's memory."""
+class HeavyGate:
+    """The API process's heavy-work slots: ``HeavyWork`` takes one for a request on its
+    paths or with a large body, and a route whose work is heavy only for some bodies (a
+    submission that meshes a large request) takes one from its thread (``held``). A
+    request waits on the event loop, holding no thread, up to ``HEAVY_WAIT_SECONDS``;
+    then ``Busy`` (503 with Retry-After). This is what bounds the API process's memory
+    and keeps one client's meshing from starving everyone's requests of the interpreter."""
 
-    def __init__(self, app, slots: int, suffixes: tuple[str, ...]):
-        self.app = app
+    def __init__(self, slots: int):
         self.slots = anyio.Semaphore(slots)
+
+    async def acquire(self) -> bool:
+        with anyio.move_on_after(HEAVY_WAIT_SECONDS):  # the wait for a slot only, not the work
+            await self.slots.acquire()
+            return True
+        return False
+
+    def release(self) -> None:
+        self.slots.release()
+
+    @contextmanager
+    def held(self, scope) -> Iterator[None]:
+        """A slot for the work of this block, from a route's worker thread; nothing if
+        the request already holds one (``HeavyWork`` took it for its large body)."""
+        if scope.get("dea.heavy_held"):
+            yield
+            return
+        if not anyio.from_thread.run(self.acquire):
+            raise Busy()
+        try:
+            yield
+        finally:
+            anyio.from_thread.run_sync(self.release)
+
+
+class Busy(Exception):
+    """No heavy-work slot came free in time (503 with Retry-After)."""
+
+    detail = "the service is busy with other large requests; retry shortly (DEA_HEAVY_REQUESTS)"
+
+
+def busy_response():
+    return problem(503, "Busy", Busy.detail, headers={"Retry-After": "2"})
+
+
+class HeavyWork:
+    """Requests on ``paths`` (meshing a preview, drawing a picture) and those with a large
+    body (parsing it) each hold one of the ``gate``'s slots while the route works, and
+    give it back as the answer starts: sending it (a stream, ``service.streaming``) is
+    not heavy, and a client that reads slowly must not hold a slot."""
+
+    def __init__(self, app, gate: HeavyGate, suffixes: tuple[str, ...]):
+        self.app = app
+        self.gate = gate
         self.suffixes = suffixes
 
     async def __call__(self, scope, receive, send):
         heavy = scope["type"] == "http" and (scope.get("dea.large_body") or scope["path"].endswith(self.suffixes))
         if not heavy:
             return await self.app(scope, receive, send)
-        acquired = False
-        with anyio.move_on_after(HEAVY_WAIT_SECONDS):  # the wait for a slot only, not the work
-            await self.slots.acquire()
-            acquired = True
-        if acquired:
-            try:
-                return await self.app(scope, receive, send)
-            finally:
-                self.slots.release()
-        detail = "the service is busy with other large requests; retry shortly (DEA_HEAVY_REQUESTS)"
-        await send_response(send, problem(503, "Busy", detail, headers={"Retry-After": "2"}))
+        if not await self.gate.acquire():
+            return await send_response(send, busy_response())
+        held = True
+        scope["dea.heavy_held"] = True
+
+        def give_back() -> None:
+            nonlocal held
+            if held:
+                held = False
+                scope["dea.heavy_held"] = False
+                self.gate.release()
+
+        async def send_and_give_back(message):
+            if message["type"] == "http.response.start":
+                give_back()
+            await send(message)
+
+        try:
+            return await self.app(scope, receive, send_and_give_back)
+        finally:
+            give_back()
+
+
+class Downloads:
+    """At most ``per_key`` answers under ``/v1/jobs/{id}/result`` (the result, its
+    pictures and exports) in progress for one API key, and ``per_address`` for one
+    client address; one more is 429 with Retry-After. With ``service.streaming`` and the
+    write deadline, this is what bounds what clients that do not read can hold."""
+
+    def __init__(self, app, per_key: int, per_address: int):
+        self.app = app
+        self.limits = {
+            "key": (per_key, "DEA_MAX_DOWNLOADS_PER_KEY"),
+            "address": (per_address, "DEA_MAX_DOWNLOADS_PER_ADDRESS"),
+        }
+        self.counts: collections.Counter[tuple[str, str]] = collections.Counter()
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] != "http" or "/result" not in scope["path"] or not scope["path"].startswith("/v1/jobs/"):
+            return await self.app(scope, receive, send)
+        caller = scope.get("dea.caller")
+        names = [("address", (scope.get("client") or ("?",))[0])]
+        if caller is not None and caller.client_id is not None:
+            names.append(("key", caller.client_id))
+        for name in names:
+            limit, setting = self.limits[name[0]]
+            if self.counts[name] >= limit:
+                detail = f"{limit} answers are being sent to this {name[0]} already ({setting}); read them first"
+                return await send_response(
+                    send, problem(429, "Too many downloads", detail, headers={"Retry-After": "1"})
+                )
+        for name in names:
+            self.counts[name] += 1
+        try:
+            return await self.app(scope, receive, send)
+        finally:
+            for name in names:
+                self.counts[name] -= 1
+                if self.counts[name] <= 0:
+                    del self.counts[name]
 
 
 class Failsafe:
@@ -165,6 +265,8 @@ class Failsafe:
 
         try:
             await self.app(scope, receive, watching_send)
+        except ResponseCut as exc:  # expected, if rare: no traceback
+            log.warning("%s %s: %s; the connection is closed", scope["method"], scope["path"], exc)
         except Exception:
             log.exception("unhandled error in %s %s", scope["method"], scope["path"])
             if not started:

@@ -106,6 +106,13 @@ class Settings(BaseSettings):
     max_picture_elements: int = Field(
         50_000, ge=1, description="elements a result may have for its PNG or GLB to be drawn by the API"
     )
+    heavy_check_elements: int = Field(
+        20_000,
+        ge=0,
+        description="a submission estimated (from its numbers, before meshing) to mesh more elements than this "
+        "is checked while it holds a heavy-work slot (DEA_HEAVY_REQUESTS): meshing 99,000 elements takes the "
+        "API about a second of its interpreter. The typical hip meshes 3,716",
+    )
     heavy_requests: int = Field(
         1,
         ge=1,
@@ -120,8 +127,31 @@ class Settings(BaseSettings):
     body_timeout_seconds: float = Field(
         30.0, gt=0, description="a request whose body has not all come in this long after its headers gets 408"
     )
+    write_timeout_seconds: float = Field(
+        30.0,
+        gt=0,
+        description="a client that reads nothing of its answer for this long (the API's write buffer for it "
+        "stays full) has its connection closed",
+    )
     max_connections: int = Field(
         1000, ge=1, description="open connections to an API process; further ones are closed at once"
+    )
+    max_connections_per_address: int = Field(
+        200,
+        ge=1,
+        description="open connections to an API process from one client address; further ones are closed at "
+        "once, so one address cannot take DEA_MAX_CONNECTIONS from everyone",
+    )
+    max_downloads_per_key: int = Field(
+        4,
+        ge=1,
+        description="results, pictures and exports (/v1/jobs/{id}/result*) being sent at once to one API key; "
+        "one more is 429 with Retry-After",
+    )
+    max_downloads_per_address: int = Field(
+        8,
+        ge=1,
+        description="results, pictures and exports being sent at once to one client address; one more is 429",
     )
     # ---- who may call
     auth_mode: Literal["keys", "keyless"] = Field(

@@ -386,6 +386,14 @@ def estimate_elements(geometry: HipGeometry, element_area_mm2: float) -> int:
     return int(min(np.ceil(area / max(element_area_mm2, 1e-300)), 1e18))
 
 
+def meshing_estimate(request: dict) -> int:
+    """Elements that checking this hip_contact request meshes, from its numbers alone
+    (``estimate_elements``). ``InputError`` if the request does not parse."""
+    req = parse(HipRequest, request)
+    assert isinstance(req, HipRequest)
+    return estimate_elements(req.geometry, req.mesh.element_area_mm2)
+
+
 def check_elements(geometry: HipGeometry, element_area_mm2: float, max_elements: int) -> None:
     """``InputError`` when the geometry's estimated elements (``estimate_elements``, no
     meshing) exceed ``max_elements``, naming the field that sets them."""

@@ -325,6 +325,21 @@ def _index(study: HipStudyRequest, variants, req: HipRequest) -> str:
     return f"{k} ({_setting(study, variants[k][0])})"
 
 
+def meshing_estimate(request: dict) -> int:
+    """Elements that checking this study meshes, from its numbers alone: the base's
+    estimate once if only the correction varies (one articulation), else once for the
+    base and once a variant (an upper bound). ``InputError`` if the study does not parse."""
+    study = parse(HipStudyRequest, request)
+    assert isinstance(study, HipStudyRequest)
+    base = analysis.estimate_elements(study.base.geometry, study.base.mesh.element_area_mm2)
+    if all(a.path.startswith(Variants.CORRECTION) for a in study.vary):
+        return base
+    variants = 1
+    for axis in study.vary:
+        variants *= len(axis.values)
+    return base * (1 + variants)
+
+
 def check_meshing(distinct: list[HipRequest], max_elements: int) -> None:
     """A service's bound: checking a study meshes each distinct geometry once (a
     correction does not make one), so their estimated elements together (no meshing)

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import APIRouter, Header, Query, Response
+from fastapi import APIRouter, Header, Query, Request, Response
 from fastapi.responses import JSONResponse
 from sqlalchemy.exc import IntegrityError
 
-from dea_engine import InputError
+from dea_engine import InputError, meshing_estimate
 
 from .. import jobs
 from ..dependencies import ClientDep, DatabaseDep, SettingsDep
@@ -28,6 +28,7 @@ router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
 )
 def submit(
     body: ContractRequest,
+    http: Request,
     response: Response,
     client_id: ClientDep,
     database: DatabaseDep,
@@ -36,9 +37,16 @@ def submit(
     patient_ref: Annotated[str | None, Header(alias="Patient-Ref", pattern=PATIENT_REF)] = None,
 ) -> JobOut:
     """Queue a contract request. Bad input, or a request over the service's limits
-    (elements, elements x frames), is refused here (422) and nothing is stored."""
+    (elements, elements x frames), is refused here (422) and nothing is stored. A
+    request whose check meshes more than DEA_HEAVY_CHECK_ELEMENTS waits for a heavy-work
+    slot (503 with Retry-After if none comes free in time)."""
     request = body.model_dump(mode="json", exclude_unset=True)
-    frames = jobs.check(request, settings)
+    if meshing_estimate(request) > settings.heavy_check_elements:
+        # Its check meshes a large surface: it takes its turn with the other heavy work.
+        with http.app.state.heavy_gate.held(http.scope):
+            frames = jobs.check(request, settings)
+    else:
+        frames = jobs.check(request, settings)
     try:
         with database.writing() as s:
             job = jobs.create(s, request, settings, idempotency_key, client_id, patient_ref, frames=frames)

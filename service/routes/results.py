@@ -3,8 +3,6 @@ frames and VTK file."""
 
 from __future__ import annotations
 
-import zlib
-from collections.abc import Iterator
 from typing import Annotated, Literal
 
 from fastapi import APIRouter, Query, Request, Response
@@ -19,6 +17,7 @@ from ..errors import ERRORS
 from ..problems import documented
 from ..settings import Settings
 from ..store import unpack
+from ..streaming import gunzipped, spooled, stored_result, stored_size
 
 router = APIRouter(prefix="/v1/jobs/{job_id}", tags=["jobs"])
 
@@ -50,15 +49,16 @@ def _binary(media_type: str, description: str) -> dict:
     responses=ERRORS | {200: {"model": ContractResult, "description": "the contract result"}, 409: NOT_READY},
 )
 def get_result(job_id: str, request: Request, client_id: ClientDep, database: DatabaseDep) -> Response:
-    """The contract result, gzip-encoded when the client accepts it."""
+    """The contract result, gzip-encoded when the client accepts it. Read from the
+    database and sent a piece at a time: it is never whole in the API's memory."""
     with database.reading() as s:
-        blob = jobs.result_blob(s, job_id, client_id)
+        jobs.succeeded(s, job_id, client_id)
+        size = stored_size(s, job_id)
+    pieces = stored_result(database, job_id, size)
     if accepts_gzip(request.headers.get("accept-encoding", "")):
-        return Response(
-            blob, media_type="application/json", headers={"Content-Encoding": "gzip", "Vary": "Accept-Encoding"}
-        )
-    # Decompressed as it is sent: a large result is never whole in memory here.
-    return StreamingResponse(gunzip_chunks(blob), media_type="application/json", headers={"Vary": "Accept-Encoding"})
+        headers = {"Content-Encoding": "gzip", "Vary": "Accept-Encoding", "Content-Length": str(size)}
+        return StreamingResponse(pieces, media_type="application/json", headers=headers)
+    return StreamingResponse(gunzipped(pieces), media_type="application/json", headers={"Vary": "Accept-Encoding"})
 
 
 @router.get(
@@ -90,11 +90,11 @@ def get_result_png(
                 "compare=fe draws a result's finite-element cross-check; this one has none that converged "
                 '(a hip_contact request with "cross_check": {"method": "fe"} makes one)'
             )
-        return Response(cross_check_png(result, reference=reference), media_type="image/png")
+        return spooled(cross_check_png(result, reference=reference), "image/png")
     if result["analysis"] == "hip_study":
-        return Response(study_png(result), media_type="image/png")
+        return spooled(study_png(result), "image/png")
     _require_a_converged_case(result)
-    return Response(pressure_map_png(result, case, reference=reference), media_type="image/png")
+    return spooled(pressure_map_png(result, case, reference=reference), "image/png")
 
 
 @router.get(
@@ -116,7 +116,7 @@ def get_result_glb(
 
     result, _ = _drawable_result(database, settings, job_id, client_id, variant, whole_study=False)
     _require_a_converged_case(result)
-    return Response(pressure_glb(result, case), media_type="model/gltf-binary")
+    return spooled(pressure_glb(result, case), "model/gltf-binary")
 
 
 @router.get(
@@ -144,7 +144,7 @@ def get_result_frames(
     from dea_engine.hip.exports import frames_binary
 
     result, _ = _drawable_result(database, settings, job_id, client_id, variant, whole_study=False)
-    return Response(frames_binary(result), media_type="application/octet-stream")
+    return spooled(frames_binary(result), "application/octet-stream")
 
 
 @router.get(
@@ -161,11 +161,8 @@ def get_result_vtp(
     from dea_engine.hip.exports import vtp_bytes
 
     result, _ = _drawable_result(database, settings, job_id, client_id, variant, whole_study=False)
-    return Response(
-        vtp_bytes(result),
-        media_type="application/vnd.vtk+xml",
-        headers={"Content-Disposition": f'attachment; filename="{job_id}.vtp"'},
-    )
+    disposition = {"Content-Disposition": f'attachment; filename="{job_id}.vtp"'}
+    return spooled(vtp_bytes(result), "application/vnd.vtk+xml", disposition)
 
 
 def _require_a_converged_case(result: dict) -> None:
@@ -224,15 +221,3 @@ def accepts_gzip(accept_encoding: str) -> bool:
             except ValueError:
                 return False
     return False
-
-
-def gunzip_chunks(blob: bytes, chunk: int = 256 * 1024) -> Iterator[bytes]:
-    """The decompressed bytes of a gzip blob, a piece at a time."""
-    inflater = zlib.decompressobj(wbits=31)
-    for start in range(0, len(blob), chunk):
-        piece = inflater.decompress(blob[start : start + chunk])
-        if piece:
-            yield piece
-    tail = inflater.flush()
-    if tail:
-        yield tail
