@@ -19,7 +19,6 @@ from sqlalchemy.orm import Session
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
 
-from bench_service import process_rss_mb
 from slow_clients import cap_body, closed_by_server, non_reader, slow_readers, status_of, store_large_result
 
 from service import middleware
