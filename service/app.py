@@ -21,7 +21,7 @@ from .auth import Authenticator, Gate, RateLimiter
 from .db import is_sqlite, make_engine, session_factory
 from .dependencies import Database
 from .errors import install_error_handlers, send_refusal
-from .middleware import BodyGuard, Cors, Downloads, Failsafe, HeavyGate, HeavyWork, PrivateResponses
+from .middleware import BodyGuard, Cors, DocsPolicy, Downloads, Failsafe, HeavyGate, HeavyWork, PrivateResponses
 from .migrate import head_revision
 from .routes import ROUTERS
 from .settings import Settings, get_settings
@@ -101,6 +101,7 @@ def _add_middleware(app: FastAPI, settings: Settings) -> None:
             allow_headers=["Authorization", "Content-Type", "Idempotency-Key", "Patient-Ref"],
             expose_headers=["Location", "Retry-After"],
         )
+    app.add_middleware(DocsPolicy)
     app.add_middleware(PrivateResponses)  # outermost: the 413s, refusals and CORS answers too
 
 

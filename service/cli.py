@@ -24,6 +24,9 @@ from pathlib import Path
 from dea_engine.cli import EXIT_BAD_INPUT, build_parser, run_command
 from dea_engine.errors import InputError
 
+#: The shell's code for a command ended by SIGINT (128 + 2).
+EXIT_INTERRUPTED = 130
+
 SERVICE_COMMANDS = ("serve", "worker", "migrate", "prune", "keys", "openapi")
 
 
@@ -172,6 +175,11 @@ def main(argv: list[str] | None = None) -> int:
     except InputError as exc:
         print(f"dea: bad input: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        # Ctrl-C before the server's own handler is in place (while it imports, migrates
+        # or starts its workers): the workers are stopped by `serve`'s finally; no traceback.
+        print("dea: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -12,8 +12,11 @@ it guards has begun.
 
 from __future__ import annotations
 
+import base64
 import collections
+import hashlib
 import logging
+import re
 from collections.abc import Iterator
 from contextlib import contextmanager
 
@@ -59,6 +62,50 @@ class PrivateResponses:
             await send(message)
 
         await self.app(scope, receive, send_private)
+
+
+class DocsPolicy:
+    """The API's own pages (``/docs``, ``/redoc``) share the viewer's origin, so they get
+    a Content-Security-Policy too: scripts from this origin and the page's own inline
+    script by its SHA-256 (Swagger UI's start-up), no framing (``frame-ancestors 'none'``),
+    nothing from elsewhere. Styles may be inline: both renderers set them at run time."""
+
+    PATHS = ("/docs", "/docs/oauth2-redirect", "/redoc")
+
+    def __init__(self, app):
+        self.app = app
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] != "http" or scope["path"] not in self.PATHS:
+            return await self.app(scope, receive, send)
+        start: dict = {}
+        body = bytearray()
+
+        async def buffer(message):  # a small HTML page: hashed whole, then sent
+            nonlocal start
+            if message["type"] == "http.response.start":
+                start = message
+                return
+            body.extend(message.get("body", b""))
+            if message.get("more_body"):
+                return
+            headers = [(n, v) for n, v in start.get("headers", []) if n.lower() != b"content-security-policy"]
+            headers.append((b"content-security-policy", docs_policy(bytes(body)).encode()))
+            await send({**start, "headers": headers})
+            await send({"type": "http.response.body", "body": bytes(body)})
+
+        await self.app(scope, receive, buffer)
+
+
+def docs_policy(html: bytes) -> str:
+    """The CSP of a documentation page: its inline scripts allowed by hash only."""
+    scripts = re.findall(rb"<script>(.*?)</script>", html, flags=re.DOTALL)
+    hashes = " ".join(f"'sha256-{base64.b64encode(hashlib.sha256(s).digest()).decode()}'" for s in scripts)
+    return (
+        f"default-src 'none'; script-src 'self' {hashes}".rstrip()
+        + "; style-src 'self' 'unsafe-inline'; img-src 'self' data:; font-src 'self' data:; connect-src 'self'; "
+        "worker-src blob:; base-uri 'none'; form-action 'none'; frame-ancestors 'none'"
+    )
 
 
 class Cors(CORSMiddleware):

@@ -6,6 +6,11 @@
   ``FOR UPDATE SKIP LOCKED``, so concurrent workers take different jobs without
   waiting. On SQLite the transaction begins IMMEDIATE (``service.db``), so claims
   are serialised by the write lock.
+* **Fair shares**: among the due jobs, those of the client (API key) with the fewest
+  jobs running now come first, then the oldest. A client that floods the queue keeps
+  every idle worker busy, but another client's job waits for at most one of its jobs to
+  end, not for the whole flood (no worker is kept idle for fairness, and nothing is
+  refused: the order is the share).
 * **Fencing**: every later write by the worker names its lease owner and attempt. A
   worker whose lease expired and whose job was claimed again writes nothing, so a job is
   never finished twice.
@@ -37,13 +42,28 @@ class Claim:
 def claim(engine: Engine, worker_id: str, lease_seconds: float) -> Claim | None:
     """Take the next due job, or None. Atomic: two workers never hold the same attempt."""
     now = time.time()
+    job = JOBS.alias("candidate")
     due = or_(
-        and_(JOBS.c.status == "queued", JOBS.c.available_at <= now),
-        and_(JOBS.c.status == "running", JOBS.c.lease_expires_at < now),
+        and_(job.c.status == "queued", job.c.available_at <= now),
+        and_(job.c.status == "running", job.c.lease_expires_at < now),
     )
-    candidate = select(JOBS.c.id).where(due).order_by(JOBS.c.available_at, JOBS.c.created_at).limit(1)
+    # Fair shares: each client's jobs running now (a live lease), counted once a claim
+    # (running jobs are a few, one a worker); the client with the fewest goes first.
+    running = (
+        select(JOBS.c.client_id, func.count().label("n"))
+        .where(JOBS.c.status == "running", JOBS.c.lease_expires_at >= now)
+        .group_by(JOBS.c.client_id)
+        .subquery("running")
+    )
+    candidate = (
+        select(job.c.id)
+        .select_from(job.outerjoin(running, running.c.client_id.is_not_distinct_from(job.c.client_id)))
+        .where(due)
+        .order_by(func.coalesce(running.c.n, 0), job.c.available_at, job.c.created_at)
+        .limit(1)
+    )
     if not is_sqlite(str(engine.url)):
-        candidate = candidate.with_for_update(skip_locked=True)
+        candidate = candidate.with_for_update(of=job, skip_locked=True)
     statement = (
         update(JOBS)
         .where(JOBS.c.id == candidate.scalar_subquery())

@@ -63,6 +63,24 @@ def end_worker_process(grace_seconds: float = 10.0) -> None:
 
 
 @contextmanager
+def _interrupts_ignored():
+    """SIGINT ignored while a worker is started from the main thread: an ignored signal
+    stays ignored through fork and exec (a blocked one does not: the spawn unblocks
+    every signal), so a Ctrl-C (sent to the whole process group) that comes while the
+    child is still importing is no KeyboardInterrupt traceback there. The worker ignores
+    SIGINT anyway (the supervisor stops it with SIGTERM). A restart, from the supervisor's
+    thread, cannot change a signal's handler: it starts as before."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+@contextmanager
 def _one_blas_thread():
     saved = {k: os.environ.get(k) for k in ONE_THREAD}
     os.environ.update(ONE_THREAD)
@@ -92,7 +110,7 @@ class WorkerPool:
 
     def _start(self, k: int):
         name = f"{self.prefix}:{os.getpid()}:{k}"
-        with _one_blas_thread():
+        with _one_blas_thread(), _interrupts_ignored():
             process = self.context.Process(
                 target=_worker_process,
                 args=(self.settings_json, name, os.getpid()),

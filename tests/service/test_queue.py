@@ -7,7 +7,7 @@ import threading
 import time
 import uuid
 
-from sqlalchemy import select
+from sqlalchemy import select, update
 from sqlalchemy.orm import undefer
 
 from service import queue
@@ -169,3 +169,30 @@ def test_an_idle_worker_looks_less_often_and_at_once_again_after_a_job(tmp_path)
 
     JobWorker(settings).run_forever(Recorded())
     assert waits == [0.02, 0.04, 0.08, 0.1, 0.1, 0.02, 0.04, 0.08], waits
+
+
+def test_a_client_that_floods_the_queue_does_not_hold_every_worker_while_another_waits(settings):
+    """Fair shares (issue 22, finding 4). Client A queues six jobs, then B one, then the
+    keyless caller one. *Old*: the claims took A's in order, so B waited for all six.
+    Now each claim takes the job of the client with the fewest running, oldest first."""
+    factory = session_factory(make_engine(settings.database_url))
+
+    def enqueue(client, count):
+        with transaction(factory) as session:
+            return [create(session, SMALL, settings, None, client_id=client).id for _ in range(count)]
+
+    a = enqueue("a" * 32, 6)
+    b = enqueue("b" * 32, 1)
+    keyless = enqueue(None, 1)
+    engine = make_engine(settings.database_url)
+    order = [queue.claim(engine, f"w{k}", 60.0).job_id for k in range(4)]
+    assert order == [a[0], b[0], keyless[0], a[1]]
+    # A worker whose lease ran out holds no share: its job is due again, and A's count is 1.
+    with transaction(factory) as session:
+        session.execute(update(Job).where(Job.id == a[0]).values(lease_expires_at=time.time() - 1))
+    assert queue.claim(engine, "w4", 60.0).job_id == a[0]
+    # With the others done, the rest of A's jobs run in their order.
+    with transaction(factory) as session:
+        session.execute(update(Job).where(Job.id.in_(order)).values(status="succeeded"))
+    assert [queue.claim(engine, f"x{k}", 60.0).job_id for k in range(4)] == a[2:]
+    assert queue.claim(engine, "x5", 60.0) is None

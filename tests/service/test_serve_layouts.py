@@ -58,3 +58,47 @@ def test_api_alone_and_workers_elsewhere_on_postgres(live_server):
         "live_workers": 2,
         "auth": "keyless",
     }
+
+
+def test_ctrl_c_stops_dea_serve_cleanly_whenever_it_comes(tmp_path):
+    """Ctrl-C (SIGINT to the whole process group, as a terminal sends it), while `dea
+    serve` is still importing and starting its workers and once it is serving: it ends
+    with 130 and no traceback, and leaves no process. *Old* (issue 22, finding 5): a
+    KeyboardInterrupt traceback from the server's imports, or from a worker's (spawned
+    with the default SIGINT, before it sets its own)."""
+    import os
+    import signal
+
+    from tests.service.live import LiveServer
+
+    def default_sigint():  # a shell's background job inherits SIGINT ignored; a terminal's does not
+        signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+    for moment in ("starting", "serving"):
+        folder = tmp_path / moment
+        folder.mkdir()
+        server = LiveServer.start(
+            folder,
+            f"sqlite:///{folder / 'x.sqlite3'}",
+            auth_mode="keyless",
+            wait=moment == "serving",
+            preexec_fn=default_sigint,
+        )
+        if moment == "starting":
+            time.sleep(0.5)
+        os.killpg(server.process.pid, signal.SIGINT)
+        code = server.process.wait(30)
+        deadline = time.monotonic() + 15  # its workers end after it, within their grace
+        while (left := _group(server.process.pid)) and time.monotonic() < deadline:
+            time.sleep(0.2)
+        server.stop()
+        log = server.log()
+        assert "Traceback" not in log, f"{moment}: {log[-3000:]}"
+        # 130 from dea's own handler; -SIGINT if the interrupt came as the interpreter was
+        # already ending (Python then re-sends it to itself): both are the shell's "interrupted".
+        assert code in (130, -signal.SIGINT), f"{moment}: exit {code}: {log[-2000:]}"
+        assert left == "", f"{moment}: processes left: {left}"
+
+
+def _group(pgid: int) -> str:
+    return subprocess.run(["ps", "-o", "pid=,args=", "-g", str(pgid)], capture_output=True, text=True).stdout.strip()

@@ -231,3 +231,27 @@ def test_keyed_mode_asks_for_a_key_and_keeps_it_out_of_urls(browser, tmp_path):
         watched.check()
     finally:
         server.stop()
+
+
+def test_the_api_pages_carry_a_csp_that_forbids_framing_and_still_render(browser, keyless):
+    """/docs and /redoc share the viewer's origin (issue 22, finding 5). *Old*: no
+    Content-Security-Policy at all, so any site could frame them. Now each has one with
+    ``frame-ancestors 'none'`` and its inline script allowed by hash only, and both pages
+    still render in Chromium with nothing loaded from another host (ReDoc's CDN logo is
+    what the policy blocks: the one console error allowed)."""
+    server, _, _ = keyless
+    for path, ready in (("/docs", ".opblock"), ("/redoc", "h1")):
+        policy = httpx.get(server.base + path).headers["content-security-policy"]
+        assert "frame-ancestors 'none'" in policy and "default-src 'none'" in policy, policy
+        assert "'unsafe-inline'" not in policy.split("script-src", 1)[1].split(";", 1)[0], policy
+        watched = Watched(browser, server.base)
+        watched.page.goto(server.base + path)
+        watched.page.wait_for_selector(ready, timeout=30_000)
+        # ReDoc's logo: asked for, and refused by the policy (the console says so).
+        blocked = [e for e in watched.errors if "cdn.redoc.ly" in e and "Content Security Policy" in e]
+        watched.errors = [e for e in watched.errors if e not in blocked]
+        if blocked:
+            watched.requests = [(url, h) for url, h in watched.requests if "cdn.redoc.ly" not in url]
+        if path == "/docs":
+            assert watched.page.locator(".opblock").count() >= 10  # the operations were drawn
+        watched.check()
