@@ -1,0 +1,65 @@
+"""A worker's claim with a deep queue: fair shares order the due jobs by their client's
+running count (``service.queue.claim``), which sorts every due job instead of reading the
+oldest from the index. Queues ``--jobs`` small jobs (two clients and the keyless caller),
+then times ``--claims`` claims one after another; prints the median and the worst (ms)
+and this process's peak RSS.
+
+Usage: ``python benchmarks/bench_claim.py [--jobs 2000] [--claims 200] [--database-url URL]``
+(a temporary SQLite file unless a URL is given; a PostgreSQL database's tables are dropped).
+"""
+
+from __future__ import annotations
+
+import argparse
+import resource
+import statistics
+import tempfile
+import time
+
+from service import queue
+from service.db import make_engine, session_factory, transaction
+from service.jobs import create
+from service.migrate import upgrade
+from service.settings import Settings
+
+SMALL = {
+    "analysis": "hip_contact",
+    "geometry": {"kind": "spherical_cap", "radius_mm": 25.0, "axis": [0, 1, 0], "half_angle_deg": 90},
+    "mesh": {"element_area_mm2": 8.0},
+    "loads": {"cases": [{"label": "axial", "force_n": [0, 2000, 0]}]},
+}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--jobs", type=int, default=2000)
+    parser.add_argument("--claims", type=int, default=200)
+    parser.add_argument("--database-url")
+    args = parser.parse_args()
+    url = args.database_url or f"sqlite:///{tempfile.mkdtemp()}/claim.sqlite3"
+    if not url.startswith("sqlite"):
+        from sqlalchemy import create_engine, text
+
+        with create_engine(url).begin() as connection:
+            connection.execute(text("DROP TABLE IF EXISTS jobs, workers, api_keys, alembic_version CASCADE"))
+    settings = Settings(database_url=url)
+    upgrade(settings)
+    clients = ("a" * 32, "b" * 32, None)
+    with transaction(session_factory(make_engine(url))) as session:
+        for k in range(args.jobs):
+            create(session, SMALL, settings, None, client_id=clients[k % 3], frames=1)
+    engine = make_engine(url)
+    times = []
+    for k in range(args.claims):
+        started = time.perf_counter()
+        queue.claim(engine, f"w{k}", 60.0)
+        times.append((time.perf_counter() - started) * 1000)
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    print(
+        f"{url.split(':')[0]}: {args.claims} claims from {args.jobs} queued: median {statistics.median(times):.2f} ms, "
+        f"worst {max(times):.2f} ms; peak RSS {peak:.0f} MB"
+    )
+
+
+if __name__ == "__main__":
+    main()
