@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from . import rbsm
+from . import cost, rbsm
 from .errors import InputError
 from .hip import analysis as hip
 from .hip import study
@@ -29,20 +29,31 @@ def _analysis(request: object) -> str:
     return name
 
 
-def run(request: dict, progress: Progress | None = None) -> dict:
+def run(request: dict, progress: Progress | None = None, *, fe_memory_limit_mb: float | None = None) -> dict:
     """Solve a contract request; returns the contract result. Raises ``InputError``.
-    ``progress(done, total)``, when given, is called after each load case (frame)."""
-    return ANALYSES[_analysis(request)][0](request, progress)
-
-
-def validate(request: dict, max_elements: int | None = None) -> dict:
-    """Check a request without solving it; returns a short description of what it holds
-    (its ``elements`` or ``springs``, and its ``cases``). With ``max_elements``, a request
-    that would make more elements (springs) is refused before it is meshed or turned into
-    arrays: a service's bound on what one request may cost."""
+    ``progress(done, total)``, when given, is called after each load case (frame). A
+    hip_contact finite-element cross-check whose estimated memory (``validate``'s
+    ``estimate.fe_memory_mb``) is over ``fe_memory_limit_mb`` (default: what this process
+    may use, its address-space limit or else the machine's memory) is refused before
+    anything is solved; raise the bound to run it anyway."""
     name = _analysis(request)
-    if name in ("hip_contact", "hip_study"):
-        return ANALYSES[name][1](request, max_elements)
+    if name == "hip_contact":
+        return hip.run(request, progress, fe_memory_limit_mb)
+    return ANALYSES[name][0](request, progress)
+
+
+def validate(request: dict, max_elements: int | None = None, *, fe_memory_limit_mb: float | None = None) -> dict:
+    """Check a request without solving it; returns a short description of what it holds
+    (its ``elements`` or ``springs``, its ``cases``, and its ``estimate``: solver seconds
+    and peak memory in MB, ``dea_engine.cost``'s models of this machine's measured runs).
+    With ``max_elements``, a request that would make more elements (springs) is refused
+    before it is meshed or turned into arrays: a service's bound on what one request may
+    cost. A cross-check over ``fe_memory_limit_mb`` is refused as ``run`` refuses it."""
+    name = _analysis(request)
+    if name == "hip_contact":
+        return hip.validate(request, max_elements, fe_memory_limit_mb)
+    if name == "hip_study":
+        return study.validate(request, max_elements)
     if max_elements is not None and (springs := rbsm.count_springs(request)) > max_elements:
         raise InputError.at("interfaces", f"{springs} springs; at most {max_elements} are allowed here")
     model = ANALYSES[name][1](request)
@@ -54,6 +65,8 @@ def validate(request: dict, max_elements: int | None = None) -> dict:
             "free_dofs": model.system.dof_count,
             "springs": sum(g.size for g in model.system.groups),
             "cases": len(model.load_labels),
+            # Winkler's per-spring figures: an rbsm model's springs are solved alike.
+            "estimate": cost.dea(sum(g.size for g in model.system.groups), len(model.load_labels)).as_dict(),
         }
     return {"analysis": name}
 

@@ -18,6 +18,7 @@ import os
 import resource
 import threading
 import time
+import traceback
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures import TimeoutError as FutureTimeout
@@ -57,6 +58,13 @@ def _initialise(progress, memory_mb: int | None, parent: int) -> None:
     import dea_engine.api  # noqa: F401 - the engine (numpy, scipy, trimesh) loaded once, not per job
 
 
+#: A job whose computation ran out of the memory its process may use.
+OUT_OF_MEMORY = (
+    "the computation ran out of memory: it needs more than a job may use here (DEA_JOB_MEMORY_MB); "
+    "larger elements, fewer frames or a thinner cross-check"
+)
+
+
 def _solve(request_gz: bytes) -> tuple[str, object, int]:
     """In the child: ("ok", result_gz, progress units) | ("bad_input", message, 0) | ("error", message, 0)."""
     from dea_engine import InputError, run
@@ -74,9 +82,18 @@ def _solve(request_gz: bytes) -> tuple[str, object, int]:
     except InputError as exc:
         return "bad_input", str(exc), 0
     except MemoryError:
-        return "error", "MemoryError: the computation ran out of memory (DEA_JOB_MEMORY_MB)", 0
+        return "error", OUT_OF_MEMORY, 0
     except Exception as exc:
-        return "error", f"{type(exc).__name__}: {exc}", 0
+        # A solver's own failure is told in words, not by its exception's class; the
+        # traceback goes to the service's log (this process's stderr).
+        traceback.print_exc()
+        if "pardiso" in type(exc).__name__.lower() and "-2" in str(exc):  # PARDISO's "not enough memory"
+            return "error", OUT_OF_MEMORY, 0
+        return (
+            "error",
+            f"the computation failed in the engine ({exc or 'no message'}); the service's log has the details",
+            0,
+        )
 
 
 class Computer:

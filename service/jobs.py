@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import base64
+import json
 import re
 import time
 import uuid
@@ -14,7 +15,7 @@ from sqlalchemy.orm import Session
 from dea_engine import InputError, validate
 
 from .models import FINISHED, Job
-from .schemas import JobLinks, JobOut, Progress
+from .schemas import Estimate, JobLinks, JobOut, Progress
 from .settings import Settings
 from .store import pack, unpack
 
@@ -45,6 +46,7 @@ def job_out(job: Job) -> JobOut:
         progress=Progress(done=job.progress_done, total=job.progress_total),
         error=job.error,
         patient_ref=job.patient_ref,
+        estimate=None if job.estimate_json is None else Estimate.model_validate_json(job.estimate_json),
         links=JobLinks(self=f"/v1/jobs/{job.id}", result=f"/v1/jobs/{job.id}/result"),
     )
 
@@ -54,16 +56,17 @@ def job_out(job: Job) -> JobOut:
 JOB_ID = re.compile(r"[0-9a-f]{32}")
 
 
-def check(request: dict, settings: Settings) -> int:
+def check(request: dict, settings: Settings) -> tuple[int, dict]:
     """Check a request as the engine will, and against the service's limits, before
-    anything is stored; its frame count. The engine bounds the elements from the
+    anything is stored; its frame count and its estimate (``check_estimate``). The engine bounds the elements from the
     request's numbers before it meshes (``DEA_MAX_ELEMENTS``); then the mesh's elements x
     frames (the result's size) is bounded by ``DEA_MAX_RESULT_VALUES``, and a
     cross-check by its elements (``DEA_MAX_FE_ELEMENTS``) and its refined level's
     unknowns, which set its memory (``DEA_MAX_FE_UNKNOWNS``). ``InputError`` on any,
     naming the field."""
-    described = validate(request, max_elements=settings.max_elements)
+    described = validate(request, max_elements=settings.max_elements, fe_memory_limit_mb=settings.job_memory_mb)
     elements, frames = described.get("elements", described.get("springs", 0)), described["cases"]
+    check_estimate(request, described["estimate"], settings)
     if request.get("cross_check") is not None and elements > settings.max_fe_elements:
         raise InputError.at(
             "cross_check",
@@ -97,7 +100,37 @@ def check(request: dict, settings: Settings) -> int:
             f"{held}; this service takes at most {settings.max_result_values} (DEA_MAX_RESULT_VALUES): "
             "fewer frames or larger elements",
         )
-    return frames
+    return frames, described["estimate"]
+
+
+def check_estimate(request: dict, estimate: dict, settings: Settings) -> None:
+    """``InputError`` when the engine's estimate of a request cannot fit a job's limits:
+    its solver seconds over ``DEA_JOB_TIMEOUT_SECONDS`` (an attempt would be stopped and
+    retried from zero, or, for a study, from its last checkpoint), its memory over
+    ``DEA_JOB_MEMORY_MB`` (the finite-element twin's is refused by the engine itself,
+    at its field). The field named is the one that drives the cost."""
+    analysis = request["analysis"]
+    seconds, limit = estimate["solver_seconds"], settings.job_timeout_seconds
+    if limit is not None and seconds > limit:
+        field, remedy = {
+            "hip_study": ("vary", 'fewer variants, base.loads.frames = "peak", or Winkler springs'),
+            "hip_contact": ("loads", "fewer frames, larger elements (mesh.element_area_mm2), or Winkler springs"),
+        }.get(analysis, ("loads.cases", "fewer cases or springs"))
+        raise InputError.at(
+            field,
+            f"about {seconds:,.0f} s of solving (estimated from its elements, frames and foundation); a job "
+            f"here may take at most {limit:g} s (DEA_JOB_TIMEOUT_SECONDS): {remedy}",
+        )
+    memory, cap = estimate["memory_mb"], settings.job_memory_mb
+    if cap is not None and memory > cap:
+        field = {"hip_study": "base.mesh.element_area_mm2", "hip_contact": "mesh.element_area_mm2"}.get(
+            analysis, "interfaces"
+        )
+        raise InputError.at(
+            field,
+            f"about {memory:,.0f} MB at its peak (estimated from its elements and frames); a job here may use at "
+            f"most {cap} MB (DEA_JOB_MEMORY_MB): larger elements or fewer frames",
+        )
 
 
 def _scoped(idempotency_key: str, client_id: str | None) -> str:
@@ -126,6 +159,7 @@ def create(
     patient_ref: str | None = None,
     *,
     frames: int | None = None,
+    estimate: dict | None = None,
 ) -> Job:
     """Store a request queued for ``client_id``, its ``frames`` the progress total. A
     request not yet checked (``frames`` None) is checked here (``check``): the API checks
@@ -135,7 +169,7 @@ def create(
     new key racing: one commits, the other's commit is an ``IntegrityError`` (its caller
     then answers with ``repeated``)."""
     if frames is None:
-        frames = check(request, settings)
+        frames, estimate = check(request, settings)
     packed = pack(request)
     if idempotency_key is not None:
         existing = session.scalar(select(Job).where(Job.idempotency_key == _scoped(idempotency_key, client_id)))
@@ -155,6 +189,7 @@ def create(
         max_attempts=settings.max_attempts,
         progress_done=0,
         progress_total=frames,
+        estimate_json=None if estimate is None else json.dumps(estimate),
         client_id=client_id,
         patient_ref=patient_ref,
     )

@@ -51,6 +51,11 @@ class Job(Base):
     error: Mapped[str | None] = mapped_column(Text, nullable=True)
     result_gz: Mapped[bytes | None] = mapped_column(LargeBinary, nullable=True, deferred=True)
     client_id: Mapped[str | None] = mapped_column(String(32), nullable=True, index=True)  # the API key's id
+    #: The job's cost as estimated at the door (JSON: solver_seconds, memory_mb, fe_memory_mb).
+    estimate_json: Mapped[str | None] = mapped_column(Text, nullable=True)
+    #: A study's variants solved so far (gzip JSON), written by its worker as it goes: a
+    #: retry resumes from them. Deferred, like the other blobs.
+    checkpoint_gz: Mapped[bytes | None] = mapped_column(LargeBinary, nullable=True, deferred=True)
     patient_ref: Mapped[str | None] = mapped_column(String(64), nullable=True)
 
     __table_args__ = (

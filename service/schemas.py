@@ -47,6 +47,15 @@ class JobLinks(BaseModel):
     result: str
 
 
+class Estimate(BaseModel):
+    """A job's cost as estimated at its submission (``dea_engine.cost``: models of runs
+    measured on the project's 2-core machine, not bounds)."""
+
+    solver_seconds: float = Field(description="seconds of one worker's solving")
+    memory_mb: float = Field(description="the computing process's peak memory, MB")
+    fe_memory_mb: float | None = Field(None, description="the finite-element cross-check's part of it, MB")
+
+
 class JobOut(BaseModel):
     """A job's state. Times are ISO 8601, UTC."""
 
@@ -82,6 +91,7 @@ class JobOut(BaseModel):
     progress: Progress
     error: str | None = Field(description="why the last attempt failed, if it did")
     patient_ref: str | None = Field(None, description="the client's opaque reference (never a name)")
+    estimate: Estimate | None = Field(None, description="its cost as estimated at submission (null before 0004)")
     links: JobLinks
 
 

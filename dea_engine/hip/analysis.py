@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from .. import cost
 from ..errors import FieldProblem, InputError
 from ..laws import cartilage_law
 from ..layer import LayerCompliance, free_edge_excess, mesh_kernel_fit, solve_layer_contact, surface_laplacian
@@ -326,15 +327,46 @@ def solve_layer_frames(
     return solutions
 
 
-def run(request: dict, progress=None) -> dict:
+def run(request: dict, progress=None, fe_memory_limit_mb: float | None = None) -> dict:
     """Solve a hip_contact request; the result per the contract. ``progress(done, total)``
-    is called after each frame (and each level of a cross-check: ``progress_units``)."""
+    is called after each frame (and each level of a cross-check: ``progress_units``). A
+    cross-check whose estimated memory is over ``fe_memory_limit_mb`` (by default what
+    this process may use, ``cost.memory_limit_mb``) is refused before anything is solved."""
     req = parse(HipRequest, request)
     assert isinstance(req, HipRequest)
     articulation = articulation_for(req)
     if req.cross_check is not None:
         cross_check.check(req, articulation, frames_for(req).labels)
+        check_fe_memory(req, estimate(req, articulation, frames_for(req)), fe_memory_limit_mb)
     return solve_request(req, articulation, progress)
+
+
+def estimate(req: HipRequest, articulation: Articulation, frames: Frames) -> cost.Estimate:
+    """The request's solver seconds and memory (``dea_engine.cost``), from its counts."""
+    dea_part = cost.dea(len(articulation.areas_mm2), len(frames.labels), req.cartilage.foundation)
+    if req.cross_check is None:
+        return dea_part
+    thickness = req.cartilage.thickness_mm
+    unknowns = max(cross_check.level_unknowns(articulation, thickness, req.cross_check.layers))
+    layers = cross_check.layers_for(articulation, thickness, req.cross_check.layers)
+    return cost.with_fe(dea_part, unknowns, layers)
+
+
+def check_fe_memory(req: HipRequest, estimated: cost.Estimate, limit_mb: float | None) -> None:
+    """``InputError`` at the cross-check (its layers, when given) when its twin's estimated
+    memory is over ``limit_mb`` (default: what this process may use)."""
+    limit = cost.memory_limit_mb() if limit_mb is None else limit_mb
+    if estimated.fe_memory_mb is None or estimated.fe_memory_mb <= limit:
+        return
+    assert req.cross_check is not None
+    given = req.cross_check.layers is not None
+    raise InputError.at(
+        "cross_check.layers" if given else "cross_check",
+        f"the finite-element twin needs about {estimated.fe_memory_mb:,.0f} MB (its sparse factor's fill, "
+        f"estimated from its unknowns and layers); {limit:,.0f} MB may be used here: larger elements "
+        f"(mesh.element_area_mm2){' or fewer layers' if given else ''}, or raise the bound "
+        "(run(..., fe_memory_limit_mb=...), dea solve --fe-memory-mb)",
+    )
 
 
 def progress_units(req: HipRequest, frames: Frames) -> int:
@@ -432,17 +464,21 @@ def preview(geometry: HipGeometry, element_area_mm2: float, max_elements: int | 
     }
 
 
-def validate(request: dict, max_elements: int | None = None) -> dict:
+def validate(request: dict, max_elements: int | None = None, fe_memory_limit_mb: float | None = None) -> dict:
     """Check a hip_contact request and mesh it, without solving. With ``max_elements``,
-    a request estimated above it is refused before it is meshed (``check_elements``)."""
+    a request estimated above it is refused before it is meshed (``check_elements``).
+    Its ``estimate`` is what ``run`` estimates, and a cross-check over
+    ``fe_memory_limit_mb`` is refused as ``run`` refuses it."""
     req = parse(HipRequest, request)
     assert isinstance(req, HipRequest)
     if max_elements is not None:
         check_elements(req.geometry, req.mesh.element_area_mm2, max_elements)
     frames = frames_for(req)
     articulation = articulation_for(req)
+    estimated = estimate(req, articulation, frames)
     if req.cross_check is not None:
         cross_check.check(req, articulation, frames.labels)
+        check_fe_memory(req, estimated, fe_memory_limit_mb)
     if req.cartilage.foundation == "layer":
         layer_fit(articulation, req)
     return {
@@ -454,6 +490,7 @@ def validate(request: dict, max_elements: int | None = None) -> dict:
         "fe_unknowns": None
         if req.cross_check is None
         else max(cross_check.level_unknowns(articulation, req.cartilage.thickness_mm, req.cross_check.layers)),
+        "estimate": estimated.as_dict(),
         "ce_angle_deg": articulation.ce_angle_deg,
         "warnings": list(articulation.warnings),
         "regions": REGIONS,

@@ -32,7 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import minimize
 
-from .. import constants
+from .. import constants, cost
 from ..errors import FieldProblem, InputError
 from ..schemas import Correction, HipRequest, HipStudyRequest, Objective, parse
 from ..version import __version__
@@ -427,7 +427,18 @@ def validate(request: dict, max_elements: int | None = None) -> dict:
         "elements": checked.elements,
         "cases": checked.units,
         "result_values": checked.elements * checked.frames * (3 if refine else 2),
+        "estimate": estimate(checked, refine).as_dict(),
     }
+
+
+def estimate(checked: Checked, refine: bool) -> cost.Estimate:
+    """A study's seconds: each of its solves (``units``: the variants, the base when it
+    is not one, the refinement's) as one request of its largest variant; its memory: the
+    complete results it keeps (the baseline's, the best's and the refined's)."""
+    foundation = checked.study.base.cartilage.foundation
+    one = cost.dea(checked.elements, checked.frames, foundation)
+    kept = cost.dea(checked.elements, checked.frames * (3 if refine else 2), foundation)
+    return cost.Estimate(one.solver_seconds * checked.units, kept.memory_mb)
 
 
 def run(request: dict, progress: Progress | None = None) -> dict:

@@ -44,12 +44,14 @@ def submit(
     if meshing_estimate(request) > settings.heavy_check_elements:
         # Its check meshes a large surface: it takes its turn with the other heavy work.
         with http.app.state.heavy_gate.held(http.scope):
-            frames = jobs.check(request, settings)
+            frames, estimate = jobs.check(request, settings)
     else:
-        frames = jobs.check(request, settings)
+        frames, estimate = jobs.check(request, settings)
     try:
         with database.writing() as s:
-            job = jobs.create(s, request, settings, idempotency_key, client_id, patient_ref, frames=frames)
+            job = jobs.create(
+                s, request, settings, idempotency_key, client_id, patient_ref, frames=frames, estimate=estimate
+            )
             s.flush()
     except IntegrityError:
         # Another request with the same Idempotency-Key committed first: its job is the answer.

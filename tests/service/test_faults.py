@@ -296,7 +296,8 @@ def test_out_of_memory_fails_the_job_and_the_worker_goes_on(backend, tmp_path):
             pass
         job = _job(settings, big)
         assert job.status == "failed" and job.attempts == settings.max_attempts
-        assert "MemoryError" in job.error or "process died" in job.error, job.error
+        assert "ran out of memory" in job.error or "process died" in job.error, job.error
+        assert "MemoryError" not in job.error  # told in words, not by its exception's class
         assert _job(settings, small).status == "succeeded"
     finally:
         worker.computer.kill()
