@@ -361,6 +361,14 @@ def build_parser() -> tuple[argparse.ArgumentParser, argparse._SubParsersAction]
     )
     check = commands.add_parser("validate", help="check a request without solving it")
     check.add_argument("request", nargs="?", default="-")
+    for command in (solve, check):
+        command.add_argument(
+            "--fe-memory-mb",
+            type=float,
+            metavar="MB",
+            help="the memory a finite-element cross-check may be estimated to need (default: this process's "
+            "limit, else the machine's memory)",
+        )
     listing = commands.add_parser("activities", help="list the activity presets and their sources")
     listing.add_argument("--json", action="store_true", help="as JSON")
     return parser, commands
@@ -386,9 +394,9 @@ def run_command(args: argparse.Namespace) -> int:
         base = Path.cwd() if args.request == "-" else Path(args.request).resolve().parent
         request = load_mesh_file(request, base)
         if args.command == "validate":
-            print(json.dumps({"valid": True} | validate(request)))
+            print(json.dumps({"valid": True} | validate(request, fe_memory_limit_mb=args.fe_memory_mb)))
             return 0
-        result = run(request)
+        result = run(request, fe_memory_limit_mb=args.fe_memory_mb)
     except InputError as exc:
         return bad_input(exc)
     # The result first: a picture that cannot be drawn (a --case no case has) loses nothing.

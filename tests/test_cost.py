@@ -129,3 +129,17 @@ def test_every_analysis_reports_an_estimate_that_grows_with_its_work():
     assert study["estimate"]["solver_seconds"] > study["cases"] * cost.dea(study["elements"], 1).solver_seconds
     stem = validate(json.loads((EXAMPLES / "stem_interface_2d.json").read_text()))
     assert stem["estimate"]["solver_seconds"] > 0
+
+
+def test_the_command_line_takes_the_same_bound(tmp_path):
+    """``dea validate`` and ``dea solve`` refuse the twin under ``--fe-memory-mb`` as
+    ``run`` does (exit 2, the field named), and report the estimate without it."""
+    path = tmp_path / "thick.json"
+    path.write_text(json.dumps(hip(area=4.0, thickness=12.0, layers=6)))
+    command = [sys.executable, "-m", "dea_engine.cli"]
+    for verb in ("validate", "solve"):
+        refused = subprocess.run([*command, verb, str(path), "--fe-memory-mb", "3000"], capture_output=True, text=True)
+        assert refused.returncode == 2 and "cross_check.layers" in refused.stderr, refused.stderr[-1000:]
+        assert "3,000 MB may be used here" in refused.stderr
+    described = subprocess.run([*command, "validate", str(path)], capture_output=True, text=True, check=True)
+    assert json.loads(described.stdout)["estimate"]["fe_memory_mb"] > 3000
