@@ -52,7 +52,9 @@ def test_solve_stdin_to_stdout():
 def test_validate():
     done = dea("validate", stdin=json.dumps(footing_2d(6)))
     assert done.returncode == 0
-    assert json.loads(done.stdout) == {
+    described = json.loads(done.stdout)
+    estimate = described.pop("estimate")
+    assert described == {
         "valid": True,
         "analysis": "rbsm",
         "dimension": 2,
@@ -61,6 +63,8 @@ def test_validate():
         "springs": 6,
         "cases": 1,
     }
+    # Six springs and one case: the process's base memory, and next to no solving.
+    assert estimate["memory_mb"] >= 150 and 0 <= estimate["solver_seconds"] < 0.01 and estimate["fe_memory_mb"] is None
 
 
 def test_bad_input_exits_2_with_the_field_and_no_traceback(tmp_path):
