@@ -29,16 +29,28 @@ def _analysis(request: object) -> str:
     return name
 
 
-def run(request: dict, progress: Progress | None = None, *, fe_memory_limit_mb: float | None = None) -> dict:
+def run(
+    request: dict,
+    progress: Progress | None = None,
+    *,
+    fe_memory_limit_mb: float | None = None,
+    resume: list[dict] | None = None,
+    checkpoint: Callable[[list[dict]], None] | None = None,
+) -> dict:
     """Solve a contract request; returns the contract result. Raises ``InputError``.
     ``progress(done, total)``, when given, is called after each load case (frame). A
     hip_contact finite-element cross-check whose estimated memory (``validate``'s
     ``estimate.fe_memory_mb``) is over ``fe_memory_limit_mb`` (default: what this process
     may use, its address-space limit or else the machine's memory) is refused before
-    anything is solved; raise the bound to run it anyway."""
+    anything is solved; raise the bound to run it anyway. A hip_study calls
+    ``checkpoint(rows)`` after each variant of its grid, and takes ``resume`` (such rows
+    from an earlier run of the same request) instead of solving them again: the result
+    is the same (``study.run``); the other analyses ignore both."""
     name = _analysis(request)
     if name == "hip_contact":
         return hip.run(request, progress, fe_memory_limit_mb)
+    if name == "hip_study":
+        return study.run(request, progress, resume, checkpoint)
     return ANALYSES[name][0](request, progress)
 
 

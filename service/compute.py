@@ -16,6 +16,8 @@ from __future__ import annotations
 import multiprocessing
 import os
 import resource
+import shutil
+import tempfile
 import threading
 import time
 import traceback
@@ -23,6 +25,7 @@ from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures import TimeoutError as FutureTimeout
 from concurrent.futures.process import BrokenProcessPool
+from pathlib import Path
 
 _progress = None  # in the child: the shared (done, total) counters
 
@@ -65,8 +68,12 @@ OUT_OF_MEMORY = (
 )
 
 
-def _solve(request_gz: bytes) -> tuple[str, object, int]:
-    """In the child: ("ok", result_gz, progress units) | ("bad_input", message, 0) | ("error", message, 0)."""
+def _solve(
+    request_gz: bytes, resume_gz: bytes | None = None, checkpoint_path: str | None = None
+) -> tuple[str, object, int]:
+    """In the child: ("ok", result_gz, progress units) | ("bad_input", message, 0) | ("error", message, 0).
+    A study resumes from the rows in ``resume_gz`` and writes its rows, as it solves
+    them, to ``checkpoint_path`` (whole, then renamed: the worker never reads half a file)."""
     from dea_engine import InputError, run
 
     from .store import pack, unpack
@@ -74,8 +81,15 @@ def _solve(request_gz: bytes) -> tuple[str, object, int]:
     def report(done: int, total: int) -> None:
         _progress[0], _progress[1] = done, total
 
+    def checkpoint(rows: list[dict]) -> None:
+        if checkpoint_path is not None:
+            partial = checkpoint_path + ".part"
+            Path(partial).write_bytes(pack({"variants": rows}))
+            os.replace(partial, checkpoint_path)
+
+    resume = None if resume_gz is None else unpack(resume_gz)["variants"]
     try:
-        result = run(unpack(request_gz), progress=report)
+        result = run(unpack(request_gz), progress=report, resume=resume, checkpoint=checkpoint)
         # Progress units done: what the analysis last reported as its total (a hip's frames
         # and cross-check levels, a study's variants), else its cases.
         return "ok", pack(result), int(_progress[1]) or len(result.get("cases", ()))
@@ -105,6 +119,9 @@ class Computer:
         self.memory_mb = memory_mb
         self._pool: ProcessPoolExecutor | None = None
         self._retired: list[threading.Thread] = []  # the manager threads of killed pools, still ending
+        # Where the child writes a study's rows as it solves them (``latest_checkpoint``).
+        self.checkpoint_path = Path(tempfile.mkdtemp(prefix="dea-checkpoint-")) / "rows.json.gz"
+        self._checkpoint_seen: tuple[int, int] | None = None
 
     def _ensure(self) -> ProcessPoolExecutor:
         """The pool, its child started and its imports done (a second), so that no job's
@@ -153,29 +170,57 @@ class Computer:
         here takes the exit out of the race. A manager thread that never ends (a result
         half-written by a child killed mid-send) is left to ``end_worker_process``."""
         self.kill()
+        shutil.rmtree(self.checkpoint_path.parent, ignore_errors=True)
         deadline = time.monotonic() + timeout_seconds
         for thread in self._retired:
             thread.join(max(0.0, deadline - time.monotonic()))
         self._retired = [thread for thread in self._retired if thread.is_alive()]
 
+    def latest_checkpoint(self) -> bytes | None:
+        """The rows the running study has written since this was last asked (gzip JSON),
+        or None if there are none new."""
+        try:
+            status = self.checkpoint_path.stat()
+            seen = (status.st_mtime_ns, status.st_size)
+            if seen == self._checkpoint_seen:
+                return None
+            data = self.checkpoint_path.read_bytes()
+        except FileNotFoundError:
+            return None
+        self._checkpoint_seen = seen
+        return data
+
+    def forget_checkpoint(self) -> None:
+        """Offer the rows again at the next ``latest_checkpoint`` (they were not stored)."""
+        self._checkpoint_seen = None
+
     def solve(
-        self, request_gz: bytes, timeout_seconds: float | None, should_stop: Callable[[], bool]
+        self,
+        request_gz: bytes,
+        timeout_seconds: float | None,
+        should_stop: Callable[[], bool],
+        resume_gz: bytes | None = None,
     ) -> tuple[str, object, int]:
+        """Run one job in the child: its outcome, or ``JobTimeout``, ``Stopped``,
+        ``ComputeDied``. A study resumes from ``resume_gz`` (an earlier attempt's rows)."""
         self.progress[0] = self.progress[1] = 0
+        self.checkpoint_path.unlink(missing_ok=True)
+        self._checkpoint_seen = None
+        job = (request_gz, resume_gz, str(self.checkpoint_path))
         try:
             pool = self._ensure()
         except BrokenProcessPool:  # the child cannot even start (e.g. DEA_JOB_MEMORY_MB too small)
             self.kill()
             raise ComputeDied("the computation's process could not start (DEA_JOB_MEMORY_MB too small?)") from None
         try:
-            future = pool.submit(_solve, request_gz)
+            future = pool.submit(_solve, *job)
         except BrokenProcessPool:
             # The child died while idle (killed, or out of memory on the host): a new one
             # takes this job. (Found by benchmarks/chaos_soak.py: the broken pool used to
             # escape, and the worker claimed and dropped every job after it.)
             self.kill()
             try:
-                future = self._ensure().submit(_solve, request_gz)
+                future = self._ensure().submit(_solve, *job)
             except BrokenProcessPool:
                 self.kill()
                 raise ComputeDied("the computation's process could not start again") from None

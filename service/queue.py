@@ -14,6 +14,9 @@
 * **Fencing**: every later write by the worker names its lease owner and attempt. A
   worker whose lease expired and whose job was claimed again writes nothing, so a job is
   never finished twice.
+* **Checkpoints**: a study's worker keeps the rows it has solved with the job
+  (``save_checkpoint``, fenced like every write); the next attempt, after a failure or
+  a dead worker, resumes from them instead of from zero.
 * **Retry**: a failed attempt goes back to ``queued`` after ``retry_backoff_seconds ×
   2^(attempt−1)``, until ``max_attempts``; then it ends ``failed``, and the error is kept.
 """
@@ -37,6 +40,7 @@ class Claim:
     attempt: int
     max_attempts: int
     request_gz: bytes
+    checkpoint_gz: bytes | None = None  # a study's rows from an earlier attempt
 
 
 def claim(engine: Engine, worker_id: str, lease_seconds: float) -> Claim | None:
@@ -74,11 +78,11 @@ def claim(engine: Engine, worker_id: str, lease_seconds: float) -> Claim | None:
             attempts=JOBS.c.attempts + 1,
             started_at=func.coalesce(JOBS.c.started_at, now),
         )
-        .returning(JOBS.c.id, JOBS.c.attempts, JOBS.c.max_attempts, JOBS.c.request_gz)
+        .returning(JOBS.c.id, JOBS.c.attempts, JOBS.c.max_attempts, JOBS.c.request_gz, JOBS.c.checkpoint_gz)
     )
     with engine.begin() as connection:
         row = connection.execute(statement).first()
-    return None if row is None else Claim(row.id, row.attempts, row.max_attempts, row.request_gz)
+    return None if row is None else Claim(row.id, row.attempts, row.max_attempts, row.request_gz, row.checkpoint_gz)
 
 
 def _held(job_id: str, worker_id: str, attempt: int):
@@ -98,6 +102,14 @@ def renew(engine: Engine, claim_: Claim, worker_id: str, lease_seconds: float, d
         return connection.execute(statement).rowcount == 1
 
 
+def save_checkpoint(engine: Engine, claim_: Claim, worker_id: str, checkpoint_gz: bytes) -> bool:
+    """Keep a study's rows solved so far with its job, if this worker still holds this
+    attempt: the next attempt resumes from them."""
+    statement = update(JOBS).where(_held(claim_.job_id, worker_id, claim_.attempt)).values(checkpoint_gz=checkpoint_gz)
+    with engine.begin() as connection:
+        return connection.execute(statement).rowcount == 1
+
+
 def succeed(engine: Engine, claim_: Claim, worker_id: str, result_gz: bytes, frames: int) -> bool:
     """Store the result and finish the job, if this worker still holds this attempt."""
     statement = (
@@ -112,6 +124,7 @@ def succeed(engine: Engine, claim_: Claim, worker_id: str, result_gz: bytes, fra
             progress_done=frames,
             progress_total=frames,
             error=None,
+            checkpoint_gz=None,  # the result holds every row
         )
     )
     with engine.begin() as connection:

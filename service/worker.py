@@ -30,6 +30,7 @@ from .compute import ComputeDied, Computer, JobTimeout, Stopped
 from .db import is_sqlite, make_engine
 from .models import Worker
 from .settings import Settings
+from .store import unpack
 
 log = logging.getLogger("dea.worker")
 T = TypeVar("T")
@@ -137,12 +138,19 @@ class JobWorker:
             log.error("job %s abandoned", claim.job_id, extra=self._fields(claim, "failed"))
             return True
         log.info("job %s claimed, attempt %d", claim.job_id, claim.attempt, extra=self._fields(claim, "running"))
+        if claim.checkpoint_gz is not None:
+            log.info(
+                "job %s resumes from %d variants an earlier attempt solved",
+                claim.job_id,
+                len(unpack(claim.checkpoint_gz)["variants"]),
+                extra=self._fields(claim, "running"),
+            )
         lease = _Lease()
         keeper = threading.Thread(target=self._keep_lease, args=(claim, lease), daemon=True, name="lease")
         keeper.start()
         try:
             kind, payload, frames = self.computer.solve(
-                claim.request_gz, self.settings.job_timeout_seconds, lambda: lease.lost
+                claim.request_gz, self.settings.job_timeout_seconds, lambda: lease.lost, claim.checkpoint_gz
             )
         except Stopped:
             log.warning(
@@ -170,6 +178,7 @@ class JobWorker:
             bad = f"bad input: {payload}"
             self._until_stored(claim, lambda: queue.fail(self.engine, claim, self.id, bad, 0.0, retry=False))
         else:
+            self._keep_checkpoint(claim)  # the rows solved since the last renewal: the retry starts from them
             backoff = self.settings.retry_backoff_seconds
             status = self._until_stored(claim, lambda: queue.fail(self.engine, claim, self.id, str(payload), backoff))
             log.error(
@@ -211,6 +220,17 @@ class JobWorker:
     def _fields(self, claim: queue.Claim, status: str) -> dict:
         return {"job_id": claim.job_id, "worker_id": self.id, "attempt": claim.attempt, "status": status}
 
+    def _keep_checkpoint(self, claim: queue.Claim) -> None:
+        """Store the study's rows written since the last time, if any (fenced)."""
+        rows = self.computer.latest_checkpoint()
+        if rows is None:
+            return
+        try:
+            queue.save_checkpoint(self.engine, claim, self.id, rows)
+        except DBAPIError as exc:  # the next renewal, or the next attempt, tries again
+            self.computer.forget_checkpoint()
+            log.warning("job %s: its checkpoint was not stored (%s)", claim.job_id, _reason(exc))
+
     def _keep_lease(self, claim: queue.Claim, lease: _Lease) -> None:
         # Renew well inside the lease, and at least every second so that progress shows.
         interval = min(self.settings.lease_seconds / 3.0, 1.0)
@@ -220,6 +240,7 @@ class JobWorker:
                 if not queue.renew(self.engine, claim, self.id, self.settings.lease_seconds, done, total):
                     lease.lost = True
                     return
+                self._keep_checkpoint(claim)
             except DBAPIError as exc:
                 log.warning("job %s: lease renewal failed (%s); will retry", claim.job_id, _reason(exc))
             except Exception:

@@ -328,3 +328,33 @@ def test_an_axis_that_repeats_a_path_or_a_value_is_refused():
     plan["vary"] = [{"path": "geometry.correction.lateral_deg", "values": [0, 5, 5.0, 10, 0]}]
     (problem,) = _refused(plan)
     assert problem.field == "vary[0].values" and problem.message.startswith("0, 5 given more than once")
+
+
+@pytest.mark.parametrize("refine", [False, True])
+def test_a_study_resumed_from_its_checkpoint_gives_the_result_of_a_run_from_the_start(refine):
+    """Issue 22, finding 4: a study's retry resumes from the variants already solved.
+    ``checkpoint`` sees the rows after each variant; a run resumed from the first k of
+    them (after JSON, as the service stores them) solves only the rest, plus the
+    baseline's and the best's complete results when their rows were resumed, and its
+    result is the fresh run's, to the last bit. *Old*: no checkpoint, no resume."""
+    plan = peak_plan()
+    plan["objective"]["refine"] = refine
+    saved: list[list[dict]] = []
+    fresh = run(copy.deepcopy(plan), checkpoint=lambda rows: saved.append(json.loads(json.dumps(rows))))
+    assert [len(rows) for rows in saved] == list(range(1, 7))
+    for k in (0, 3, 6):
+        solves: list[int] = []
+        resumed = run(
+            copy.deepcopy(plan), progress=lambda d, t, s=solves: s.append(d), resume=saved[k - 1] if k else None
+        )
+        assert _strip_version(resumed) == _strip_version(fresh), k
+        solved, grid = len(solves) - 1, 6 - k  # progress is called after each solve, and once at the end
+        assert grid <= solved <= grid + 2 + REFINE_EVALUATIONS * refine, (k, solves)
+    # Rows of another grid are not taken: the run starts afresh.
+    other = copy.deepcopy(saved[2])
+    other[0]["values"] = [99.0, 99.0]
+    solves = []
+    assert _strip_version(run(copy.deepcopy(plan), progress=lambda d, t: solves.append(d), resume=other)) == (
+        _strip_version(fresh)
+    )
+    assert len(solves) - 1 >= 6

@@ -441,16 +441,30 @@ def estimate(checked: Checked, refine: bool) -> cost.Estimate:
     return cost.Estimate(one.solver_seconds * checked.units, kept.memory_mb)
 
 
-def run(request: dict, progress: Progress | None = None) -> dict:
+def run(
+    request: dict,
+    progress: Progress | None = None,
+    resume: list[dict] | None = None,
+    checkpoint: Callable[[list[dict]], None] | None = None,
+) -> dict:
     """Solve a hip_study request; the result per the contract. ``progress(done, total)``
-    counts variants solved (the baseline and the refinement's solves included)."""
+    counts variants solved (the baseline and the refinement's solves included).
+
+    ``checkpoint(rows)``, when given, is called after each variant of the grid with the
+    rows (``variants`` entries) solved so far; ``resume``, such rows from an earlier run
+    of the same request, are taken as they are instead of solved again (rows that do not
+    match the grid's values are ignored: the run starts afresh). The result is the same
+    as a run from the start: the baseline's and the best's complete results, which rows
+    do not hold, are solved again when their variant was resumed, and the refinement
+    runs again."""
     checked = checked_variants(request)
     study, builder, variants, meshes = checked.study, checked.builder, checked.variants, checked.meshes
     base, objective = study.base, study.objective
     base_key = builder.result_key(base)
     refine = objective is not None and objective.refine
     total = checked.units
-    done = 0
+    resumed = resumable(resume, variants)
+    done = len(resumed)
 
     def solve(req: HipRequest) -> dict:
         nonlocal done
@@ -461,18 +475,23 @@ def run(request: dict, progress: Progress | None = None) -> dict:
         return result
 
     entries, baseline, best_index, best_value, best_result = [], None, None, None, None
+    baseline_variant = None  # the first variant whose result is the baseline's
     for k, (values, req) in enumerate(variants):
-        result = solve(req)
-        entries.append(entry(values, result, objective))
-        if builder.result_key(req) == base_key and baseline is None:
-            baseline = result
+        result = None if k < len(resumed) else solve(req)
+        entries.append(resumed[k] if result is None else entry(values, result, objective))
+        if checkpoint is not None and result is not None:
+            checkpoint(entries)
+        if builder.result_key(req) == base_key and baseline_variant is None:
+            baseline, baseline_variant = result, k  # None when resumed: solved again below
         if objective is not None and entries[-1]["feasible"]:
-            value = _figure(result, objective.metric)
+            value = _row_figure(entries[-1], objective.metric)
             assert value is not None
             if _better(value, best_value, objective):
                 best_index, best_value, best_result = k, value, result
     if baseline is None:
-        baseline = solve(base)
+        baseline = solve(base if baseline_variant is None else variants[baseline_variant][1])
+    if best_index is not None and best_result is None:  # the best's row was resumed
+        best_result = baseline if best_index == baseline_variant else solve(variants[best_index][1])
 
     refined = refined_result = None
     if refine and best_index is not None:
@@ -501,6 +520,25 @@ def run(request: dict, progress: Progress | None = None) -> dict:
         "best_result": best_result,
         "refined_result": refined_result,
     }
+
+
+def resumable(rows: list[dict] | None, variants: list[tuple[tuple[float, ...], HipRequest]]) -> list[dict]:
+    """The rows of an earlier run that match this grid, in order: all of them, or none if
+    any row's values are not its variant's (a checkpoint of another grid)."""
+    rows = rows or []
+    if len(rows) > len(variants):
+        return []
+    for row, (values, _) in zip(rows, variants, strict=False):
+        if [float(v) for v in row.get("values", ())] != [float(v) for v in values]:
+            return []
+    return list(rows)
+
+
+def _row_figure(row: dict, name: str) -> float | None:
+    """A metric of a variant's row (``entry``): its summary's or its indices', as
+    ``_figure`` reads them from the complete result."""
+    value = row["summary"].get(name, row["indices"].get(name))
+    return None if value is None else float(value)
 
 
 def refinement(study: HipStudyRequest, builder: Variants, best: tuple[dict, dict], solve):

@@ -203,7 +203,8 @@ def test_a_computation_that_raises_fails_after_its_retries_and_the_worker_goes_o
             pass
         job = _job(settings, broken)
         assert job.status == "failed" and job.attempts == settings.max_attempts == 3
-        assert job.error.startswith("BadGzipFile"), job.error
+        assert job.error.startswith("the computation failed in the engine (Not a gzipped file"), job.error
+        assert "BadGzipFile" not in job.error  # told in words, not by its exception's class
         assert _job(settings, quick).status == "succeeded"
     finally:
         worker.computer.kill()
@@ -213,8 +214,11 @@ def test_time_limit_fails_the_job_after_its_retries_and_the_worker_goes_on(backe
     from service.worker import JobWorker
     from tests.service.conftest import fresh_settings
 
-    settings = fresh_settings(backend, tmp_path, job_timeout_seconds=0.3, retry_backoff_seconds=0.0, **ROOMY)
+    settings = fresh_settings(backend, tmp_path, retry_backoff_seconds=0.0, **ROOMY)
     slow, quick = _enqueue(settings, SLOW), _enqueue(settings, QUICK)
+    # Queued under a roomier limit (the door refuses what its estimate says cannot fit the
+    # 0.3 s): a job that outruns its limit all the same, as on a slower machine.
+    settings = settings.model_copy(update={"job_timeout_seconds": 0.3})
     worker = JobWorker(settings, "w")
     try:
         while worker.run_once():  # drain the queue: the retries and the other job
