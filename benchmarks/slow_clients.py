@@ -6,6 +6,10 @@
   On the old code 40 readers of a 52 MB result took the API from 365 to 1,381 MB.
 * ``heavy_submissions``: ``count`` concurrent submissions that each mesh a 99,000-element
   cap, and ``/healthz``'s latency meanwhile (old: 6.7-8.9 s, every 202 after 8-10 s).
+* ``admissions``: a thick layer's FE twin under DEA_MAX_FE_UNKNOWNS and the issue's
+  20 x 20 layer study, at the door (old: both accepted, and failed after three attempts).
+The fourth reproducer, a study resumed after its worker is killed, is
+``tests/service/test_study_resume.py`` (it kills a real worker).
 
 Usage: ``python benchmarks/slow_clients.py [--readers 40] [--megabytes 52] [--postgres URL]``
 (SQLite in a temporary folder unless ``--postgres``). Prints medians and peaks in MB.
@@ -16,6 +20,7 @@ from __future__ import annotations
 import argparse
 import concurrent.futures
 import gzip
+import json
 import os
 import socket
 import statistics
@@ -160,6 +165,45 @@ def heavy_submissions(base: str, count: int = 8) -> dict:
     }
 
 
+def thick_twin() -> dict:
+    """The typical hip with a 12 mm layer cross-checked in 6 element layers: 338,715
+    unknowns, under DEA_MAX_FE_UNKNOWNS (350,000), but about 4.8 GB by its fill (the
+    issue's thick-layer twins failed with MemoryError after three attempts)."""
+    from pathlib import Path
+
+    request = json.loads((Path(__file__).resolve().parents[1] / "examples" / "typical_hip_radiograph.json").read_text())
+    request["mesh"]["element_area_mm2"] = 4.0
+    request["cartilage"]["thickness_mm"] = 12.0
+    request["loads"]["frames"] = "peak"
+    request["cross_check"] = {"method": "fe", "layers": 6}
+    return request
+
+
+def long_study() -> dict:
+    """The issue's 2 KB study: the PAO plan on the layer over a 20 x 20 grid (about 15
+    minutes an attempt against the 600 s limit, on the code before)."""
+    from pathlib import Path
+
+    study = json.loads((Path(__file__).resolve().parents[1] / "examples" / "pao_plan.json").read_text())
+    study["base"]["cartilage"]["foundation"] = "layer"
+    study["vary"] = [
+        {"path": "geometry.correction.lateral_deg", "values": list(range(20))},
+        {"path": "geometry.correction.anterior_deg", "values": list(range(20))},
+    ]
+    return study
+
+
+def admissions(base: str) -> dict:
+    """The door's answer to the thick twin and the long study: status, field, seconds."""
+    report = {}
+    for name, body in (("thick twin", thick_twin()), ("20 x 20 layer study", long_study())):
+        started = time.monotonic()
+        answer = httpx.post(f"{base}/v1/jobs", json=body, timeout=60)
+        errors = answer.json().get("errors") or [{}]
+        report[name] = (answer.status_code, errors[0].get("field"), round(time.monotonic() - started, 2))
+    return report
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--readers", type=int, default=40)
@@ -178,6 +222,9 @@ def main() -> None:
             heavy = heavy_submissions(base)
             print("8 concurrent submissions of a 99,000-element cap:")
             for name, value in heavy.items():
+                print(f"  {name:22s} {value}")
+            print("admission (status, field, seconds):")
+            for name, value in admissions(base).items():
                 print(f"  {name:22s} {value}")
             print(f"API peak RSS (VmHWM) {process_rss_mb(server.pid, 'VmHWM'):.0f} MB")
         finally:
