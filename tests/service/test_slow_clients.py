@@ -145,3 +145,28 @@ def test_a_submission_that_meshes_a_large_surface_waits_for_a_heavy_work_slot(tm
             client.portal.call(gate.release)
         assert client.post("/v1/jobs", json=heavy).status_code == 202
         assert client.get("/v1/jobs").json()["items"].__len__() == 2  # the refused one stored nothing
+
+
+def test_a_result_deleted_while_it_is_sent_ends_its_stream_short_with_a_warning(tmp_path, caplog):
+    """The result is read a piece at a time, so a job deleted mid-download has no more
+    pieces: the stream ends short of its Content-Length (the client sees a cut body, not
+    a wrong one) and the log says why, without a traceback."""
+    import sqlite3
+
+    from service.migrate import upgrade
+    from service.settings import Settings
+
+    url = f"sqlite:///{tmp_path / 'cut.sqlite3'}"
+    settings = Settings(database_url=url, auth_mode="keyless")
+    upgrade(settings)
+    job_id = store_large_result(url, 4)
+    with TestClient(create_app(settings)) as client:
+        with client.stream("GET", f"/v1/jobs/{job_id}/result", headers={"accept-encoding": "gzip"}) as answer:
+            pieces = answer.iter_raw()
+            received = len(next(pieces))
+            with sqlite3.connect(tmp_path / "cut.sqlite3") as connection:
+                connection.execute("DELETE FROM jobs")
+            received += sum(len(piece) for piece in pieces)
+            assert received < int(answer.headers["content-length"])
+    cut = [r for r in caplog.records if "went away while it was being sent" in r.getMessage()]
+    assert len(cut) == 1 and cut[0].exc_info is None
