@@ -41,7 +41,7 @@ def run(
     ``progress(done, total)``, when given, is called after each load case (frame). A
     hip_contact finite-element cross-check whose estimated memory (``validate``'s
     ``estimate.fe_memory_mb``) is over ``fe_memory_limit_mb`` (default: what this process
-    may use, its address-space limit or else the machine's memory) is refused before
+    may use, its address-space limit or else the machine's available memory) is refused before
     anything is solved; raise the bound to run it anyway. A hip_study calls
     ``checkpoint(rows)`` after each variant of its grid, and takes ``resume`` (such rows
     from an earlier run of the same request) instead of solving them again: the result

@@ -367,7 +367,7 @@ def build_parser() -> tuple[argparse.ArgumentParser, argparse._SubParsersAction]
             type=float,
             metavar="MB",
             help="the memory a finite-element cross-check may be estimated to need (default: this process's "
-            "limit, else the machine's memory)",
+            "limit, else the machine's available memory)",
         )
     listing = commands.add_parser("activities", help="list the activity presets and their sources")
     listing.add_argument("--json", action="store_true", help="as JSON")

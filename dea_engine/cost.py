@@ -114,11 +114,15 @@ def with_fe(dea_part: Estimate, unknowns: int, layers: int) -> Estimate:
 
 def memory_limit_mb() -> float:
     """What this process may use (MB): its address-space limit where one is set (a
-    service's compute process, ``DEA_JOB_MEMORY_MB``), else the machine's memory."""
+    service's compute process, ``DEA_JOB_MEMORY_MB``), else the machine's memory that is
+    available now (``MemAvailable``: free, and the caches the kernel would give back)."""
     soft, _ = resource.getrlimit(resource.RLIMIT_AS)
     if soft != resource.RLIM_INFINITY:
         return soft / 2**20
-    for line in Path("/proc/meminfo").read_text().splitlines():
-        if line.startswith("MemTotal:"):
-            return int(line.split()[1]) / 1024
-    return float("inf")  # pragma: no cover - not Linux
+    try:
+        for line in Path("/proc/meminfo").read_text().splitlines():
+            if line.startswith("MemAvailable:"):
+                return int(line.split()[1]) / 1024
+    except OSError:  # pragma: no cover - not Linux: no bound but the caller's
+        pass
+    return float("inf")

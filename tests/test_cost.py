@@ -96,7 +96,7 @@ def test_validate_and_run_refuse_a_twin_that_cannot_fit_before_anything_is_solve
 
 def test_by_default_run_refuses_what_the_process_may_not_use():
     """``run`` with no bound given takes this process's address-space limit (as a
-    service's compute process has, DEA_JOB_MEMORY_MB), else the machine's memory."""
+    service's compute process has, DEA_JOB_MEMORY_MB), else the machine's available memory."""
     script = (
         "import json, resource, sys\n"
         "resource.setrlimit(resource.RLIMIT_AS, (3 * 2**30, resource.RLIM_INFINITY))\n"
@@ -114,7 +114,7 @@ def test_by_default_run_refuses_what_the_process_may_not_use():
     )
     assert done.returncode == 0, done.stderr[-2000:]
     assert done.stdout.startswith("cross_check.layers") and "3,072 MB may be used here" in done.stdout, done.stdout
-    assert cost.memory_limit_mb() > 3072  # this process: the machine's (24 GB here)
+    assert cost.memory_limit_mb() > 3072  # this process: the machine's available memory (of 24 GB here)
 
 
 def test_every_analysis_reports_an_estimate_that_grows_with_its_work():
