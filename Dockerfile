@@ -1,6 +1,6 @@
 # The DEA service: `dea serve` (API and 2 workers) on SQLite in /data, port 8000.
 # For PostgreSQL and workers on other machines, set DEA_DATABASE_URL and run
-# `dea worker` from the same image (see README, Deployment).
+# `dea worker` from the same image (see docs/service.md, Deployment).
 #
 # Build arguments (both optional):
 #   BASE        the base image, python:3.11-slim by default; any Debian-like image with

@@ -1,10 +1,11 @@
-"""The layers run one way (``../shared/STYLE.md``: scikit-fem's layers): the engine never
+"""The layers run one way (CONTRIBUTING.md, *Layers*; as scikit-fem keeps its own): the engine never
 imports the service, no module imports one that imports it back (through any chain, with
 function-level imports counted: a cycle deferred into a function is still a cycle), and
 no analysis borrows from a sibling analysis. Imports under ``if TYPE_CHECKING:`` are
 annotations only and are not counted. The graph is read from the source with ``ast``."""
 
 import ast
+import re
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -124,3 +125,27 @@ def test_a_study_stands_on_its_analysis_alone():
         assert not (_reachable(graph, study) & (set(ANALYSES) - {analysis})), f"{study} reaches another analysis"
         users = {m for m in graph if study in graph[m]}
         assert users <= {"dea_engine.api"}, f"{study} is imported from below: {users}"
+
+
+def _reaches(graph: dict[str, set[str]], start: str, goal: str) -> bool:
+    seen, todo = set(), [start]
+    while todo:
+        node = todo.pop()
+        if node == goal:
+            return True
+        if node not in seen:
+            seen.add(node)
+            todo.extend(graph.get(node, ()))
+    return False
+
+
+def test_the_architecture_s_arrows_are_the_import_graph_s():
+    """docs/architecture.md draws the house; each arrow it names is a dependency the
+    code has (direct or through other modules), so the drawing cannot drift unseen."""
+    text = (ROOT / "docs" / "architecture.md").read_text()
+    (block,) = re.findall(r"```arrows\n(.*?)```", text, re.S)
+    arrows = [tuple(part.strip() for part in line.split("->")) for line in block.splitlines() if line.strip()]
+    assert len(arrows) >= 10
+    graph = import_graph()
+    missing = [f"{a} -> {b}" for a, b in arrows if a not in graph or b not in graph or not _reaches(graph, a, b)]
+    assert missing == [], missing

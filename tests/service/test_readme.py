@@ -65,7 +65,8 @@ def test_the_readmes_curl_blocks_work_as_pasted(folder, live_server):
     assert summary, submitted
     stated = re.search(r"\{'peak_pressure_mpa': ([0-9.]+)\.\.\., 'peak_case': '([^']+)'", README)
     assert summary.group(1).startswith(stated.group(1)) and summary.group(2) == stated.group(2)
-    assert (folder / "map.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert (folder / "out" / "map.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"  # under out/, never the root
+    assert not (folder / "map.png").exists()
     preview = outputs[1].strip()
     assert f"It prints `{preview}`" in README  # what the README says it prints
     assert "Traceback" not in server.log()
@@ -90,3 +91,18 @@ def test_the_readmes_commands_work_as_pasted(folder, command):
     for word in shlex.split(command):
         if word.startswith("out/") and word.endswith((".json", ".glb")):
             assert (folder / word).stat().st_size > 0, word
+
+
+def test_the_readme_is_a_front_door_and_nothing_reads_the_team_s_shared_folder():
+    """Issue 23: the README is at most 150 lines (the rest lives in docs/, CHANGELOG.md
+    and CONTRIBUTING.md, each linked from it), and no file in the repository refers to
+    the team's shared folder beside the project, which a clone does not have."""
+    lines = README.splitlines()
+    assert len(lines) <= 150, len(lines)
+    for linked in ("docs/service.md", "docs/usage.md", "docs/benchmarks.md", "docs/architecture.md",
+                   "CHANGELOG.md", "CONTRIBUTING.md"):  # fmt: skip
+        assert f"({linked})" in README and (ROOT / linked).exists(), linked
+    tracked = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout.split()
+    shared = "../" + "shared"  # not spelled whole here, or this file would name it
+    naming = [p for p in tracked if (ROOT / p).is_file() and shared in (ROOT / p).read_text(errors="ignore")]
+    assert naming == [], naming
