@@ -5,6 +5,7 @@ import copy
 import json
 from pathlib import Path
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -92,7 +93,15 @@ def test_any_request_is_solved_or_refused_with_named_fields(request):
 @settings(max_examples=100, deadline=None, derandomize=True)
 @given(json_values)
 def test_not_even_a_request(value):
-    try:
+    """Any JSON value that is not a request is refused, naming where: the body (not an
+    object) or its ``analysis``. It was a test that passed whatever ``validate`` did with
+    a non-object (issue 23): now a validate that accepted one fails it."""
+    with pytest.raises(InputError) as refused:
         validate(value)
-    except InputError:
-        pass
+    problems = refused.value.problems
+    if not isinstance(value, dict):
+        assert [(p.field, "a request is a JSON object" in p.message) for p in problems] == [("", True)]
+    elif value.get("analysis") not in ("rbsm", "hip_contact", "hip_study"):
+        assert [(p.field, "unknown analysis" in p.message) for p in problems] == [("analysis", True)]
+    else:  # a known analysis with random fields: refused at them
+        assert problems and all(p.field and p.message for p in problems)
