@@ -39,9 +39,12 @@ def test_pressure_map_and_cycle_png(cycle_result):
     image = _image(pictures.pressure_map_png(cycle_result))
     assert image.shape[0] > 400 and image.shape[1] > 500
     assert np.std(image[..., :3]) > 0.1  # not blank: the map and its colour scale are drawn
-    _image(pictures.cycle_png(cycle_result))
+    cycle = _image(pictures.cycle_png(cycle_result))
+    assert np.std(cycle[..., :3]) > 0.05  # the curves and their axes, not a blank canvas
     label = cycle_result["cases"][3]["label"]
-    _image(pictures.pressure_map_png(cycle_result, label))
+    other = _image(pictures.pressure_map_png(cycle_result, label))
+    # Another case is another map (the pressures differ; it only decoded, before).
+    assert other.shape == image.shape and not np.array_equal(other, image)
     with pytest.raises(InputError):
         pictures.pressure_map_png(cycle_result, "no such case")
 

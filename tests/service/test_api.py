@@ -188,12 +188,34 @@ def test_a_finished_job_cannot_be_cancelled(client, settings):
 
 
 def test_pictures_of_a_result(client, settings):
+    """The service's pictures are the engine's of the stored result, the case asked for:
+    the PNG's pixels are those ``pressure_map_png`` draws for that case, and the GLB has
+    the result's faces with the case's pressures as colours (it only decoded, before)."""
+    import io
+
+    import matplotlib.image
+    import numpy as np
+    import trimesh
+
+    from dea_engine.hip.pictures import pressure_map_png
+
     job = client.post("/v1/jobs", json=SMALL).json()
     JobWorker(settings, "w").run_once()
+    result = client.get(f"/v1/jobs/{job['id']}/result").json()
     png = client.get(f"/v1/jobs/{job['id']}/result.png", params={"case": "axial"})
-    assert png.status_code == 200 and png.content[:4] == b"\x89PNG"
+    assert png.status_code == 200 and png.headers["content-type"] == "image/png"
+
+    def pixels(data: bytes) -> np.ndarray:
+        return matplotlib.image.imread(io.BytesIO(data), format="png")
+
+    drawn = pixels(png.content)
+    assert np.array_equal(drawn, pixels(pressure_map_png(result, "axial")))
+    assert np.std(drawn[..., :3]) > 0.05  # a map and its colour bar, not a blank canvas
     glb = client.get(f"/v1/jobs/{job['id']}/result.glb")
     assert glb.status_code == 200 and glb.content[:4] == b"glTF"
+    mesh = next(iter(trimesh.load(io.BytesIO(glb.content), file_type="glb").geometry.values()))
+    assert len(mesh.faces) == len(result["mesh"]["faces"])
+    assert len(np.unique(mesh.visual.vertex_colors[:, :3], axis=0)) > 5  # the pressures, not one colour
     assert client.get(f"/v1/jobs/{job['id']}/result.png", params={"case": "nope"}).status_code == 422
 
 
