@@ -70,12 +70,15 @@ def test_concurrent_claims_take_each_job_once(settings):
 
 
 def test_expired_lease_is_claimed_again_and_the_old_worker_is_fenced(settings):
+    """The lease is run out by the clock in the row, not by a 0.2 s sleep racing a loaded
+    machine (issue 23: the held-claim check failed whenever the claims were 0.2 s apart)."""
     (job_id,) = _enqueue(settings, 1)
     engine = make_engine(settings.database_url)
-    first = queue.claim(engine, "slow", lease_seconds=0.2)
+    first = queue.claim(engine, "slow", lease_seconds=60.0)
     assert first is not None and first.attempt == 1
     assert queue.claim(engine, "other", 60.0) is None  # held
-    time.sleep(0.3)
+    with engine.begin() as connection:  # its worker went silent: the lease ran out a second ago
+        connection.execute(update(Job).where(Job.id == job_id).values(lease_expires_at=time.time() - 1.0))
     second = queue.claim(engine, "fast", 60.0)
     assert second is not None and second.job_id == job_id and second.attempt == 2
     assert not queue.renew(engine, first, "slow", 60.0, 1, 1)  # fenced
