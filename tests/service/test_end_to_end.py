@@ -82,7 +82,8 @@ def test_a_finite_element_cross_check_runs_on_the_workers(server):
     """The FE twin is a job like any other: progress counts its two levels after the
     frame, the result carries it, and it is the engine's own result. One twice too large
     for DEA_MAX_FE_ELEMENTS is refused at the door, and so is one within it whose layer
-    has too many unknowns (DEA_MAX_FE_UNKNOWNS), or whose layers asked for give it too many."""
+    needs more memory than a job has (its estimate), or whose layers asked for do.
+    DEA_MAX_FE_UNKNOWNS alone: tests/service/test_estimates.py."""
     request = {**HIP, "loads": {**HIP["loads"], "frames": "peak"}, "mesh": {"element_area_mm2": 4.0}}
     request["cross_check"] = {"method": "fe"}
     response = httpx.post(f"{server}/v1/jobs", json=request)
@@ -105,16 +106,17 @@ def test_a_finite_element_cross_check_runs_on_the_workers(server):
     assert refused.status_code == 422
     assert refused.json()["errors"][0]["field"] == "cross_check", refused.json()
     # 5,900 elements pass DEA_MAX_FE_ELEMENTS, but their layer is two elements thick:
-    # 713,715 unknowns, which took 5.1 GB. Refused at the door by DEA_MAX_FE_UNKNOWNS.
+    # 713,715 unknowns, which took 5.1 GB. Refused at the door by its estimated memory
+    # (about 5.4 GB by its factor's fill) before DEA_MAX_FE_UNKNOWNS is reached.
     thick = httpx.post(f"{server}/v1/jobs", json={**request, "mesh": {"element_area_mm2": 0.62}})
     assert thick.status_code == 422
     error = thick.json()["errors"][0]
-    assert error["field"] == "cross_check" and "713715 unknowns" in error["message"], error
+    assert error["field"] == "cross_check" and "3,072 MB may be used here" in error["message"], error
     # The layers asked for count too: 7 through the typical hip's 2.66 mm, 390,825 unknowns.
     deep = httpx.post(f"{server}/v1/jobs", json={**request, "cross_check": {"method": "fe", "layers": 7}})
     assert deep.status_code == 422
     error = deep.json()["errors"][0]
-    assert error["field"] == "cross_check.layers" and "390825 unknowns" in error["message"], error
+    assert error["field"] == "cross_check.layers" and "3,072 MB may be used here" in error["message"], error
     assert "fewer layers" in error["message"], error
 
 

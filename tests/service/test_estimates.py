@@ -60,3 +60,19 @@ def test_a_twin_that_cannot_fit_the_job_s_memory_is_refused_at_its_layers(client
     fits = client.post("/v1/jobs", json=request)
     assert fits.status_code == 202, fits.text
     assert fits.json()["estimate"]["fe_memory_mb"] < 3072
+
+
+def test_dea_max_fe_unknowns_still_bounds_a_twin_that_fits_the_memory(backend, tmp_path):
+    """A twin the memory estimate admits (the typical hip's, about 1.8 GB) is still
+    refused above DEA_MAX_FE_UNKNOWNS, an operator's explicit bound: here 200,000 against
+    its 270,981, named in the message."""
+    settings = fresh_settings(backend, tmp_path, auth_mode="keyless", max_fe_unknowns=200_000)
+    request = json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text())
+    request["loads"]["frames"] = "peak"
+    request["cross_check"] = {"method": "fe"}
+    with TestClient(create_app(settings)) as client:
+        answer = client.post("/v1/jobs", json=request)
+    assert answer.status_code == 422, answer.text
+    problem = answer.json()["errors"][0]
+    assert problem["field"] == "cross_check" and "270981 unknowns" in problem["message"], problem
+    assert "DEA_MAX_FE_UNKNOWNS" in problem["message"]
