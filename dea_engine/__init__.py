@@ -7,6 +7,10 @@ The one door for scripts is ``run(request) -> result``, speaking ``CONTRACT.md``
 stages behind it are, in pipeline order: ``schemas`` (the request contract) ->
 ``kinematics`` (seed eq. 1–5, 20–22) -> ``laws`` and ``springs`` (eq. 10–19, 26–29) ->
 ``solver`` (eq. 23–31 with contact iteration) -> ``results``.
+
+The public modules, which the service and scripts may import, are ``PUBLIC_MODULES``;
+everything else is the engine's inside and may change (``tests/test_layers.py`` holds
+the service to this).
 """
 
 from typing import TYPE_CHECKING
@@ -16,6 +20,20 @@ from .version import __version__
 
 if TYPE_CHECKING:
     from .api import meshing_estimate, run, validate
+
+#: What the engine offers outside itself: the doors (``api``: run, validate, preview,
+#: activities; ``cli``), the contract (``schemas``, ``result_schemas``, ``errors``), the
+#: outputs wing (``outputs``: render) and the cost model (``cost``).
+PUBLIC_MODULES = (
+    "dea_engine",
+    "dea_engine.api",
+    "dea_engine.cli",
+    "dea_engine.cost",
+    "dea_engine.errors",
+    "dea_engine.outputs",
+    "dea_engine.result_schemas",
+    "dea_engine.schemas",
+)
 
 __all__ = ["FieldProblem", "InputError", "__version__", "meshing_estimate", "run", "validate"]
 

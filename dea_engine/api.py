@@ -97,3 +97,18 @@ def meshing_estimate(request: dict) -> int:
         return rbsm.count_springs(request)
     except InputError:
         return 0
+
+
+def preview(geometry, element_area_mm2: float, max_elements: int | None = None) -> dict:
+    """A hip geometry's articular surface described without solving (side, fitted head,
+    CE angle, areas, element count, warnings; ``hip.analysis.preview``): what a front-end
+    shows while a clinician digitises. ``geometry``: a contract ``HipGeometry`` model."""
+    return hip.preview(geometry, element_area_mm2, max_elements)
+
+
+def activities() -> list[dict]:
+    """The activity presets a hip request can name, which of their numbers are measured
+    (with their source) and which assumed (``hip.loads.describe_activities``)."""
+    from .hip.loads import describe_activities
+
+    return describe_activities()

@@ -41,3 +41,9 @@ def json_path(parts: Sequence[str | int]) -> str:
         else:
             out += f".{part}" if out else str(part)
     return out
+
+
+class NothingToDraw(Exception):
+    """A result that has no picture or export of the kind asked for: not a hip result, no
+    case that converged, a study member it does not have, no converged cross-check. The
+    result's state, not the caller's mistake (the service answers 409)."""

@@ -19,7 +19,7 @@ from matplotlib.figure import Figure
 from dea_engine import run
 from dea_engine.hip.analysis import articulation_for
 from dea_engine.hip.indices import PLANE_INDICES, opening_axis, plane_index, rim_edges
-from dea_engine.hip.pictures import pressure_map_png, study_png
+from dea_engine.outputs.pictures import pressure_map_png, study_png
 from dea_engine.schemas import HipRequest, parse
 
 ROOT = Path(__file__).resolve().parents[1]

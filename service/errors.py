@@ -15,7 +15,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.routing import Match
 
 from dea_engine import InputError
-from dea_engine.errors import json_path
+from dea_engine.errors import NothingToDraw, json_path
 from dea_engine.schemas import describe_error, field_path
 
 from . import jobs
@@ -113,6 +113,10 @@ async def _conflict(_request: Request, exc: jobs.Conflict) -> JSONResponse:
     return problem(409, "Conflict", str(exc))
 
 
+async def _nothing_to_draw(_request: Request, exc: NothingToDraw) -> JSONResponse:
+    return problem(409, "Conflict", str(exc))
+
+
 async def _busy(_request: Request, _exc: Busy) -> JSONResponse:
     return busy_response()
 
@@ -134,6 +138,7 @@ def install_error_handlers(app: FastAPI) -> None:
     app.add_exception_handler(InputError, _bad_input)
     app.add_exception_handler(jobs.NotFound, _not_found)
     app.add_exception_handler(jobs.Conflict, _conflict)
+    app.add_exception_handler(NothingToDraw, _nothing_to_draw)
     app.add_exception_handler(Busy, _busy)
     app.add_exception_handler(DBAPIError, _database_down)
     app.add_exception_handler(StarletteHTTPException, _http)

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from dea_engine import run
-from dea_engine.hip.exports import frames_binary, read_frames, vtp_bytes
+from dea_engine.outputs.exports import frames_binary, read_frames, vtp_bytes
 
 ROOT = Path(__file__).resolve().parents[1]
 TYPICAL = json.loads((ROOT / "examples" / "typical_hip_radiograph.json").read_text())

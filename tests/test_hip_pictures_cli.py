@@ -11,8 +11,9 @@ import numpy as np
 import pytest
 import trimesh
 
-from dea_engine import InputError, run
-from dea_engine.hip import pictures
+from dea_engine import InputError, outputs, run
+from dea_engine.errors import NothingToDraw
+from dea_engine.outputs import pictures
 
 ROOT = Path(__file__).resolve().parents[1]
 CAP = {"kind": "spherical_cap", "radius_mm": 25.0, "axis": [-0.28, 0.62, -0.74], "half_angle_deg": 85.0}
@@ -182,10 +183,12 @@ def test_study_grid_marks_the_best_and_the_infeasible():
     one_axis["variants"] = [v | {"values": v["values"][:1]} for v in one_axis["variants"] if v["values"][1] == 10]
     one_axis["best"] = {"variant": 5, "values": [25.0]}
     _image(pictures.study_png(one_axis))
-    assert pictures.study_member(study, "baseline") is study["baseline"]
+    assert outputs.study_member(study, "baseline") is study["baseline"]
+    with pytest.raises(NothingToDraw, match="not refined"):  # the study's state, not the caller's mistake
+        outputs.study_member(study, "refined")
     with pytest.raises(InputError) as error:
-        pictures.study_member(study, "refined")
-    assert error.value.problems[0].field == "variant" and "not refined" in error.value.problems[0].message
+        outputs.study_member(study, "worst")
+    assert error.value.problems[0].field == "variant"
 
 
 def test_cli_solves_a_study_prints_its_table_and_draws_its_members(tmp_path):
@@ -208,7 +211,7 @@ def test_cli_solves_a_study_prints_its_table_and_draws_its_members(tmp_path):
 def test_maps_explain_themselves(cycle_result):
     """No contact is grey, not the colour of low pressure; the title says side, activity
     and patient reference; file names carry no stray characters."""
-    from dea_engine.cli import _safe
+    from dea_engine.outputs.files import _safe
 
     peak = next(c for c in cycle_result["cases"] if c["label"] == cycle_result["summary"]["peak_case"])
     assert 0 < peak["contact_area_percent"] < 100  # partly in contact: both kinds of element drawn

@@ -149,3 +149,20 @@ def test_the_architecture_s_arrows_are_the_import_graph_s():
     graph = import_graph()
     missing = [f"{a} -> {b}" for a, b in arrows if a not in graph or b not in graph or not _reaches(graph, a, b)]
     assert missing == [], missing
+
+
+def test_the_service_imports_only_the_engine_s_public_modules():
+    """Issue 23: the service reached into ``hip.analysis``, ``hip.loads``, ``hip.pictures``
+    and ``hip.exports``. It may import only ``dea_engine.PUBLIC_MODULES``, so that the
+    engine's inside can change without the service noticing."""
+    from dea_engine import PUBLIC_MODULES
+
+    graph = import_graph()
+    reached = sorted(
+        f"{name} -> {target}"
+        for name, targets in graph.items()
+        if name.startswith("service")
+        for target in targets
+        if target.startswith("dea_engine") and target not in PUBLIC_MODULES
+    )
+    assert reached == [], reached

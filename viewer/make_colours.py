@@ -1,5 +1,5 @@
 """Write src/turbo.js: matplotlib's turbo colour map as 256 RGB bytes, so that the viewer
-colours a pressure exactly as the PNG maps do (dea_engine/hip/pictures.py, COLORMAP).
+colours a pressure exactly as the PNG maps do (dea_engine/outputs/pictures.py, COLORMAP).
 
     ../.venv/bin/python make_colours.py
 """
@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib import colormaps
 
-from dea_engine.hip.pictures import COLORMAP, NO_CONTACT
+from dea_engine.outputs.pictures import COLORMAP, NO_CONTACT
 
 table = (colormaps[COLORMAP](np.linspace(0.0, 1.0, 256))[:, :3] * 255).round().astype(int)
 grey = [int(NO_CONTACT[i : i + 2], 16) for i in (1, 3, 5)]

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from fastapi import APIRouter
 
-from dea_engine.hip.loads import describe_activities
+from dea_engine.api import activities
 
 from ..dependencies import ClientDep
 from ..errors import ERRORS
@@ -15,4 +15,4 @@ router = APIRouter(prefix="/v1/activities", tags=["activities"])
 @router.get("", responses=ERRORS)
 def list_activities(_client: ClientDep) -> list[dict]:
     """The activity presets, which of their numbers are measured and which assumed."""
-    return describe_activities()
+    return activities()

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from fastapi import APIRouter
 
-from dea_engine.hip.analysis import preview
+from dea_engine.api import preview
 
 from ..dependencies import ClientDep, SettingsDep
 from ..errors import ERRORS

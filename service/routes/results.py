@@ -8,7 +8,6 @@ from typing import Annotated, Literal
 from fastapi import APIRouter, Query, Request, Response
 from fastapi.responses import StreamingResponse
 
-from dea_engine import InputError
 from dea_engine.result_schemas import ContractResult
 
 from .. import jobs
@@ -81,20 +80,7 @@ def get_result_png(
     """A hip case's pressure map (the peak case unless ``case`` names one); a study's
     grid, or with ``variant`` the pressure map of its baseline, best or refined result;
     with ``compare=fe``, a cross-checked result's DEA and FE maps on one scale."""
-    from dea_engine.hip.pictures import cross_check_png, pressure_map_png, study_png  # matplotlib: when first drawn
-
-    result, reference = _drawable_result(database, settings, job_id, client_id, variant)
-    if compare == "fe":
-        if (result.get("cross_check") or {}).get("status") != "converged":
-            raise jobs.Conflict(
-                "compare=fe draws a result's finite-element cross-check; this one has none that converged "
-                '(a hip_contact request with "cross_check": {"method": "fe"} makes one)'
-            )
-        return spooled(cross_check_png(result, reference=reference), "image/png")
-    if result["analysis"] == "hip_study":
-        return spooled(study_png(result), "image/png")
-    _require_a_converged_case(result)
-    return spooled(pressure_map_png(result, case, reference=reference), "image/png")
+    return _rendered(database, settings, job_id, client_id, "png", case=case, variant=variant, compare=compare)
 
 
 @router.get(
@@ -112,11 +98,7 @@ def get_result_glb(
 ) -> Response:
     """The acetabulum with a case's pressure as vertex colours (binary glTF); for a
     study, its ``variant``'s (default: the best, else the baseline)."""
-    from dea_engine.hip.pictures import pressure_glb
-
-    result, _ = _drawable_result(database, settings, job_id, client_id, variant, whole_study=False)
-    _require_a_converged_case(result)
-    return spooled(pressure_glb(result, case), "model/gltf-binary")
+    return _rendered(database, settings, job_id, client_id, "glb", case=case, variant=variant)
 
 
 @router.get(
@@ -131,7 +113,7 @@ def get_result_glb(
             "peaks, summary, indices), zero padding to 4 bytes, then the arrays (float32 vertices_mm, uint32 "
             "faces, uint8 regions, float32 pressure_mpa frames x elements with NaN where a frame has no "
             "equilibrium, float32 exposure_mpa_s when present), each at a multiple of 4 bytes. See "
-            "dea_engine/hip/exports.py",
+            "dea_engine/outputs/exports.py",
         ),
         409: NOT_DRAWN,
     },
@@ -141,10 +123,7 @@ def get_result_frames(
 ) -> Response:
     """Every frame's pressure map, compact (float32), for a viewer that animates the
     cycle; for a study, its ``variant``'s (default: the best, else the baseline)."""
-    from dea_engine.hip.exports import frames_binary
-
-    result, _ = _drawable_result(database, settings, job_id, client_id, variant, whole_study=False)
-    return spooled(frames_binary(result), "application/octet-stream")
+    return _rendered(database, settings, job_id, client_id, "frames", variant=variant)
 
 
 @router.get(
@@ -158,56 +137,38 @@ def get_result_vtp(
     """The acetabular surface with one cell array per frame (``pressure_mpa_000`` ...),
     the regions, the exposure and the cycle percentages, as VTK XML PolyData for ParaView;
     for a study, its ``variant``'s (default: the best, else the baseline)."""
-    from dea_engine.hip.exports import vtp_bytes
-
-    result, _ = _drawable_result(database, settings, job_id, client_id, variant, whole_study=False)
     disposition = {"Content-Disposition": f'attachment; filename="{job_id}.vtp"'}
-    return spooled(vtp_bytes(result), "application/vnd.vtk+xml", disposition)
+    return _rendered(database, settings, job_id, client_id, "vtp", variant=variant, headers=disposition)
 
 
-def _require_a_converged_case(result: dict) -> None:
-    """A picture of a case needs one with pressures: without one it is the result's state
-    (a 409), not the client's mistake (the exports, VTP and frames, still serve the mesh)."""
-    if not any(case["status"] == "converged" for case in result["cases"]):
-        raise jobs.Conflict("no case of this result converged: there is no pressure map to draw")
-
-
-def _drawable_result(
+def _rendered(
     database: Database,
     settings: Settings,
     job_id: str,
     client_id: str | None,
-    variant: str | None = None,
-    whole_study: bool = True,
-) -> tuple[dict, str | None]:
-    """The stored hip result (or, with ``variant``, that member of a study; without one
-    and not ``whole_study``, the study's best, else its baseline), if it is small enough
-    to draw here, and the job's patient reference, read in a transaction of their own
-    (drawing takes none)."""
-    from dea_engine.hip.pictures import study_member
+    fmt: str,
+    headers: dict[str, str] | None = None,
+    **options: str | None,
+) -> Response:
+    """The stored hip result's ``fmt`` output (``dea_engine.outputs.render``, which says
+    what can be drawn: ``NothingToDraw`` is a 409), if what it draws is small enough to
+    draw here (``DEA_MAX_PICTURE_ELEMENTS``), spooled to the client. The result and the
+    job's patient reference are read in a transaction of their own (drawing takes none)."""
+    from dea_engine import outputs  # matplotlib and the exports: when first drawn
 
     with database.reading() as s:
         blob = jobs.result_blob(s, job_id, client_id)
         reference = jobs.get(s, job_id, client_id).patient_ref
     result = unpack(blob)
-    if result.get("analysis") not in ("hip_contact", "hip_study"):
-        raise jobs.Conflict("pictures are drawn for hip_contact and hip_study results only")
-    if variant is not None and result["analysis"] != "hip_study":
-        raise jobs.Conflict("variant= names a member of a hip_study; this is a hip_contact result")
-    if result["analysis"] == "hip_study":
-        if variant is None and whole_study:
-            return result, reference  # the grid's picture: one marker a variant, no mesh
-        try:
-            result = study_member(result, variant or ("best" if result["best_result"] else "baseline"))
-        except InputError as exc:  # the study has no such member: its state, not the client's mistake
-            raise jobs.Conflict(exc.problems[0].message) from None
-    elements = len(result["mesh"]["faces"])
+    drawn = outputs.subject(result, fmt, variant=options.get("variant"), compare=options.get("compare"))
+    elements = len(drawn["mesh"]["faces"]) if "mesh" in drawn else 0
     if elements > settings.max_picture_elements:
         raise jobs.Conflict(
             f"this result has {elements} elements; the service draws at most {settings.max_picture_elements} "
             "(DEA_MAX_PICTURE_ELEMENTS): fetch the result and draw it with `dea solve --png`"
         )
-    return result, reference
+    content = outputs.render(result, fmt, reference=reference, **options)
+    return spooled(content, outputs.MEDIA_TYPES[fmt], headers)
 
 
 def accepts_gzip(accept_encoding: str) -> bool:

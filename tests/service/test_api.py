@@ -197,7 +197,7 @@ def test_pictures_of_a_result(client, settings):
     import numpy as np
     import trimesh
 
-    from dea_engine.hip.pictures import pressure_map_png
+    from dea_engine.outputs.pictures import pressure_map_png
 
     job = client.post("/v1/jobs", json=SMALL).json()
     JobWorker(settings, "w").run_once()

@@ -8,7 +8,7 @@ import concurrent.futures
 import pytest
 from fastapi.testclient import TestClient
 
-import dea_engine.hip.pictures
+import dea_engine.outputs.pictures
 from service.app import create_app
 from service.auth import create_key
 from service.db import make_engine, session_factory, transaction
@@ -93,7 +93,7 @@ def test_an_unexpected_error_is_a_500_problem_with_the_private_headers(settings,
         def broken(*_args, **_kwargs):
             raise RuntimeError("a bug")
 
-        monkeypatch.setattr(dea_engine.hip.pictures, "pressure_map_png", broken)
+        monkeypatch.setattr(dea_engine.outputs.pictures, "pressure_map_png", broken)
         response = client.get(f"/v1/jobs/{job}/result.png")
         assert response.status_code == 500 and response.headers["content-type"] == "application/problem+json"
         assert (

@@ -123,7 +123,7 @@ def test_a_finite_element_cross_check_runs_on_the_workers(server):
 def test_the_viewers_frames_and_the_vtk_file_of_a_live_job(server):
     """The typical hip's cycle as the viewer's frames (under 2 MB, every pressure to
     float32) and as a VTK file; a study's best member the same way."""
-    from dea_engine.hip.exports import read_frames
+    from dea_engine.outputs.exports import read_frames
 
     job = wait_for(server, httpx.post(f"{server}/v1/jobs", json=HIP).json()["id"])
     started = time.perf_counter()

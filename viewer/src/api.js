@@ -50,7 +50,7 @@ export const api = {
     ),
 };
 
-// The frames payload (dea_engine/hip/exports.py): "DEAF", uint32 header length, JSON
+// The frames payload (dea_engine/outputs/exports.py): "DEAF", uint32 header length, JSON
 // header, padding to 4 bytes, then the arrays at their offsets.
 export function readFrames(buffer) {
   const bytes = new Uint8Array(buffer);

@@ -1,4 +1,5 @@
-"""Pictures of a hip_contact result: a pressure map per case, a cycle plot, a GLB model.
+"""Pictures of a hip result: a pressure map per case, a cycle plot, a GLB model, a study's grid.
+What may be drawn of a result is decided in ``dea_engine.outputs`` (``render``).
 
 Every function takes the contract result (a dict), so that a stored result can be drawn
 again without solving. matplotlib's object API (``Figure`` + Agg canvas) keeps it free
@@ -25,7 +26,7 @@ from matplotlib.patches import Patch
 from numpy.typing import NDArray
 
 from ..errors import InputError
-from .meshing import frame_from_axis
+from ..hip.meshing import frame_from_axis
 
 FloatArray = NDArray[np.float64]
 COLORMAP = "turbo"
@@ -296,24 +297,8 @@ def pressure_glb(result: dict, label: str | None = None) -> bytes:
 
 # ---------------------------------------------------------------- studies
 
+
 #: What ``variant=`` may name in a study's pictures, and the result each one is.
-STUDY_MEMBERS = {"baseline": "baseline", "best": "best_result", "refined": "refined_result"}
-
-
-def study_member(result: dict, variant: str) -> dict:
-    """The complete hip_contact result of a study's ``baseline``, ``best`` or ``refined``."""
-    if variant not in STUDY_MEMBERS:
-        raise InputError.at("variant", f"{variant!r} is not one of {sorted(STUDY_MEMBERS)}")
-    member = result.get(STUDY_MEMBERS[variant])
-    if member is None:
-        why = {
-            "best": "the study has no best variant (no objective, or no feasible variant)",
-            "refined": "the study was not refined, or its refinement found nothing better than the grid's best",
-        }.get(variant, "")
-        raise InputError.at("variant", why)
-    return member
-
-
 def study_png(result: dict) -> bytes:
     """PNG of a study's objective (or, without one, the peak pressure) over its grid: a
     heat map over the first two axes, or a line over a single one. Infeasible variants

@@ -40,7 +40,7 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 from numpy.typing import NDArray
 
-from .geometry import REGIONS
+from ..hip.geometry import REGIONS
 
 MAGIC = b"DEAF"
 FRAMES_VERSION = 1

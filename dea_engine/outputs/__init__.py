@@ -1,0 +1,141 @@
+"""The outputs wing: every picture, export and text summary of a contract result, behind
+one door, ``render(result, fmt, ...)``, which also owns the rules of what can be drawn.
+
+``fmt`` is one of ``FORMATS``: ``png`` (a hip case's pressure map; a study's grid without
+a ``variant``; with ``compare="fe"`` the DEA beside its finite-element twin), ``glb``
+(the acetabulum with a case's pressure as vertex colours), ``cycle.png`` (a cycle's
+plot), ``frames`` (every frame's pressure, compact, for a viewer) and ``vtp`` (VTK XML
+PolyData). A result with nothing of that kind raises ``NothingToDraw`` (the service:
+409); a ``case`` the result does not have is an ``InputError`` at ``case``. The command
+line (``dea solve --png``) and the service's routes are thin callers of this module;
+``summaries`` holds the text summaries, ``files`` the command line's files.
+
+The model is trimesh's ``exchange/export.py``: a table of formats, one entry point.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from ..errors import InputError, NothingToDraw
+
+#: A study's complete hip results, by the name a caller gives them (``variant=``).
+STUDY_MEMBERS = {"baseline": "baseline", "best": "best_result", "refined": "refined_result"}
+
+MEDIA_TYPES = {
+    "png": "image/png",
+    "cycle.png": "image/png",
+    "glb": "model/gltf-binary",
+    "frames": "application/octet-stream",
+    "vtp": "application/vnd.vtk+xml",
+}
+FORMATS = tuple(MEDIA_TYPES)
+
+
+def render(
+    result: dict,
+    fmt: str,
+    *,
+    case: str | None = None,
+    variant: str | None = None,
+    compare: str | None = None,
+    reference: str | None = None,
+) -> bytes:
+    """The ``fmt`` output of a contract result (bytes). ``case``: a case label (default:
+    the peak); ``variant``: a study's ``baseline``, ``best`` or ``refined`` (default: the
+    grid for ``png``, else the best, else the baseline); ``compare="fe"``: the DEA and its
+    finite-element twin; ``reference``: the patient's reference, printed on maps.
+    ``NothingToDraw`` when the result has nothing of that kind."""
+    if fmt not in MEDIA_TYPES:
+        raise InputError.at("format", f"{fmt!r} is not one of {list(FORMATS)}")
+    drawn = subject(result, fmt, variant=variant, compare=compare)
+    return _RENDERERS[fmt](drawn, case, compare, reference)
+
+
+def subject(result: dict, fmt: str, *, variant: str | None = None, compare: str | None = None) -> dict:
+    """The result that ``render`` draws for these arguments: the hip result itself, a
+    study's member, or the study (its grid); ``NothingToDraw`` as ``render`` raises it."""
+    if result.get("analysis") not in ("hip_contact", "hip_study"):
+        raise NothingToDraw("pictures are drawn for hip_contact and hip_study results only")
+    if variant is not None and result["analysis"] != "hip_study":
+        raise NothingToDraw("variant= names a member of a hip_study; this is a hip_contact result")
+    if result["analysis"] == "hip_study":
+        if fmt == "png" and variant is None and compare is None:
+            return result  # the grid: one marker a variant, no mesh
+        result = study_member(result, variant or default_variant(result))
+    if compare == "fe":
+        if fmt != "png":
+            raise InputError.at("compare", "compare=fe is drawn as a PNG")
+        if (result.get("cross_check") or {}).get("status") != "converged":
+            raise NothingToDraw(
+                "compare=fe draws a result's finite-element cross-check; this one has none that converged "
+                '(a hip_contact request with "cross_check": {"method": "fe"} makes one)'
+            )
+    elif fmt in ("png", "glb", "cycle.png") and not any(c["status"] == "converged" for c in result["cases"]):
+        raise NothingToDraw("no case of this result converged: there is no pressure map to draw")
+    return result
+
+
+def default_variant(study: dict) -> str:
+    """The member drawn when none is named: the best, else the baseline."""
+    return "best" if study["best_result"] else "baseline"
+
+
+def study_member(result: dict, variant: str) -> dict:
+    """The complete hip_contact result of a study's ``baseline``, ``best`` or ``refined``:
+    ``InputError`` at ``variant`` for another name, ``NothingToDraw`` for a member this
+    study does not have."""
+    if variant not in STUDY_MEMBERS:
+        raise InputError.at("variant", f"{variant!r} is not one of {sorted(STUDY_MEMBERS)}")
+    member = result.get(STUDY_MEMBERS[variant])
+    if member is None:
+        raise NothingToDraw(
+            {
+                "best": "the study has no best variant (no objective, or no feasible variant)",
+                "refined": "the study was not refined, or its refinement found nothing better than the grid's best",
+            }.get(variant, f"the study has no {variant} result")
+        )
+    return member
+
+
+def _png(result: dict, case: str | None, compare: str | None, reference: str | None) -> bytes:
+    from . import pictures  # matplotlib loads with the first picture, not with the engine
+
+    if compare == "fe":
+        return pictures.cross_check_png(result, reference=reference)
+    if result["analysis"] == "hip_study":
+        return pictures.study_png(result)
+    return pictures.pressure_map_png(result, case, reference=reference)
+
+
+def _glb(result: dict, case: str | None, _compare, _reference) -> bytes:
+    from . import pictures
+
+    return pictures.pressure_glb(result, case)
+
+
+def _cycle(result: dict, _case, _compare, _reference) -> bytes:
+    from . import pictures
+
+    return pictures.cycle_png(result)
+
+
+def _frames(result: dict, _case, _compare, _reference) -> bytes:
+    from .exports import frames_binary
+
+    return frames_binary(result)
+
+
+def _vtp(result: dict, _case, _compare, _reference) -> bytes:
+    from .exports import vtp_bytes
+
+    return vtp_bytes(result)
+
+
+_RENDERERS: dict[str, Callable[[dict, str | None, str | None, str | None], bytes]] = {
+    "png": _png,
+    "cycle.png": _cycle,
+    "glb": _glb,
+    "frames": _frames,
+    "vtp": _vtp,
+}
