@@ -16,6 +16,7 @@ from . import constants
 from .errors import FieldProblem, InputError
 from .kinematics import dofs_per_body
 from .laws import CartilageLaw, cartilage_law, elastic_layer_moduli
+from .model import InterfaceGeometry, RbsmModel
 from .results import rbsm_result
 from .schemas import Interface, NormalSprings, RbsmRequest, ShearSprings, parse
 from .solver import SolverOptions, SpringSystem, solve
@@ -26,45 +27,6 @@ IntArray = NDArray[np.intp]
 
 #: Below this length a normal is taken to be zero (it has no direction).
 ZERO_NORMAL_LENGTH = 1e-12
-
-
-@dataclass(frozen=True, eq=False)
-class InterfaceGeometry:
-    """What the results need of an interface: (n, d) points and unit normals, (n,) areas."""
-
-    name: str
-    first: int
-    second: int
-    points_mm: FloatArray
-    normals: FloatArray
-    areas_mm2: FloatArray
-    zones: tuple[tuple[str, IntArray], ...]
-    strain_is_physical: bool  # False where a stiffness was given directly (h is nominal)
-
-
-@dataclass(frozen=True, eq=False)
-class RbsmModel:
-    """A checked rbsm request as arrays.
-
-    body_names : (b,) ; fixed : (b,) bool ; centroids_mm : (b, d)
-    body_columns : per body, its free-DOF indices, or None when fixed
-    loads : (cases, dof_count) generalised loads, N and N·mm ; load_labels : (cases,)
-    """
-
-    dimension: int
-    body_names: tuple[str, ...]
-    fixed: NDArray[np.bool_]
-    centroids_mm: FloatArray
-    body_columns: tuple[IntArray | None, ...]
-    interfaces: tuple[InterfaceGeometry, ...]
-    system: SpringSystem
-    loads: FloatArray
-    load_labels: tuple[str, ...]
-    load_points_mm: FloatArray
-    load_bodies: IntArray
-    load_forces_n: FloatArray
-    load_moments_nmm: FloatArray
-    options: SolverOptions
 
 
 def normal_law(spec: NormalSprings) -> tuple[CartilageLaw, float]:

@@ -7,19 +7,15 @@ solver used), summed on every free body against the load it carries.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 import numpy as np
 from numpy.typing import NDArray
 
 from . import constants
 from .kinematics import cross, point_displacements, tangent_basis
+from .model import RbsmModel
 from .solver import Solution
 from .springs import GroupState
 from .version import __version__
-
-if TYPE_CHECKING:  # the model is built by rbsm, which returns through this module
-    from .rbsm import RbsmModel
 
 FloatArray = NDArray[np.float64]
 

@@ -1,8 +1,9 @@
 """The layers run one way (CONTRIBUTING.md, *Layers*; as scikit-fem keeps its own): the engine never
 imports the service, no module imports one that imports it back (through any chain, with
 function-level imports counted: a cycle deferred into a function is still a cycle), and
-no analysis borrows from a sibling analysis. Imports under ``if TYPE_CHECKING:`` are
-annotations only and are not counted. The graph is read from the source with ``ast``."""
+no analysis borrows from a sibling analysis. Imports under ``if TYPE_CHECKING:`` count
+too (issue 23: two knots hid there, ``results`` <-> ``rbsm`` and ``hip.results`` <->
+``hip.analysis``; the types now live below both). The graph is read with ``ast``."""
 
 import ast
 import re
@@ -26,27 +27,14 @@ def _modules() -> dict[str, Path]:
     return found
 
 
-def _type_checking_only(tree: ast.AST) -> set[int]:
-    """Line numbers of imports inside ``if TYPE_CHECKING:`` blocks."""
-    lines = set()
-    for node in ast.walk(tree):
-        if isinstance(node, ast.If) and getattr(node.test, "id", getattr(node.test, "attr", None)) == "TYPE_CHECKING":
-            for inner in node.body:
-                lines.update(range(inner.lineno, (inner.end_lineno or inner.lineno) + 1))
-    return lines
-
-
 def import_graph() -> dict[str, set[str]]:
     """module -> the project modules it imports (at any depth of its code)."""
     modules = _modules()
     graph: dict[str, set[str]] = {name: set() for name in modules}
     for name, path in modules.items():
         tree = ast.parse(path.read_text(encoding="utf-8"))
-        skip = _type_checking_only(tree)
         package = name if path.name == "__init__.py" else name.rpartition(".")[0]
         for node in ast.walk(tree):
-            if getattr(node, "lineno", None) in skip:
-                continue
             if isinstance(node, ast.Import):
                 graph[name] |= {a.name for a in node.names if a.name in modules}
             elif isinstance(node, ast.ImportFrom):

@@ -13,8 +13,6 @@ previous frame's solution.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 from numpy.typing import NDArray
 
@@ -56,30 +54,10 @@ from .geometry import (
     radiograph_articulation,
 )
 from .indices import coverage_indices
+from .loads import Frames
 from .results import hip_result
 
 FloatArray = NDArray[np.float64]
-
-
-@dataclass(frozen=True, eq=False)
-class Frames:
-    """The load cases to solve: labels, (k, 3) forces on the acetabulum (N), and for an
-    activity the cycle percent, body weight and posture of each."""
-
-    labels: tuple[str, ...]
-    forces_n: FloatArray
-    cycle_percent: FloatArray | None
-    body_weight_n: float | None
-    posture_deg: FloatArray | None
-    posture_assumed: bool
-    activity: str | None
-    cycle_duration_s: float | None = None
-    cycle_duration_assumed: bool = False
-
-    @property
-    def is_cycle(self) -> bool:
-        """A whole activity cycle (its frames span time: exposure can be integrated)."""
-        return self.cycle_duration_s is not None and len(self.labels) > 1
 
 
 def articulation_for(request: HipRequest) -> Articulation:

@@ -36,6 +36,28 @@ from numpy.typing import NDArray
 
 FloatArray = NDArray[np.float64]
 
+
+@dataclass(frozen=True, eq=False)
+class Frames:
+    """The load cases to solve: labels, (k, 3) forces on the acetabulum (N), and for an
+    activity the cycle percent, body weight and posture of each."""
+
+    labels: tuple[str, ...]
+    forces_n: FloatArray
+    cycle_percent: FloatArray | None
+    body_weight_n: float | None
+    posture_deg: FloatArray | None
+    posture_assumed: bool
+    activity: str | None
+    cycle_duration_s: float | None = None
+    cycle_duration_assumed: bool = False
+
+    @property
+    def is_cycle(self) -> bool:
+        """A whole activity cycle (its frames span time: exposure can be integrated)."""
+        return self.cycle_duration_s is not None and len(self.labels) > 1
+
+
 DATA_FILE = "bergmann2001_fig6_NPA_digitized.csv"
 SOURCE = (
     "Bergmann G, Deuretzbacher G, Heller M, Graichen F, Rohlmann A, Strauss J, Duda GN (2001). "

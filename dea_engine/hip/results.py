@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import gc
 from contextlib import contextmanager
-from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
@@ -17,9 +16,7 @@ from ..schemas import Correction
 from ..solver import Solution
 from .geometry import REGIONS, Articulation
 from .indices import coverage_indices
-
-if TYPE_CHECKING:  # the frames are made by analysis, which returns through this module
-    from .analysis import Frames
+from .loads import Frames
 
 FloatArray = NDArray[np.float64]
 
