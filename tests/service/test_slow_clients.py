@@ -30,7 +30,7 @@ from tests.service.live import LiveServer
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
-@pytest.mark.slow
+@pytest.mark.soak  # 40 non-readers on two live servers: the reproducer, in .ci/run (25 s)
 @pytest.mark.parametrize("backend", ["sqlite", "postgresql"])
 def test_clients_that_do_not_read_hold_a_bounded_part_of_the_api(tmp_path, backend):
     """*old*: +500-1,100 MB for 20 non-readers of a 16 MB result, gzip and decompressed

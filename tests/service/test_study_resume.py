@@ -27,7 +27,7 @@ def _worker_pids(server: LiveServer) -> list[int]:
     return [int(pid) for pid in children if b"spawn_main" in Path(f"/proc/{pid}/cmdline").read_bytes()]
 
 
-@pytest.mark.slow
+@pytest.mark.soak  # a worker killed mid-study on two live servers: in .ci/run (22 s)
 @pytest.mark.parametrize("backend", ["sqlite", "postgresql"])
 def test_a_study_whose_worker_is_killed_resumes_from_its_checkpoint(tmp_path, backend):
     url = f"sqlite:///{tmp_path / 'r.sqlite3'}" if backend == "sqlite" else POSTGRES_URL
