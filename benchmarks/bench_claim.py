@@ -16,18 +16,13 @@ import statistics
 import tempfile
 import time
 
+from bench_service import JOB
+
 from service import queue
 from service.db import make_engine, session_factory, transaction
 from service.jobs import create
 from service.migrate import upgrade
 from service.settings import Settings
-
-SMALL = {
-    "analysis": "hip_contact",
-    "geometry": {"kind": "spherical_cap", "radius_mm": 25.0, "axis": [0, 1, 0], "half_angle_deg": 90},
-    "mesh": {"element_area_mm2": 8.0},
-    "loads": {"cases": [{"label": "axial", "force_n": [0, 2000, 0]}]},
-}
 
 
 def main() -> None:
@@ -47,7 +42,7 @@ def main() -> None:
     clients = ("a" * 32, "b" * 32, None)
     with transaction(session_factory(make_engine(url))) as session:
         for k in range(args.jobs):
-            create(session, SMALL, settings, None, client_id=clients[k % 3], frames=1)
+            create(session, JOB, settings, None, client_id=clients[k % 3], frames=1)
     engine = make_engine(url)
     times = []
     for k in range(args.claims):
