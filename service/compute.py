@@ -61,6 +61,10 @@ def _initialise(progress, memory_mb: int | None, parent: int) -> None:
     import dea_engine.api  # noqa: F401 - the engine (numpy, scipy, trimesh) loaded once, not per job
 
 
+#: How often a study's rows are written for its worker to keep (s): what a retry may
+#: have to solve again, at most, beyond them.
+CHECKPOINT_SECONDS = 0.5
+
 #: A job whose computation ran out of the memory its process may use.
 OUT_OF_MEMORY = (
     "the computation ran out of memory: it needs more than a job may use here (DEA_JOB_MEMORY_MB); "
@@ -81,11 +85,16 @@ def _solve(
     def report(done: int, total: int) -> None:
         _progress[0], _progress[1] = done, total
 
+    written = [0.0]  # when the rows were last written
+
     def checkpoint(rows: list[dict]) -> None:
-        if checkpoint_path is not None:
+        # At most every CHECKPOINT_SECONDS: the worker reads it once a lease renewal, and
+        # a study of 400 quick variants would otherwise pack its growing rows 400 times.
+        if checkpoint_path is not None and time.monotonic() - written[0] >= CHECKPOINT_SECONDS:
             partial = checkpoint_path + ".part"
             Path(partial).write_bytes(pack({"variants": rows}))
             os.replace(partial, checkpoint_path)
+            written[0] = time.monotonic()
 
     resume = None if resume_gz is None else unpack(resume_gz)["variants"]
     try:

@@ -58,8 +58,9 @@ JOB_ID = re.compile(r"[0-9a-f]{32}")
 
 def check(request: dict, settings: Settings) -> tuple[int, dict]:
     """Check a request as the engine will, and against the service's limits, before
-    anything is stored; its frame count and its estimate (``check_estimate``). The engine bounds the elements from the
-    request's numbers before it meshes (``DEA_MAX_ELEMENTS``); then the mesh's elements x
+    anything is stored; its frame count and its estimate (``check_estimate``). The engine
+    bounds the elements from the request's numbers before it meshes (``DEA_MAX_ELEMENTS``)
+    and a cross-check's memory (``DEA_JOB_MEMORY_MB``); then the mesh's elements x
     frames (the result's size) is bounded by ``DEA_MAX_RESULT_VALUES``, and a
     cross-check by its elements (``DEA_MAX_FE_ELEMENTS``) and its refined level's
     unknowns, which set its memory (``DEA_MAX_FE_UNKNOWNS``). ``InputError`` on any,

@@ -1,7 +1,7 @@
 """ASGI middleware, outermost first as ``create_app`` stacks them:
 
-``PrivateResponses`` (no-store, nosniff on every answer; a CSP on the API's own pages) ->
-``Cors`` -> ``auth.Gate`` (the key, from the headers) -> ``Downloads`` (results being sent,
+``PrivateResponses`` (no-store, nosniff on every answer) -> ``DocsPolicy`` (a CSP on the
+API's own pages) -> ``Cors`` -> ``auth.Gate`` (the key, from the headers) -> ``Downloads`` (results being sent,
 per key and address) -> ``BodyGuard`` (the body whole, within its size and time) ->
 ``HeavyWork`` (meshing, drawing, large bodies: a few at a time) -> ``Failsafe`` (an
 unexpected error is a 500 problem, never a reset connection) -> the routes.

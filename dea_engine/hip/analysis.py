@@ -314,8 +314,9 @@ def run(request: dict, progress=None, fe_memory_limit_mb: float | None = None) -
     assert isinstance(req, HipRequest)
     articulation = articulation_for(req)
     if req.cross_check is not None:
-        cross_check.check(req, articulation, frames_for(req).labels)
-        check_fe_memory(req, estimate(req, articulation, frames_for(req)), fe_memory_limit_mb)
+        frames = frames_for(req)
+        cross_check.check(req, articulation, frames.labels)
+        check_fe_memory(req, estimate(req, articulation, frames), fe_memory_limit_mb)
     return solve_request(req, articulation, progress)
 
 

@@ -25,6 +25,7 @@ from __future__ import annotations
 import copy
 import itertools
 import json
+import math
 from collections import Counter
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -111,7 +112,7 @@ class Variants:
 
     def __init__(self, study: HipStudyRequest, base: dict) -> None:
         self.study, self.base = study, base
-        self.only_correction = all(a.path.startswith(self.CORRECTION) for a in study.vary)
+        self.only_correction = self.varies_only_the_correction(study)
         if not self.only_correction:
             size = len(json.dumps(base))
             count = int(np.prod([len(a.values) for a in study.vary]))
@@ -141,6 +142,11 @@ class Variants:
             raise InputError([_blame(self.study, values, p, where) for p in problems]) from None
         geometry = base.geometry.model_copy(update={"correction": correction})
         return base.model_copy(update={"geometry": geometry})
+
+    @classmethod
+    def varies_only_the_correction(cls, study: HipStudyRequest) -> bool:
+        """Every axis turns the socket (a correction): one articulation serves all variants."""
+        return all(a.path.startswith(cls.CORRECTION) for a in study.vary)
 
     def geometry_key(self, req: HipRequest) -> str:
         """Requests with the same key have the same uncorrected articulation."""
@@ -332,12 +338,9 @@ def meshing_estimate(request: dict) -> int:
     study = parse(HipStudyRequest, request)
     assert isinstance(study, HipStudyRequest)
     base = analysis.estimate_elements(study.base.geometry, study.base.mesh.element_area_mm2)
-    if all(a.path.startswith(Variants.CORRECTION) for a in study.vary):
+    if Variants.varies_only_the_correction(study):
         return base
-    variants = 1
-    for axis in study.vary:
-        variants *= len(axis.values)
-    return base * (1 + variants)
+    return base * (1 + math.prod(len(axis.values) for axis in study.vary))
 
 
 def check_meshing(distinct: list[HipRequest], max_elements: int) -> None:
