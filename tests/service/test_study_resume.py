@@ -35,9 +35,9 @@ def test_a_study_whose_worker_is_killed_resumes_from_its_checkpoint(tmp_path, ba
         reset_postgres(url)
     study = copy.deepcopy(PLAN)
     study["vary"] = [
-        {"path": "geometry.correction.lateral_deg", "values": list(range(0, 40, 2))},
+        {"path": "geometry.correction.lateral_deg", "values": list(range(0, 40, 1))},
         {"path": "geometry.correction.anterior_deg", "values": [0, 5, 10]},
-    ]  # 60 variants of the 101-frame cycle: several seconds of one worker
+    ]  # 120 variants of the 101-frame cycle: ten seconds or more of one worker
     server = LiveServer.start(tmp_path, url, workers=1, auth_mode="keyless", lease_seconds=2)
     try:
         job_id = httpx.post(f"{server.base}/v1/jobs", json=study).json()["id"]
@@ -45,6 +45,9 @@ def test_a_study_whose_worker_is_killed_resumes_from_its_checkpoint(tmp_path, ba
         while httpx.get(f"{server.base}/v1/jobs/{job_id}").json()["progress"]["done"] < 15:
             assert time.monotonic() < deadline, "the study did not get going"
             time.sleep(0.05)
+        # Its rows reach the job at the worker's next lease renewal (every second), and the
+        # child writes them at most every CHECKPOINT_SECONDS: 2 s on, the 15 are stored.
+        time.sleep(2.0)
         (worker,) = _worker_pids(server)
         os.kill(worker, signal.SIGKILL)  # its compute process follows it within a second
         job = wait_for(server.base, job_id, timeout=180)
@@ -55,7 +58,7 @@ def test_a_study_whose_worker_is_killed_resumes_from_its_checkpoint(tmp_path, ba
     resumed = [line for line in log.splitlines() if f"job {job_id} resumes from" in line]
     assert len(resumed) == 1, log[-3000:]
     kept = int(resumed[0].split("resumes from ")[1].split()[0])
-    assert 15 <= kept < 60, resumed  # the rows solved before the kill were kept, not solved again
+    assert 15 <= kept < 120, resumed  # the rows solved before the kill were kept, not solved again
     # The resumed result is the study's result: the same as a run from the start.
     fresh = run(copy.deepcopy(study))
     stored = _stored_result(url, job_id)
