@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from dea_engine import __version__, run
+from dea_engine.foundations import layer, winkler
 from dea_engine.hip import analysis
 from dea_engine.hip.results import hip_result
 from dea_engine.schemas import HipRequest, parse
@@ -61,7 +62,7 @@ def main() -> None:
     articulation = analysis.articulation_for(req)
     system = analysis.spring_system(articulation, req)
     options = SolverOptions()
-    solutions = analysis.solve_frames(system, frames.forces_n, options)
+    solutions = winkler.solve_frames(system, frames.forces_n, options)
     iterations = [s.iterations for s in solutions]
 
     print(
@@ -73,9 +74,9 @@ def main() -> None:
         ("  meshing (radiograph -> springs)", lambda: analysis.articulation_for(req)),
         (
             "  101 solves (coarse in order, the rest side by side)",
-            lambda: analysis.solve_frames(system, frames.forces_n, options),
+            lambda: winkler.solve_frames(system, frames.forces_n, options),
         ),
-        ("  101 solves, one after another", lambda: analysis.solve_in_order(system, frames.forces_n, options)),
+        ("  101 solves, one after another", lambda: winkler.solve_in_order(system, frames.forces_n, options)),
         ("  building the result", lambda: hip_result(articulation, frames, solutions, __version__)),
     ]
     k = int(np.argmax(np.linalg.norm(frames.forces_n, axis=1)))
@@ -89,20 +90,23 @@ def main() -> None:
     ]
     layered = {**request, "cartilage": {**request.get("cartilage", {}), "foundation": "layer"}}
     layer_req = parse(HipRequest, layered)
-    compliance = analysis.layer_compliance(articulation, layer_req)
+    compliance = layer.layer_compliance(articulation, layer_req.cartilage)
     rows += [
         ("run(), whole cycle, foundation 'layer'", lambda: run(layered)),
-        ("  the layer's compliance (once a geometry)", lambda: analysis.layer_compliance(articulation, layer_req)),
+        (
+            "  the layer's compliance (once a geometry)",
+            lambda: layer.layer_compliance(articulation, layer_req.cartilage),
+        ),
         (
             "  101 solves on the layer",
-            lambda: analysis.solve_layer_frames(system, compliance, frames.forces_n, options),
+            lambda: layer.solve_layer_frames(system, compliance, frames.forces_n, options),
         ),
     ]
     print(f"{'':<56} {'median':>9}    {'fastest':>9}")
     for name, fn in rows:
         median, fastest = timings(fn, args.repeat)
         print(f"{name:<56} {median * 1e3:9.2f} ms {fastest * 1e3:9.2f} ms")
-    layer_solutions = analysis.solve_layer_frames(system, compliance, frames.forces_n, options)
+    layer_solutions = layer.solve_layer_frames(system, compliance, frames.forces_n, options)
     layer_iterations = [s.iterations for s in layer_solutions]
     print(
         f"layer: {len(compliance.fit.poles)} resolvents (kernel fit error {compliance.fit.worst_error:.1%}), "

@@ -78,7 +78,7 @@ def validate(request: dict, max_elements: int | None = None, *, fe_memory_limit_
             "springs": sum(g.size for g in model.system.groups),
             "cases": len(model.load_labels),
             # Winkler's per-spring figures: an rbsm model's springs are solved alike.
-            "estimate": cost.dea(sum(g.size for g in model.system.groups), len(model.load_labels)).as_dict(),
+            "estimate": cost.winkler(sum(g.size for g in model.system.groups), len(model.load_labels)).as_dict(),
         }
     return {"analysis": name}
 

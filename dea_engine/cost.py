@@ -75,15 +75,19 @@ class Estimate:
         }
 
 
-def dea(elements: int, frames: int, foundation: str = "winkler") -> Estimate:
-    """One hip articulation of ``elements`` solved over ``frames`` on its foundation."""
-    if foundation == "layer":
-        growth = (max(elements, 1) / LAYER_REFERENCE_ELEMENTS) ** LAYER_FRAME_GROWTH
-        seconds = elements * (LAYER_SETUP_S_PER_ELEMENT + frames * LAYER_S_PER_ELEMENT_FRAME * growth)
-        memory = BASE_MB + MB_PER_RESULT_VALUE * elements * frames + LAYER_MB_PER_ELEMENT * elements
-    else:
-        seconds = elements * (WINKLER_SETUP_S_PER_ELEMENT + frames * WINKLER_S_PER_ELEMENT_FRAME)
-        memory = BASE_MB + MB_PER_RESULT_VALUE * elements * frames
+def winkler(elements: int, frames: int) -> Estimate:
+    """``elements`` independent springs solved over ``frames`` (the ``winkler`` foundation,
+    and an rbsm model's springs)."""
+    seconds = elements * (WINKLER_SETUP_S_PER_ELEMENT + frames * WINKLER_S_PER_ELEMENT_FRAME)
+    return Estimate(seconds, BASE_MB + MB_PER_RESULT_VALUE * elements * frames)
+
+
+def layer(elements: int, frames: int) -> Estimate:
+    """One articulation of ``elements`` on the ``layer`` foundation, over ``frames``: its
+    compliance made once, and a few sparse solves a frame that grow with the mesh."""
+    growth = (max(elements, 1) / LAYER_REFERENCE_ELEMENTS) ** LAYER_FRAME_GROWTH
+    seconds = elements * (LAYER_SETUP_S_PER_ELEMENT + frames * LAYER_S_PER_ELEMENT_FRAME * growth)
+    memory = BASE_MB + MB_PER_RESULT_VALUE * elements * frames + LAYER_MB_PER_ELEMENT * elements
     return Estimate(seconds, memory)
 
 

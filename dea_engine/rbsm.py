@@ -2,7 +2,7 @@
 
 Pipeline: request (dict) -> ``schemas.RbsmRequest`` -> ``build_model`` (arrays, checked,
 each problem named by its JSON path) -> ``solver.solve`` per load case ->
-``results.case_result``.
+``rbsm_results.rbsm_result``.
 """
 
 from __future__ import annotations
@@ -14,10 +14,11 @@ from numpy.typing import NDArray
 
 from . import constants
 from .errors import FieldProblem, InputError
+from .foundations import foundation_of
 from .kinematics import dofs_per_body
 from .laws import CartilageLaw, cartilage_law, elastic_layer_moduli
 from .model import InterfaceGeometry, RbsmModel
-from .results import rbsm_result
+from .rbsm_results import rbsm_result
 from .schemas import Interface, NormalSprings, RbsmRequest, ShearSprings, parse
 from .solver import SolverOptions, SpringSystem, solve
 from .springs import SpringGroup, make_group
@@ -180,6 +181,15 @@ def _interface(
     ends = _interface_ends(path, face, bodies, problems)
     points, normals, areas, gaps = _interface_arrays(path, face, dim, problems)
     zones = _zones(path, face, len(face.points_mm), zone_names, problems)
+    cartilage = face.normal.cartilage
+    if cartilage is not None and foundation_of(cartilage).couples_elements:
+        problems.append(
+            FieldProblem(
+                f"{path}.normal.cartilage.foundation",
+                f"foundation '{cartilage.foundation}' couples the elements of an articular surface (hip_contact); "
+                "an rbsm interface's springs are independent: use 'winkler'",
+            )
+        )
     if len(problems) > count_before:
         return None
     law, thickness = normal_law(face.normal)

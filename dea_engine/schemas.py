@@ -14,7 +14,7 @@ from __future__ import annotations
 import itertools
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, ValidationError, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, ValidationError, model_validator
 
 from . import constants
 from .errors import FieldProblem, InputError, json_path
@@ -42,7 +42,9 @@ class ContractModel(BaseModel):
 
 
 #: ``winkler``: independent springs, k = E'/h (seed eq. 10, 13). ``layer``: the springs
-#: coupled as the bonded elastic layer they stand for (``dea_engine.layer``), hip_contact only.
+#: coupled as the bonded elastic layer they stand for, linear cartilage in hip_contact
+#: only. Each name is an implementation in ``dea_engine.foundations`` (which checks what
+#: its cartilage may be).
 Foundation = Literal["winkler", "layer"]
 
 
@@ -66,13 +68,6 @@ class NonlinearCartilage(ContractModel):
     law: Literal["exact", "cubic", "log"] = "exact"
     thickness_mm: Positive = 2.66
     foundation: Foundation = "winkler"
-
-    @field_validator("foundation")
-    @classmethod
-    def _winkler_only(cls, foundation: str) -> str:
-        if foundation == "layer":
-            raise ValueError("'layer' couples the springs as a linear elastic layer: it needs model 'linear'")
-        return foundation
 
 
 Cartilage = Annotated[LinearCartilage | NonlinearCartilage, Field(discriminator="model")]
@@ -101,8 +96,6 @@ class NormalSprings(ContractModel):
             )
         if ways[1] and any(v is None for v in elastic):
             raise ValueError("youngs_modulus_mpa, poisson_ratio and thickness_mm go together")
-        if self.cartilage is not None and self.cartilage.foundation == "layer":
-            raise ValueError("foundation 'layer' is for hip_contact; an rbsm interface's springs are independent")
         return self
 
 

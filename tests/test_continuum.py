@@ -19,7 +19,7 @@ from dea_engine import InputError, run, validate
 from dea_engine.fe import contact as fe_contact
 from dea_engine.fe.contact import solve_contact
 from dea_engine.fe.elastic import ELEMENT, Factorised, assemble, stiffness_matrix
-from dea_engine.fe.layer import LayerError, extrude
+from dea_engine.fe.extrusion import LayerError, extrude
 from dea_engine.laws import elastic_layer_moduli
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"

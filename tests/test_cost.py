@@ -49,7 +49,7 @@ def test_the_fill_model_covers_pardiso_s_own_analysis_of_a_twin():
     and not more than 1.6 times it."""
     pypardiso = pytest.importorskip("pypardiso", reason="PARDISO is the x86-64 solver; elsewhere SuperLU")
     from dea_engine.fe.elastic import _sorted_csr, assemble
-    from dea_engine.fe.layer import extrude
+    from dea_engine.fe.extrusion import extrude
 
     req = parse(HipRequest, hip(area=4.0, thickness=2.66))
     articulation = analysis.articulation_for(req)
@@ -126,7 +126,7 @@ def test_every_analysis_reports_an_estimate_that_grows_with_its_work():
     assert typical["fe_memory_mb"] is None
     study = validate(json.loads((EXAMPLES / "pao_plan.json").read_text()))
     # Each of its solves (variants, baseline, refinement) at least one frame of its largest variant.
-    assert study["estimate"]["solver_seconds"] > study["cases"] * cost.dea(study["elements"], 1).solver_seconds
+    assert study["estimate"]["solver_seconds"] > study["cases"] * cost.winkler(study["elements"], 1).solver_seconds
     stem = validate(json.loads((EXAMPLES / "stem_interface_2d.json").read_text()))
     assert stem["estimate"]["solver_seconds"] > 0
 

@@ -1,4 +1,4 @@
-"""The ``layer`` foundation (issue 13, item 2; dea_engine/layer.py).
+"""The ``layer`` foundation (issue 13, item 2; dea_engine/foundations/).
 
 Closed forms: the bonded layer's kernel meets Winkler (K = 1) in the thin limit and the
 Boussinesq half-space in the thick one; a uniform pressure compresses the layer by
@@ -19,8 +19,8 @@ import pytest
 
 from dea_engine import run
 from dea_engine.errors import InputError
-from dea_engine.hip import analysis
-from dea_engine.layer import (
+from dea_engine.foundations import layer as layer_foundation
+from dea_engine.foundations.layer_compliance import (
     FIT_TOLERANCE,
     LayerCompliance,
     free_edge_excess,
@@ -31,6 +31,7 @@ from dea_engine.layer import (
     solve_layer_contact,
     surface_laplacian,
 )
+from dea_engine.hip import analysis
 from dea_engine.schemas import HipRequest, parse
 from tests.test_continuum import flat_surface, hemisphere, sphere_on_flat_layer, sphere_on_wide_layer
 
@@ -322,7 +323,8 @@ def test_on_the_typical_hip_the_layer_follows_the_continuum():
 def layer_problem(request: dict):
     req = parse(HipRequest, layered(request))
     articulation = analysis.articulation_for(req)
-    return articulation, analysis.layer_compliance(articulation, req), analysis.frames_for(req).forces_n
+    compliance = layer_foundation.layer_compliance(articulation, req.cartilage)
+    return articulation, compliance, analysis.frames_for(req).forces_n
 
 
 @pytest.mark.parametrize(
@@ -446,5 +448,5 @@ def test_an_rbsm_interface_refuses_the_layer_foundation():
     req["interfaces"][0]["normal"] = {"cartilage": {"model": "linear", "foundation": "layer"}}
     with pytest.raises(InputError) as caught:
         run(req)
-    assert caught.value.problems[0].field == "interfaces[0].normal"
+    assert caught.value.problems[0].field == "interfaces[0].normal.cartilage.foundation"
     assert "hip_contact" in caught.value.problems[0].message

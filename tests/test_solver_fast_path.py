@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from dea_engine import solver
+from dea_engine.foundations import winkler
 from dea_engine.hip import analysis
 from dea_engine.schemas import HipRequest, parse
 from dea_engine.solver import SolverOptions, solve, solve_linear_unilateral
@@ -132,7 +133,7 @@ def test_a_cycle_solved_side_by_side_equals_the_cycle_solved_in_order(monkeypatc
         taken.append(1)
         return solve(*args, **kwargs)
 
-    monkeypatch.setattr(analysis, "solve", counting)
+    monkeypatch.setattr(winkler, "solve", counting)
     monkeypatch.setattr(solver, "solve", counting)
     hip = json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text())
     clearance = {
@@ -151,9 +152,9 @@ def test_a_cycle_solved_side_by_side_equals_the_cycle_solved_in_order(monkeypatc
         forces = analysis.frames_for(req).forces_n
         options = SolverOptions()
         taken.clear()
-        side_by_side = analysis.solve_frames(system, forces, options)
+        side_by_side = winkler.solve_frames(system, forces, options)
         assert len(taken) == general, taken
-        in_order = analysis.solve_in_order(system, forces, options)
+        in_order = winkler.solve_in_order(system, forces, options)
         assert len(side_by_side) == len(forces) == 101
         for a, b in zip(side_by_side, in_order, strict=True):
             assert a.status == b.status == "converged"

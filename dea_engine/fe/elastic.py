@@ -28,7 +28,7 @@ from scipy.sparse.linalg import splu
 from skfem import Basis, ElementTetP2, ElementVector, FacetBasis, MeshTet
 from skfem.models.elasticity import lame_parameters
 
-from .layer import Layer
+from .extrusion import Layer
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]

@@ -12,7 +12,7 @@ compliance
 
 for the Poisson's ratios in ``POISSON_RATIOS``, into
 ``dea_engine/data/free_edge_compliance.csv``. The layer foundation interpolates it
-(``dea_engine.layer.free_edge_excess``) and needs no finite elements at run time.
+(``dea_engine.foundations.layer_compliance.free_edge_excess``) and needs no finite elements at run time.
 At ν = 0.45: f = 2.56 at the edge, 1.40 at s = 0.5, 0.34 at s = 2, below 0.001 past
 s = 10. Converged: halving the elements moves f(0) by 0.3 %.
 
@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..layer import FREE_EDGE_TABLE
+from ..foundations.layer_compliance import FREE_EDGE_TABLE
 
 #: The table's Poisson's ratios: dense toward 0.5, where the edge effect grows fast.
 POISSON_RATIOS = (0.0, 0.1, 0.2, 0.3, 0.35, 0.4, 0.42, 0.44, 0.45, 0.46, 0.47, 0.48, 0.49, 0.495)

@@ -18,29 +18,20 @@ from numpy.typing import NDArray
 
 from .. import cost
 from ..errors import FieldProblem, InputError
+from ..foundations import foundation_of
 from ..laws import cartilage_law
-from ..layer import LayerCompliance, free_edge_excess, mesh_kernel_fit, solve_layer_contact, surface_laplacian
 from ..schemas import (
     ActivityLoads,
     HipCases,
     HipGeometry,
     HipRequest,
-    LinearCartilage,
     MeshGeometry,
     RadiographGeometry,
     SphericalCapGeometry,
     parse,
 )
-from ..solver import (
-    Solution,
-    SolverOptions,
-    SpringSystem,
-    fast_path_applies,
-    solve,
-    solve_linear_unilateral,
-    solve_linear_unilateral_many,
-)
-from ..springs import GroupState, SpringGroup
+from ..solver import SolverOptions, SpringSystem
+from ..springs import SpringGroup
 from ..version import __version__
 from . import cross_check
 from . import loads as hip_loads
@@ -152,157 +143,9 @@ def spring_system(articulation: Articulation, request: HipRequest) -> SpringSyst
     )
 
 
-#: In a cycle of linear springs, every ``COARSE_STRIDE``-th frame (and the last) is solved
-#: first, in order, each from its predecessors; the frames between start from those
-#: displacements interpolated and are solved all at once (``solve_linear_unilateral_many``).
-COARSE_STRIDE = 10
-
-
-def solve_frames(system: SpringSystem, forces_n: FloatArray, options: SolverOptions, progress=None) -> list[Solution]:
-    """Each frame's equilibrium, in frame order. Loads of a cycle change smoothly, so a
-    frame started from its neighbours' displacements usually has the right contact set
-    at once: the coarse frames (``COARSE_STRIDE``) are solved in order as
-    ``solve_in_order`` does, and the rest side by side from the coarse ones interpolated.
-    A frame the side-by-side iteration cannot decide goes to the general ``solve``.
-    ``progress(done, total)`` counts frames."""
-    count = len(forces_n)
-    if count <= 2 or not fast_path_applies(system):
-        return solve_in_order(system, forces_n, options, progress)
-    coarse = np.unique(np.append(np.arange(0, count, COARSE_STRIDE), count - 1))
-    fine = np.setdiff1d(np.arange(count), coarse)
-    solutions: list[Solution | None] = [None] * count
-    coarse_progress = None if progress is None else (lambda done, _: progress(done, count))
-    for k, solution in zip(coarse, solve_in_order(system, forces_n[coarse], options, coarse_progress), strict=True):
-        solutions[k] = solution
-    known = [k for k in coarse if solutions[k].status == "converged"]
-    starts = None
-    if known:
-        displacements = np.array([solutions[k].displacement for k in known])
-        starts = np.stack([np.interp(fine, known, column) for column in displacements.T], axis=1)
-    for j, (k, solution) in enumerate(
-        zip(fine, solve_linear_unilateral_many(system, forces_n[fine], options, starts), strict=True)
-    ):
-        if solution is None:  # the side-by-side iteration could not decide: the general solver
-            solution = solve(system, forces_n[k], options, None if starts is None else starts[j])
-        solutions[k] = solution
-    if progress is not None:
-        progress(count, count)
-    return solutions  # type: ignore[return-value]
-
-
-def solve_in_order(system: SpringSystem, forces_n: FloatArray, options: SolverOptions, progress=None) -> list[Solution]:
-    """Solve each frame after the other, starting from a prediction: the last two
-    converged frames' displacements extrapolated linearly (or the last one alone)."""
-    solutions = []
-    last = before = None
-    for force in forces_n:
-        start = last if before is None or last is None else 2.0 * last - before
-        solution = solve_linear_unilateral(system, force, options, start)
-        if solution.status == "converged":
-            before, last = last, solution.displacement
-        else:
-            before = last = None
-        solutions.append(solution)
-        if progress is not None:
-            progress(len(solutions), len(forces_n))
-    return solutions
-
-
-def _layer_cartilage(request: HipRequest) -> LinearCartilage:
-    """The linear cartilage of a ``layer`` request, its Poisson's ratio inside the free
-    edge's table (``InputError`` at ``cartilage.poisson_ratio`` otherwise)."""
-    c = request.cartilage
-    assert isinstance(c, LinearCartilage)
-    try:
-        free_edge_excess(np.zeros(1), c.poisson_ratio)
-    except ValueError as error:
-        raise InputError.at("cartilage.poisson_ratio", f"{error} (foundation 'layer')") from None
-    return c
-
-
-def layer_fit(articulation: Articulation, request: HipRequest) -> None:
-    """The checks of ``layer_compliance`` without its factorisations (for validation)."""
-    c = _layer_cartilage(request)
-    stiffness, weights = surface_laplacian(articulation.vertices_mm, articulation.faces)
-    try:
-        mesh_kernel_fit(stiffness, np.asarray(weights.sum(axis=0)).ravel(), c.thickness_mm, c.poisson_ratio)
-    except ValueError as error:
-        raise InputError.at("cartilage.foundation", str(error)) from None
-
-
-def layer_compliance(articulation: Articulation, request: HipRequest) -> LayerCompliance:
-    """The ``layer`` foundation's compliance over the articular surface, or an
-    ``InputError`` naming the field when it cannot be made (``layer_fit``)."""
-    c = _layer_cartilage(request)
-    try:
-        return LayerCompliance(
-            articulation.vertices_mm,
-            articulation.faces,
-            articulation.areas_mm2,
-            c.thickness_mm,
-            c.youngs_modulus_mpa,
-            c.poisson_ratio,
-        )
-    except ValueError as error:
-        raise InputError.at("cartilage.foundation", str(error)) from None
-
-
-def solve_layer_frames(
-    system: SpringSystem, compliance: LayerCompliance, forces_n: FloatArray, options: SolverOptions, progress=None
-) -> list[Solution]:
-    """Each frame on the ``layer`` foundation (``dea_engine.layer``), started from the
-    last two frames' pressures extrapolated (the first from its Winkler springs'
-    answer). A frame is reported in the Winkler springs' terms: the layer's compression
-    w as the strain −w/h, the contact pressure as the normal stress −p, and the
-    relative force residual |R + Σ A p n| / |R| as its one residual. A frame that the
-    springs find ``unstable`` is so on the layer (with their message), and the frame
-    after one without an equilibrium starts afresh."""
-    group = system.groups[0]
-    solutions: list[Solution] = []
-    last = before = None  # the last two converged frames' pressures
-    for force in forces_n:
-        springs = None  # the Winkler springs' answer to this frame, where it was needed
-        if last is None:
-            springs = solve_linear_unilateral(system, force, options)
-            start = np.zeros(len(group.areas_mm2)) if springs.states is None else -springs.states[0].normal_stress
-        else:  # the last two frames extrapolated, as ``solve_frames`` does
-            start = last if before is None else np.maximum(2.0 * last - before, 0.0)
-        contact = None
-        if springs is None or springs.status != "unstable":
-            contact = solve_layer_contact(
-                compliance, group.normal_rows, group.gaps_mm, force, start, options.tolerance, options.max_iterations
-            )
-        if contact is not None and contact.status == "converged":
-            p, w = contact.pressure_mpa, contact.deflection_mm
-            state = GroupState(
-                strain=-w / group.thickness_mm,
-                engaged=p > 0.0,
-                shear_active=np.zeros(len(p), dtype=bool),
-                normal_stress=-p,
-                shear_slip=None,
-                shear_stress=None,
-                energy=0.5 * float(np.sum(group.areas_mm2 * p * w)),
-            )
-            residual = float(np.linalg.norm(force + (group.areas_mm2 * p) @ group.normal_rows) / np.linalg.norm(force))
-            solutions.append(
-                Solution("converged", None, contact.displacement_mm, (state,), contact.iterations, (residual,))
-            )
-            before, last = last, p
-        else:
-            # The layer presses along the springs' normals on the faces they reach, so it
-            # can carry a load only where the springs can: a frame that no position of the
-            # head lets the springs carry is unstable on the layer too, for their reason.
-            if springs is None:
-                springs = solve_linear_unilateral(system, force, options)
-            if springs.status == "unstable":
-                solutions.append(Solution("unstable", springs.message, None, None, springs.iterations))
-            else:
-                assert contact is not None
-                solutions.append(Solution(contact.status, contact.message, None, None, contact.iterations))
-            before = last = None
-        if progress is not None:
-            progress(len(solutions), len(forces_n))
-    return solutions
+def check_foundation(req: HipRequest) -> None:
+    """``InputError`` at ``cartilage`` when its foundation cannot carry this cartilage."""
+    foundation_of(req.cartilage).check_cartilage(req.cartilage)
 
 
 def run(request: dict, progress=None, fe_memory_limit_mb: float | None = None) -> dict:
@@ -312,6 +155,7 @@ def run(request: dict, progress=None, fe_memory_limit_mb: float | None = None) -
     this process may use, ``cost.memory_limit_mb``) is refused before anything is solved."""
     req = parse(HipRequest, request)
     assert isinstance(req, HipRequest)
+    check_foundation(req)
     articulation = articulation_for(req)
     if req.cross_check is not None:
         frames = frames_for(req)
@@ -322,7 +166,7 @@ def run(request: dict, progress=None, fe_memory_limit_mb: float | None = None) -
 
 def estimate(req: HipRequest, articulation: Articulation, frames: Frames) -> cost.Estimate:
     """The request's solver seconds and memory (``dea_engine.cost``), from its counts."""
-    dea_part = cost.dea(len(articulation.areas_mm2), len(frames.labels), req.cartilage.foundation)
+    dea_part = foundation_of(req.cartilage).estimate(len(articulation.areas_mm2), len(frames.labels))
     if req.cross_check is None:
         return dea_part
     thickness = req.cartilage.thickness_mm
@@ -355,17 +199,14 @@ def progress_units(req: HipRequest, frames: Frames) -> int:
 
 def solve_request(req: HipRequest, articulation: Articulation, progress=None) -> dict:
     """The result of a checked request on its (corrected) articulation, on its
-    foundation: Winkler's springs, or the ``layer`` (``layer_compliance``)."""
+    foundation (``dea_engine.foundations``)."""
     frames = frames_for(req)
     system = spring_system(articulation, req)
     options = SolverOptions(req.solver.tolerance, req.solver.max_iterations)
     total = progress_units(req, frames)
     frame_progress = None if progress is None else (lambda done, _: progress(done, total))
-    if req.cartilage.foundation == "layer":
-        compliance = layer_compliance(articulation, req)
-        solutions = solve_layer_frames(system, compliance, frames.forces_n, options, frame_progress)
-    else:
-        solutions = solve_frames(system, frames.forces_n, options, frame_progress)
+    foundation = foundation_of(req.cartilage)
+    solutions = foundation.solve_frames(system, articulation, req.cartilage, frames.forces_n, options, frame_progress)
     result = hip_result(
         articulation, frames, solutions, __version__, req.geometry.correction, req.metrics.threshold_mpa
     )
@@ -450,6 +291,7 @@ def validate(request: dict, max_elements: int | None = None, fe_memory_limit_mb:
     ``fe_memory_limit_mb`` is refused as ``run`` refuses it."""
     req = parse(HipRequest, request)
     assert isinstance(req, HipRequest)
+    check_foundation(req)
     if max_elements is not None:
         check_elements(req.geometry, req.mesh.element_area_mm2, max_elements)
     frames = frames_for(req)
@@ -458,8 +300,7 @@ def validate(request: dict, max_elements: int | None = None, fe_memory_limit_mb:
     if req.cross_check is not None:
         cross_check.check(req, articulation, frames.labels)
         check_fe_memory(req, estimated, fe_memory_limit_mb)
-    if req.cartilage.foundation == "layer":
-        layer_fit(articulation, req)
+    foundation_of(req.cartilage).check(articulation, req.cartilage)
     return {
         "analysis": "hip_contact",
         "elements": len(articulation.areas_mm2),

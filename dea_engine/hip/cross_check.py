@@ -2,7 +2,7 @@
 
 The same model as the DEA's, as a continuum (CONTRACT.md, "Continuum additions"): the
 articular surface (the DEA's mesh, its correction applied) extruded away from the head
-by the cartilage thickness into quadratic tetrahedra (``fe.layer``), back face bonded,
+by the cartilage thickness into quadratic tetrahedra (``fe.extrusion``), back face bonded,
 front face in frictionless unilateral contact with the rigid head sphere, whose three
 translations carry the case's force (``fe.contact``). Gaps are the DEA's: each front
 triangle starts at its DEA element's gap (on a CT mesh, a refined triangle's own gap
@@ -76,7 +76,7 @@ def material(cartilage) -> tuple[float, float, float, list[str]]:
 def check(request: HipRequest, articulation: Articulation, labels: tuple[str, ...]) -> None:
     """Refuse, before anything runs, a cross-check that cannot be made: scikit-fem absent,
     a case label that is not a case, or a surface the extrusion cannot serve."""
-    from ..fe.layer import LayerError, extrude
+    from ..fe.extrusion import LayerError, extrude
 
     spec = request.cross_check
     assert spec is not None
@@ -162,7 +162,7 @@ def solve_level(
     contact area on the DEA's element areas (mm²), its unknowns and tetrahedra."""
     from ..fe.contact import solve_contact
     from ..fe.elastic import assemble
-    from ..fe.layer import extrude
+    from ..fe.extrusion import extrude
 
     youngs, poisson, winkler = material_constants
     layer = extrude(

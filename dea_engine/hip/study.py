@@ -35,6 +35,7 @@ from scipy.optimize import minimize
 
 from .. import constants, cost
 from ..errors import FieldProblem, InputError
+from ..foundations import foundation_of
 from ..schemas import Correction, HipRequest, HipStudyRequest, Objective, parse
 from ..version import __version__
 from . import analysis
@@ -294,6 +295,8 @@ def checked_variants(request: dict, max_elements: int | None = None) -> Checked:
     distinct = {builder.geometry_key(req): req for req in [study.base, *(r for _, r in variants)]}
     if max_elements is not None:
         check_meshing(list(distinct.values()), max_elements)
+    for req in [study.base, *(r for _, r in variants)]:
+        _named(study, variants, req, analysis.check_foundation)
     counts = [
         _named(study, variants, req, lambda r: len(frames_for(r).labels))
         for req in [study.base, *(r for _, r in variants)]
@@ -438,9 +441,9 @@ def estimate(checked: Checked, refine: bool) -> cost.Estimate:
     """A study's seconds: each of its solves (``units``: the variants, the base when it
     is not one, the refinement's) as one request of its largest variant; its memory: the
     complete results it keeps (the baseline's, the best's and the refined's)."""
-    foundation = checked.study.base.cartilage.foundation
-    one = cost.dea(checked.elements, checked.frames, foundation)
-    kept = cost.dea(checked.elements, checked.frames * (3 if refine else 2), foundation)
+    foundation = foundation_of(checked.study.base.cartilage)
+    one = foundation.estimate(checked.elements, checked.frames)
+    kept = foundation.estimate(checked.elements, checked.frames * (3 if refine else 2))
     return cost.Estimate(one.solver_seconds * checked.units, kept.memory_mb)
 
 

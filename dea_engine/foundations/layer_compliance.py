@@ -1,4 +1,4 @@
-"""The ``layer`` foundation: the springs coupled as a thin elastic layer bonded to bone.
+"""The ``layer`` foundation's compliance: the springs coupled as a thin elastic layer bonded to bone.
 
 Winkler's springs (seed eq. 10, 13) give every element the compliance h/E' of the layer
 in confined compression, which is the layer's answer to a *uniform* pressure only. A
@@ -62,7 +62,7 @@ from numpy.typing import NDArray
 from scipy.sparse.linalg import splu
 from scipy.spatial import cKDTree
 
-from .mesh_edges import boundary_edges
+from ..mesh_edges import boundary_edges
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]
@@ -76,7 +76,7 @@ SMALLEST_POLE_T = 0.25
 #: The resolvent fit's worst relative error over the mesh's spectrum must stay below this.
 FIT_TOLERANCE = 0.05
 #: The free edge's excess compliance f(s; ν), solved once by ``dea_engine.fe.free_edge``.
-FREE_EDGE_TABLE = Path(__file__).resolve().parent / "data" / "free_edge_compliance.csv"
+FREE_EDGE_TABLE = Path(__file__).resolve().parents[1] / "data" / "free_edge_compliance.csv"
 
 
 def layer_kernel(t: FloatArray | float, poisson_ratio: float) -> FloatArray:

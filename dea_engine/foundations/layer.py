@@ -1,0 +1,122 @@
+"""The ``layer`` foundation: the springs coupled as the bonded elastic layer they stand for
+(``layer_compliance``), for linear cartilage on an articular surface."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .. import cost
+from ..errors import InputError
+from ..schemas import LinearCartilage, NonlinearCartilage
+from ..solver import Solution, SolverOptions, SpringSystem, solve_linear_unilateral
+from ..springs import GroupState
+from .base import Foundation, Surface
+from .layer_compliance import LayerCompliance, free_edge_excess, mesh_kernel_fit, solve_layer_contact, surface_laplacian
+from .stepping import warm_started
+
+FloatArray = NDArray[np.float64]
+
+
+def _linear(cartilage: LinearCartilage | NonlinearCartilage, field: str = "cartilage") -> LinearCartilage:
+    """The cartilage if it is linear with a Poisson's ratio inside the free edge's table;
+    else ``InputError`` at its ``foundation`` or ``poisson_ratio``."""
+    if not isinstance(cartilage, LinearCartilage):
+        raise InputError.at(
+            f"{field}.foundation", "'layer' couples the springs as a linear elastic layer: it needs model 'linear'"
+        )
+    try:
+        free_edge_excess(np.zeros(1), cartilage.poisson_ratio)
+    except ValueError as error:
+        raise InputError.at(f"{field}.poisson_ratio", f"{error} (foundation 'layer')") from None
+    return cartilage
+
+
+def layer_compliance(surface: Surface, cartilage: LinearCartilage | NonlinearCartilage) -> LayerCompliance:
+    """The layer's compliance over the surface (its factorisations), or an ``InputError``
+    naming the field when it cannot be made."""
+    c = _linear(cartilage)
+    try:
+        return LayerCompliance(
+            surface.vertices_mm,
+            surface.faces,
+            surface.areas_mm2,
+            c.thickness_mm,
+            c.youngs_modulus_mpa,
+            c.poisson_ratio,
+        )
+    except ValueError as error:
+        raise InputError.at("cartilage.foundation", str(error)) from None
+
+
+def solve_layer_frames(
+    system: SpringSystem, compliance: LayerCompliance, forces_n: FloatArray, options: SolverOptions, progress=None
+) -> list[Solution]:
+    """Each frame on the layer (``stepping.warm_started``, carrying the pressures; the
+    first frame, and one after a frame without an equilibrium, from its Winkler springs'
+    answer). A frame is reported in the Winkler springs' terms: the layer's compression
+    w as the strain −w/h, the contact pressure as the normal stress −p, and the
+    relative force residual |R + Σ A p n| / |R| as its one residual. A frame that the
+    springs find ``unstable`` is so on the layer (with their message)."""
+    group = system.groups[0]
+
+    def frame(force: FloatArray, start: FloatArray | None) -> tuple[Solution, FloatArray | None]:
+        springs = None  # the Winkler springs' answer to this frame, where it was needed
+        if start is None:
+            springs = solve_linear_unilateral(system, force, options)
+            start = np.zeros(len(group.areas_mm2)) if springs.states is None else -springs.states[0].normal_stress
+        contact = None
+        if springs is None or springs.status != "unstable":
+            contact = solve_layer_contact(
+                compliance, group.normal_rows, group.gaps_mm, force, start, options.tolerance, options.max_iterations
+            )
+        if contact is not None and contact.status == "converged":
+            p, w = contact.pressure_mpa, contact.deflection_mm
+            state = GroupState(
+                strain=-w / group.thickness_mm,
+                engaged=p > 0.0,
+                shear_active=np.zeros(len(p), dtype=bool),
+                normal_stress=-p,
+                shear_slip=None,
+                shear_stress=None,
+                energy=0.5 * float(np.sum(group.areas_mm2 * p * w)),
+            )
+            residual = float(np.linalg.norm(force + (group.areas_mm2 * p) @ group.normal_rows) / np.linalg.norm(force))
+            return Solution("converged", None, contact.displacement_mm, (state,), contact.iterations, (residual,)), p
+        # The layer presses along the springs' normals on the faces they reach, so it can
+        # carry a load only where the springs can: a frame that no position of the head
+        # lets the springs carry is unstable on the layer too, for their reason.
+        if springs is None:
+            springs = solve_linear_unilateral(system, force, options)
+        if springs.status == "unstable":
+            return Solution("unstable", springs.message, None, None, springs.iterations), None
+        assert contact is not None
+        return Solution(contact.status, contact.message, None, None, contact.iterations), None
+
+    return warm_started(forces_n, frame, progress, floor=0.0)
+
+
+class Layer(Foundation):
+    name = "layer"
+    couples_elements = True
+
+    def check_cartilage(self, cartilage, field: str = "cartilage") -> None:
+        _linear(cartilage, field)
+
+    def check(self, surface: Surface, cartilage) -> None:
+        """The checks of ``layer_compliance`` without its factorisations."""
+        c = _linear(cartilage)
+        stiffness, weights = surface_laplacian(surface.vertices_mm, surface.faces)
+        try:
+            mesh_kernel_fit(stiffness, np.asarray(weights.sum(axis=0)).ravel(), c.thickness_mm, c.poisson_ratio)
+        except ValueError as error:
+            raise InputError.at("cartilage.foundation", str(error)) from None
+
+    def estimate(self, elements: int, frames: int) -> cost.Estimate:
+        return cost.layer(elements, frames)
+
+    def solve_frames(self, system, surface, cartilage, forces_n, options, progress=None) -> list[Solution]:
+        return solve_layer_frames(system, layer_compliance(surface, cartilage), forces_n, options, progress)
+
+
+LAYER = Layer()
