@@ -125,7 +125,7 @@ DESCRIPTIONS = {
 _LARGEST = """
 import sys, time
 import dea_engine
-from service.store import pack
+from service.core.store import pack
 elements, cases, foundation = int(sys.argv[1]), int(sys.argv[2]), sys.argv[3]
 request = {"analysis": "hip_contact", "geometry": {"kind": "spherical_cap", "radius_mm": 25.0},
            "mesh": {"element_area_mm2": 2 * 3.14159265 * 625 / elements},

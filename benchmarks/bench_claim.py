@@ -1,5 +1,5 @@
 """A worker's claim with a deep queue: fair shares order the due jobs by their client's
-running count (``service.queue.claim``), which sorts every due job instead of reading the
+running count (``service.queue.leases.claim``), which sorts every due job instead of reading the
 oldest from the index. Queues ``--jobs`` small jobs (two clients and the keyless caller),
 then times ``--claims`` claims one after another; prints the median and the worst (ms)
 and this process's peak RSS.
@@ -18,11 +18,11 @@ import time
 
 from bench_service import JOB
 
-from service import queue
-from service.db import make_engine, session_factory, transaction
-from service.jobs import create
-from service.migrate import upgrade
-from service.settings import Settings
+from service.api.jobs import create
+from service.core.db import make_engine, session_factory, transaction
+from service.core.migrate import upgrade
+from service.core.settings import Settings
+from service.queue import leases
 
 
 def main() -> None:
@@ -47,7 +47,7 @@ def main() -> None:
     times = []
     for k in range(args.claims):
         started = time.perf_counter()
-        queue.claim(engine, f"w{k}", 60.0)
+        leases.claim(engine, f"w{k}", 60.0)
         times.append((time.perf_counter() - started) * 1000)
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     print(

@@ -38,7 +38,7 @@ def store_large_result(database_url: str, megabytes: float, client_id: str | Non
     """A succeeded job whose stored result is a gzip blob of about ``megabytes`` MB (random
     hex, which deflates to about half: the blob is what a reader is sent gzip-encoded);
     its id. The database must be migrated (the server has started)."""
-    from service.models import Job
+    from service.core.models import Job
 
     hex_text = os.urandom(int(megabytes * 1024 * 1024)).hex()
     blob = gzip.compress(b'{"analysis": "rbsm", "padding": "' + hex_text.encode() + b'"}', 1)

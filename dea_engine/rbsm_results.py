@@ -12,7 +12,7 @@ from numpy.typing import NDArray
 
 from . import constants
 from .kinematics import cross, point_displacements, tangent_basis
-from .model import RbsmModel
+from .model import InterfaceGeometry, RbsmModel
 from .solver import Solution
 from .springs import GroupState
 from .version import __version__
@@ -82,8 +82,37 @@ def _case_result(model: RbsmModel, case: int, solution: Solution) -> dict:
             "warnings": [],
         }
     u, states = solution.displacement, solution.states
-    dim = model.dimension
     forces = spring_traction_vectors(model, states)
+    springs, zones, warnings = [], {}, []
+    for face, state, group in zip(model.interfaces, states, model.system.groups, strict=True):
+        interface, face_zones = _interface_result(model, u, face, state)
+        springs.append(interface)
+        zones |= face_zones
+        if (
+            face.strain_is_physical
+            and group.behaviour != "tension_only"
+            and np.any(state.strain[state.engaged] < -constants.LARGE_STRAIN_WARNING)
+        ):
+            worst = float(-state.strain[state.engaged].min())
+            warnings.append(
+                f"{face.name}: compressive strain up to {worst:.0%}, beyond the "
+                f"{constants.LARGE_STRAIN_WARNING:.0%} where cartilage laws are trusted"
+            )
+    force_error, moment_error = balance_errors(model, case, forces)
+    return base | {
+        "bodies": _bodies_result(model, u, forces),
+        "springs": springs,
+        "zones": zones,
+        "force_balance_error_n": force_error,
+        "moment_balance_error_nmm": moment_error,
+        "warnings": warnings,
+    }
+
+
+def _bodies_result(model: RbsmModel, u: FloatArray, forces: list[FloatArray]) -> dict:
+    """Each body's displacement and rotation; a fixed body's reaction, the sum of the
+    spring forces on it (``forces``: each interface's (m, dim) tractions x areas)."""
+    dim = model.dimension
     bodies = {}
     for b, name in enumerate(model.body_names):
         dofs = _body_dofs(model, u, b)
@@ -97,63 +126,48 @@ def _case_result(model: RbsmModel, case: int, solution: Solution) -> dict:
                 reaction += f.sum(axis=0) * (1.0 if face.first == b else (-1.0 if face.second == b else 0.0))
             entry["reaction_force_n"] = reaction.tolist()
         bodies[name] = entry
-    springs, zones, warnings = [], {}, []
-    for face, state, group in zip(model.interfaces, states, model.system.groups, strict=True):
-        relative = point_displacements(
-            _body_dofs(model, u, face.second), face.points_mm, model.centroids_mm[face.second]
-        ) - point_displacements(_body_dofs(model, u, face.first), face.points_mm, model.centroids_mm[face.first])
-        tangential = relative - np.sum(relative * face.normals, axis=1, keepdims=True) * face.normals
-        compression = 0.0 - state.normal_stress  # compression positive; no -0.0 in the JSON
-        if state.shear_stress is None:
-            shear = np.zeros((len(compression), dim))
-        else:
-            shear = np.einsum("nt,ntd->nd", state.shear_stress, tangent_basis(face.normals))
-        if dim == 2:
-            along = tangent_basis(face.normals)[:, 0, :]
-            slip_out = np.sum(tangential * along, axis=1).tolist()
-            shear_out = np.sum(shear * along, axis=1).tolist()
-        else:
-            slip_out, shear_out = tangential.tolist(), shear.tolist()
-        carrying = state.engaged & (state.normal_stress != 0.0)
-        springs.append(
-            {
-                "interface": face.name,
-                "normal_stress_mpa": compression.tolist(),
-                "shear_stress_mpa": shear_out,
-                "state": np.where(carrying, "closed", "open").tolist(),
-                "slip_mm": slip_out,
-            }
-        )
-        slip_size = np.linalg.norm(tangential, axis=1)
-        for name, members in face.zones:
-            area = face.areas_mm2[members]
-            zones[name] = {
-                "interface": face.name,
-                "mean_normal_stress_mpa": float(np.dot(area, compression[members]) / area.sum()),
-                "sum_normal_stress_mpa": float(compression[members].sum()),
-                "normal_force_n": float(np.dot(area, compression[members])),
-                "max_slip_mm": float(slip_size[members].max()),
-                "closed_fraction": float(np.mean(carrying[members])),
-            }
-        if (
-            face.strain_is_physical
-            and group.behaviour != "tension_only"
-            and np.any(state.strain[state.engaged] < -constants.LARGE_STRAIN_WARNING)
-        ):
-            worst = float(-state.strain[state.engaged].min())
-            warnings.append(
-                f"{face.name}: compressive strain up to {worst:.0%}, beyond the "
-                f"{constants.LARGE_STRAIN_WARNING:.0%} where cartilage laws are trusted"
-            )
-    force_error, moment_error = balance_errors(model, case, forces)
-    return base | {
-        "bodies": bodies,
-        "springs": springs,
-        "zones": zones,
-        "force_balance_error_n": force_error,
-        "moment_balance_error_nmm": moment_error,
-        "warnings": warnings,
+    return bodies
+
+
+def _interface_result(model: RbsmModel, u: FloatArray, face: InterfaceGeometry, state: GroupState) -> tuple[dict, dict]:
+    """One interface's springs (stresses, states, slips) and its zones' figures."""
+    dim = model.dimension
+    relative = point_displacements(
+        _body_dofs(model, u, face.second), face.points_mm, model.centroids_mm[face.second]
+    ) - point_displacements(_body_dofs(model, u, face.first), face.points_mm, model.centroids_mm[face.first])
+    tangential = relative - np.sum(relative * face.normals, axis=1, keepdims=True) * face.normals
+    compression = 0.0 - state.normal_stress  # compression positive; no -0.0 in the JSON
+    if state.shear_stress is None:
+        shear = np.zeros((len(compression), dim))
+    else:
+        shear = np.einsum("nt,ntd->nd", state.shear_stress, tangent_basis(face.normals))
+    if dim == 2:
+        along = tangent_basis(face.normals)[:, 0, :]
+        slip_out = np.sum(tangential * along, axis=1).tolist()
+        shear_out = np.sum(shear * along, axis=1).tolist()
+    else:
+        slip_out, shear_out = tangential.tolist(), shear.tolist()
+    carrying = state.engaged & (state.normal_stress != 0.0)
+    springs = {
+        "interface": face.name,
+        "normal_stress_mpa": compression.tolist(),
+        "shear_stress_mpa": shear_out,
+        "state": np.where(carrying, "closed", "open").tolist(),
+        "slip_mm": slip_out,
     }
+    slip_size = np.linalg.norm(tangential, axis=1)
+    zones = {}
+    for name, members in face.zones:
+        area = face.areas_mm2[members]
+        zones[name] = {
+            "interface": face.name,
+            "mean_normal_stress_mpa": float(np.dot(area, compression[members]) / area.sum()),
+            "sum_normal_stress_mpa": float(compression[members].sum()),
+            "normal_force_n": float(np.dot(area, compression[members])),
+            "max_slip_mm": float(slip_size[members].max()),
+            "closed_fraction": float(np.mean(carrying[members])),
+        }
+    return springs, zones
 
 
 def rbsm_result(model: RbsmModel, solutions: list[Solution]) -> dict:

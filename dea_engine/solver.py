@@ -185,6 +185,21 @@ def _contact_key(it: _Iterate) -> tuple[bytes, ...]:
     return tuple(np.packbits(s.engaged).tobytes() + np.packbits(s.shear_active).tobytes() for s in it.states)
 
 
+#: Why a solve ended without an equilibrium (its ``message``).
+CAPPED = (
+    "no equilibrium within {cap} iterations (relative force residual {r:.3g}, last step ratio {ratio:.3g}, "
+    "tolerance {tol:g})"
+)
+UNCARRIED = (
+    "the springs cannot carry the load: along {direction} no spring resists it (a mechanism, or a load that "
+    "pulls the bodies apart)"
+)
+NO_DESCENT = (
+    "the line search found no decrease of the energy along the Newton step (relative force residual {r:.3g}, "
+    "tolerance {tol:g}): the equilibrium is not reachable from here at this tolerance"
+)
+
+
 def solve(
     system: SpringSystem,
     load: FloatArray,
@@ -210,12 +225,7 @@ def solve(
     load = _checked_vector("load", load, system)
     u = np.zeros(system.dof_count) if start is None else _checked_vector("start", start, system).copy()
     it = evaluate(system, u)
-    force_scale = float(np.linalg.norm(scale * load))
-    if system.has_preload:
-        preload = evaluate(system, np.zeros(system.dof_count)).force if start is not None else it.force
-        force_scale = max(force_scale, float(np.linalg.norm(scale * preload)))
-    if force_scale == 0.0:
-        force_scale = 1.0  # no load and no preload: any residual is absolute, in N
+    force_scale = _force_scale(system, load, it, start is not None)
 
     residuals: list[float] = []
     ratios: list[float] = []
@@ -238,47 +248,63 @@ def solve(
             # With linear laws the tangent changes only with the contact set: reuse it.
             stiffness = scale[:, None] * tangent_stiffness(system, it) * scale[None, :]
             eigenvalues, eigenvectors = np.linalg.eigh(stiffness)
-        top = max(float(eigenvalues[-1]), 0.0)
-        resisted = eigenvalues > constants.NULL_STIFFNESS_RATIO * top if top > 0 else eigenvalues > np.inf
-        coefficients = eigenvectors.T @ residual_vector
-        unresisted_load = float(np.linalg.norm(coefficients[~resisted])) / force_scale
-        newton_step = -(eigenvectors[:, resisted] @ (coefficients[resisted] / eigenvalues[resisted]))
+        newton_step, unresisted, unresisted_load = _split(eigenvalues, eigenvectors, residual_vector, force_scale)
         size = float(np.linalg.norm(it.u / scale))
         step_ratio = float(np.linalg.norm(newton_step)) / size if size > 0 else np.inf
         settled = previous_key is None or key == previous_key
-        if unresisted_load <= tol and residual <= tol and settled and (step_ratio < tol or residual == 0.0):
+        if settled and _converged(residual, unresisted_load, step_ratio, tol):
             return Solution("converged", None, it.u, it.states, iterations, tuple(residuals), tuple(ratios), changes)
         if iterations >= options.max_iterations:
-            return ended(
-                "not_converged",
-                f"no equilibrium within {options.max_iterations} iterations "
-                f"(relative force residual {residual:.3g}, last step ratio "
-                f"{ratios[-1] if ratios else float('nan'):.3g}, tolerance {tol:g})",
-            )
+            ratio = ratios[-1] if ratios else float("nan")
+            return ended("not_converged", CAPPED.format(cap=options.max_iterations, r=residual, ratio=ratio, tol=tol))
         iterations += 1
         previous_key = key
         if unresisted_load > tol:
-            direction = scale * -(eigenvectors[:, ~resisted] @ coefficients[~resisted])
+            direction = scale * unresisted
             travelled = _travel_until_resisted(system, it, load, direction)
             if travelled is None:
-                return ended(
-                    "unstable",
-                    "the springs cannot carry the load: along "
-                    f"{_describe_direction(system, direction)} no spring resists it "
-                    "(a mechanism, or a load that pulls the bodies apart)",
-                )
+                return ended("unstable", UNCARRIED.format(direction=_describe_direction(system, direction)))
             it = travelled
             continue
         searched = _line_search(system, it, load, scale * newton_step)
         if searched is None:  # the same step would be tried again and again: say so now
-            return ended(
-                "not_converged",
-                "the line search found no decrease of the energy along the Newton step "
-                f"(relative force residual {residual:.3g}, tolerance {tol:g}): the equilibrium is not "
-                "reachable from here at this tolerance",
-            )
+            return ended("not_converged", NO_DESCENT.format(r=residual, tol=tol))
         it, ratio = searched
         ratios.append(ratio)
+
+
+def _converged(residual: float, unresisted_load: float, step_ratio: float, tol: float) -> bool:
+    """Seed eq. 30–31 on a settled contact set: the relative force residual and the load
+    no spring resists within ``tol``, and the Newton step's ratio ‖Δu‖/‖u‖ too (or
+    nothing left to do: a zero residual)."""
+    return unresisted_load <= tol and residual <= tol and (step_ratio < tol or residual == 0.0)
+
+
+def _force_scale(system: SpringSystem, load: FloatArray, it: _Iterate, started: bool) -> float:
+    """The scale of the relative residual: ‖R‖ (scaled dofs), or the preload's force at
+    zero displacement where that is larger; 1 N with neither (the residual absolute)."""
+    scale = system.dof_scale
+    force_scale = float(np.linalg.norm(scale * load))
+    if system.has_preload:
+        preload = evaluate(system, np.zeros(system.dof_count)).force if started else it.force
+        force_scale = max(force_scale, float(np.linalg.norm(scale * preload)))
+    return force_scale if force_scale > 0.0 else 1.0
+
+
+def _split(
+    eigenvalues: FloatArray, eigenvectors: FloatArray, residual: FloatArray, force_scale: float
+) -> tuple[FloatArray, FloatArray, float]:
+    """The residual g on the tangent's eigenvectors (eq. 24, scaled dofs): the Newton step
+    −K⁺g on the modes the springs resist (eigenvalue above ``NULL_STIFFNESS_RATIO`` of
+    the largest), and on the others the unresisted part of −g and its size relative to
+    ``force_scale``. Returns (newton step, unresisted direction, unresisted load)."""
+    top = max(float(eigenvalues[-1]), 0.0)
+    resisted = eigenvalues > constants.NULL_STIFFNESS_RATIO * top if top > 0 else eigenvalues > np.inf
+    coefficients = eigenvectors.T @ residual
+    unresisted_load = float(np.linalg.norm(coefficients[~resisted])) / force_scale
+    newton_step = -(eigenvectors[:, resisted] @ (coefficients[resisted] / eigenvalues[resisted]))
+    unresisted = -(eigenvectors[:, ~resisted] @ coefficients[~resisted])
+    return newton_step, unresisted, unresisted_load
 
 
 def _line_search(

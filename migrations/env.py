@@ -1,11 +1,11 @@
-"""Alembic environment: the URL comes from the caller (``service.migrate``) or DEA_DATABASE_URL."""
+"""Alembic environment: the URL comes from the caller (``service.core.migrate``) or DEA_DATABASE_URL."""
 
 from alembic import context
 from sqlalchemy import engine_from_config, pool
 
-from service.db import is_sqlite
-from service.models import Base
-from service.settings import get_settings
+from service.core.db import is_sqlite
+from service.core.models import Base
+from service.core.settings import get_settings
 
 config = context.config
 url = config.get_main_option("sqlalchemy.url") or get_settings().database_url

@@ -65,9 +65,9 @@ def add_service_commands(commands: argparse._SubParsersAction) -> None:
 
 
 def _keys_command(args: argparse.Namespace, settings) -> int:
-    from . import auth
-    from .db import make_engine, session_factory, transaction
-    from .migrate import upgrade
+    from service.api import auth
+    from service.core.db import make_engine, session_factory, transaction
+    from service.core.migrate import upgrade
 
     upgrade(settings)
     with transaction(session_factory(make_engine(settings.database_url))) as session:
@@ -107,17 +107,17 @@ def parse_age(text: str) -> float:
 def openapi_document() -> dict:
     """The service's OpenAPI document (what ``openapi/openapi.json`` holds): the default,
     keyed service's (a keyless one serves the same without its security scheme)."""
-    from .app import create_app
-    from .settings import Settings
+    from service.api.app import create_app
+    from service.core.settings import Settings
 
     return create_app(Settings(database_url="sqlite://", auth_mode="keys")).openapi()
 
 
 def _service_command(args: argparse.Namespace) -> int:
     try:
-        from . import serve as processes
-        from .migrate import upgrade
-        from .settings import Settings
+        from service import serve as processes
+        from service.core.migrate import upgrade
+        from service.core.settings import Settings
     except ImportError as exc:  # pragma: no cover - only without the service extra
         print(f"dea: the service needs its extra: pip install 'dea-engine[service]' ({exc})", file=sys.stderr)
         return 1
@@ -136,8 +136,8 @@ def _service_command(args: argparse.Namespace) -> int:
     if args.command == "keys":
         return _keys_command(args, settings)
     if args.command == "prune":
-        from .db import make_engine, session_factory, transaction
-        from .jobs import prune
+        from service.api.jobs import prune
+        from service.core.db import make_engine, session_factory, transaction
 
         seconds = parse_age(args.older_than)
         with transaction(session_factory(make_engine(settings.database_url))) as session:
@@ -167,7 +167,7 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     import os
 
-    from .logs import configure
+    from service.core.logs import configure
 
     configure("json" if os.environ.get("DEA_LOG_FORMAT") == "json" else "text")
     try:

@@ -17,16 +17,16 @@ from contextlib import asynccontextmanager, contextmanager
 
 from sqlalchemy import func, select
 
-from .models import ApiKey
-from .settings import Settings
+from service.core.models import ApiKey
+from service.core.settings import Settings
 
 log = logging.getLogger("dea.serve")
 ONE_THREAD = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
 
 
 def _worker_process(settings_json: str, name: str, parent: int) -> None:  # runs in the child
-    from .logs import configure
-    from .worker import JobWorker
+    from service.core.logs import configure
+    from service.queue.worker import JobWorker
 
     settings = Settings.model_validate_json(settings_json)
     configure(settings.log_format)
@@ -155,9 +155,9 @@ def serve(settings: Settings) -> None:
     """Migrate, start ``settings.workers`` workers, and run the API until interrupted."""
     import uvicorn
 
-    from .app import create_app
-    from .connections import raise_open_file_limit, uvicorn_config
-    from .migrate import upgrade
+    from service.api.app import create_app
+    from service.api.connections import raise_open_file_limit, uvicorn_config
+    from service.core.migrate import upgrade
 
     upgrade(settings)
     check_binding(settings)
@@ -198,8 +198,8 @@ def check_binding(settings: Settings) -> None:
     loopback only, and only on a database where no key was ever created: otherwise
     ``dea serve`` refuses to start. In keys mode with no active key it starts, and every
     ``/v1`` request is 401 until an operator creates one."""
-    from .auth import LOOPBACK_HOSTS, any_key_ever
-    from .db import make_engine, session_factory
+    from service.api.auth import LOOPBACK_HOSTS, any_key_ever
+    from service.core.db import make_engine, session_factory
 
     engine = make_engine(settings.database_url)
     try:

@@ -154,3 +154,40 @@ def test_the_service_imports_only_the_engine_s_public_modules():
         if target.startswith("dea_engine") and target not in PUBLIC_MODULES
     )
     assert reached == [], reached
+
+
+#: The service's kinds (issue 23, item 3) and the kinds each may import: ``core`` is what
+#: the API and the queue share, so it imports neither; the API and the queue meet only
+#: in the database (a job row), so neither imports the other; ``serve`` and ``cli``, the
+#: entry points, may import all three.
+SERVICE_KINDS = {
+    "service.core": {"service.core"},
+    "service.api": {"service.api", "service.core"},
+    "service.queue": {"service.queue", "service.core"},
+}
+
+
+def _kind(module: str) -> str | None:
+    return next((k for k in SERVICE_KINDS if module == k or module.startswith(k + ".")), None)
+
+
+def _wrong_kinds(graph: dict[str, set[str]]) -> list[str]:
+    return sorted(
+        f"{name} -> {target}"
+        for name, targets in graph.items()
+        if (kind := _kind(name)) is not None
+        for target in targets
+        if _kind(target) is not None and _kind(target) not in SERVICE_KINDS[kind]
+    )
+
+
+def test_the_service_s_kinds_import_one_way():
+    assert _wrong_kinds(import_graph()) == []
+    flat = {m for m in import_graph() if m.startswith("service.") and _kind(m) is None}
+    # what is outside the three kinds: the entry points, the migrations and the viewer's assets
+    assert {m.split(".")[1] for m in flat} <= {"cli", "serve", "migrations", "viewer"}, flat
+
+
+def test_the_kinds_check_sees_an_upward_import():
+    graph = {"service.core.db": {"service.api.app"}, "service.api.app": {"service.queue.worker"}}
+    assert _wrong_kinds(graph) == ["service.api.app -> service.queue.worker", "service.core.db -> service.api.app"]

@@ -71,6 +71,24 @@ class ContactSolution:
     force_error_n: float
 
 
+def _uncarriable(model: LayerModel, c: FloatArray, force: FloatArray) -> ContactSolution:
+    """The answer when no pressures on the reachable faces carry ``force``: nothing solved."""
+    areas = model.areas_mm2
+    return ContactSolution(
+        np.zeros(len(areas)),
+        np.zeros(3),
+        np.zeros(model.stiffness.shape[0]),
+        "not_converged",
+        "no equilibrium exists: no pressures on the faces the head can reach carry this force "
+        "(it points out of the surface's cover, and the head would slide out); nothing was solved",
+        0,
+        0,
+        0,
+        float(np.max(-c / areas, initial=0.0)) + 0.0,  # the head where it started (+ 0.0: no −0.0)
+        float(np.linalg.norm(force)),  # no pressure: the whole force unbalanced
+    )
+
+
 def solve_contact(
     model: LayerModel,
     gaps_mm: FloatArray,
@@ -95,19 +113,7 @@ def solve_contact(
     force = np.asarray(force_n, dtype=np.float64)
     if not _carriable(g[reachable], force):
         # No equilibrium exists, so the iteration below could only run out of solves.
-        return ContactSolution(
-            np.zeros(len(areas)),
-            np.zeros(3),
-            np.zeros(model.stiffness.shape[0]),
-            "not_converged",
-            "no equilibrium exists: no pressures on the faces the head can reach carry this force "
-            "(it points out of the surface's cover, and the head would slide out); nothing was solved",
-            0,
-            0,
-            0,
-            float(np.max(-c / areas, initial=0.0)) + 0.0,  # the head where it started (+ 0.0: no −0.0)
-            float(np.linalg.norm(force)),  # no pressure: the whole force unbalanced
-        )
+        return _uncarriable(model, c, force)
     if start_pressure_mpa is None or not np.any(np.asarray(start_pressure_mpa) > 0):
         lam = np.zeros(len(areas))
         active = reachable & (gaps_mm <= np.min(gaps_mm[reachable]) + 1e-9)

@@ -108,45 +108,78 @@ def _wall_nodes(points: FloatArray) -> FloatArray:
     return np.vstack([2 * points[0] - inner[0], inner, 2 * points[-1] - inner[-1]])
 
 
-def stem_twin(
-    request: dict,
-    youngs_modulus_mpa: float = BONE_MODULUS_MPA,
-    poisson_ratio: float = BONE_POISSON,
-    lateral_wall_mm: tuple[float, float] = LATERAL_WALL_MM,
-    medial_wall_mm: tuple[float, float] = MEDIAL_WALL_MM,
-    distal_mm: float = DISTAL_MM,
-    thickness_mm: float = 10.0,
-    plate_thickness_mm: float | None = PLATE_THICKNESS_MM,
-    plate_modulus_mpa: float = PLATE_MODULUS_MPA,
-    plate_poisson_ratio: float = PLATE_POISSON,
-    friction: float | None = None,
-) -> StemTwin:
-    """Solve the twin of the rbsm stem request (``examples/stem_interface_2d.py``'s
-    ``stem_request``: two bodies, the femur fixed, one interface whose springs run down
-    the lateral side and up the medial one, one load case on the stem).
+@dataclass(frozen=True)
+class _Springs:
+    """The rbsm stem request's one interface and its load case, read for the twin:
+    points, normals (m, 2), areas (m,) mm², k_d and k_s (N/mm³), the stem's centroid
+    (mm), its load (F_x, F_y N, M N·mm about the centroid), the zones, and the springs of
+    each side (``_side``)."""
 
-    plate_thickness_mm : the side plate (None: none) ; friction : μ of Coulomb's limit on
-    the shear springs (None: elastic shear while closed, as the rbsm model has it)."""
-    from skfem import Basis, ElementTriP2, ElementVector, MeshTri, asm
-    from skfem.models.elasticity import lame_parameters, linear_elasticity
+    points: FloatArray
+    normals: FloatArray
+    areas: FloatArray
+    k_normal: float
+    k_shear: float
+    centre: FloatArray
+    load: FloatArray
+    zones: list
+    lateral: NDArray[np.intp]
+    medial: NDArray[np.intp]
 
+
+def _springs_of(request: dict) -> _Springs:
     interface = request["interfaces"][0]
     points = np.asarray(interface["points_mm"], dtype=np.float64)
     normals = np.asarray(interface["normals"], dtype=np.float64)
-    areas = np.asarray(interface["areas_mm2"], dtype=np.float64)
-    k_normal = float(interface["normal"]["stiffness_mpa_per_mm"])
-    k_shear = float(interface.get("shear", {}).get("stiffness_mpa_per_mm", 0.0))
     stem = next(b for b in request["bodies"] if not b.get("fixed"))
     centre = np.asarray(stem["centroid_mm"], dtype=np.float64)
     case = request["loads"]["cases"][0]
     force, at = np.asarray(case["force_n"], dtype=np.float64), np.asarray(case["point_mm"], dtype=np.float64)
     arm = at - centre
-    load = np.array([force[0], force[1], arm[0] * force[1] - arm[1] * force[0]])
-
     lateral, medial = _side(points, normals, True), _side(points, normals, False)
     if len(lateral) != len(medial) or len(lateral) + len(medial) != len(points):
         raise ValueError("the twin needs as many springs down the lateral side as up the medial one")
-    lat_nodes, med_nodes = _wall_nodes(points[lateral]), _wall_nodes(points[medial])
+    return _Springs(
+        points,
+        normals,
+        np.asarray(interface["areas_mm2"], dtype=np.float64),
+        float(interface["normal"]["stiffness_mpa_per_mm"]),
+        float(interface.get("shear", {}).get("stiffness_mpa_per_mm", 0.0)),
+        centre,
+        np.array([force[0], force[1], arm[0] * force[1] - arm[1] * force[0]]),
+        interface.get("zones", []),
+        lateral,
+        medial,
+    )
+
+
+@dataclass(frozen=True)
+class _Section:
+    """The bone's section as a mesh: ``corners`` (2, N) mm and ``cells`` (3, T), counter-
+    clockwise; ``in_bone`` (T,) bone, or the plate's span over the stem's place;
+    ``index`` (rows, columns) the grid's node numbers and ``renumber`` them to the mesh's;
+    ``rows`` the node rows along the stem; ``bottom_y`` the fixed distal end (mm)."""
+
+    corners: FloatArray
+    cells: NDArray[np.intp]
+    in_bone: NDArray[np.bool_]
+    index: NDArray[np.intp]
+    renumber: NDArray[np.intp]
+    rows: int
+    bottom_y: float
+
+
+def _section(
+    springs: _Springs,
+    lateral_wall_mm: tuple[float, float],
+    medial_wall_mm: tuple[float, float],
+    distal_mm: float,
+    plated: bool,
+) -> _Section:
+    """The walls beside the stem and the plug below its tip, as a structured grid of
+    triangles whose cavity edges carry the springs (the cavity meshed too when
+    ``plated``: the plate spans the stem's place and ties the walls together)."""
+    lat_nodes, med_nodes = _wall_nodes(springs.points[springs.lateral]), _wall_nodes(springs.points[springs.medial])
     rows = len(lat_nodes)  # node rows along the stem, proximal first
     tip_y = min(lat_nodes[-1, 1], med_nodes[-1, 1])
     plug_rows = max(int(np.ceil(distal_mm / 1.0)), 1)
@@ -179,9 +212,7 @@ def stem_twin(
     a, b, c, d = index[:-1, :-1], index[:-1, 1:], index[1:, :-1], index[1:, 1:]
     cavity = np.zeros((n_rows - 1, n_cols - 1), dtype=bool)
     cavity[: rows - 1, ACROSS_CORTEX : ACROSS_CORTEX + ACROSS_CAVITY] = True  # the stem's place
-    # With a side plate the cavity is meshed too, for the plate alone: it spans the
-    # stem's place and ties the walls together.
-    keep = ~cavity if plate_thickness_mm is None else np.ones_like(cavity)
+    keep = np.ones_like(cavity) if plated else ~cavity
     triangles = np.concatenate([np.stack([a[keep], b[keep], d[keep]]), np.stack([a[keep], d[keep], c[keep]])], axis=1)
     in_bone = np.tile(~cavity[keep], 2)  # per triangle: bone (True) or the plate's span over the cavity
     used = np.unique(triangles)
@@ -192,62 +223,44 @@ def stem_twin(
     e1, e2 = corners[:, cells[1]] - corners[:, cells[0]], corners[:, cells[2]] - corners[:, cells[0]]
     clockwise = e1[0] * e2[1] - e1[1] * e2[0] < 0  # rows run downward: turn those cells round
     cells[1:, clockwise] = cells[2:0:-1, clockwise]
-    mesh = MeshTri(corners, cells)
-    element = ElementVector(ElementTriP2())
-    basis = Basis(mesh, element, intorder=4)
-    lam, mu = lame_parameters(youngs_modulus_mpa, poisson_ratio)
-    bone_basis = basis if in_bone.all() else Basis(mesh, element, intorder=4, elements=np.flatnonzero(in_bone))
-    bone = thickness_mm * asm(linear_elasticity(lam, mu), bone_basis)  # plane strain, N/mm
-    if plate_thickness_mm is not None:  # a thin plate in plane stress: λ* = 2λμ / (λ + 2μ)
-        lam_p, mu_p = lame_parameters(plate_modulus_mpa, plate_poisson_ratio)
-        bone = bone + plate_thickness_mm * asm(linear_elasticity(2 * lam_p * mu_p / (lam_p + 2 * mu_p), mu_p), basis)
+    return _Section(corners, cells, in_bone, index, renumber, rows, float(ys[-1]))
 
-    # Each spring's bone point: the midpoint node of its cavity edge
+
+def _bone_dofs(section: _Section, springs: _Springs, mesh, basis) -> NDArray[np.intp]:
+    """(m, 2): each spring's bone point, the midpoint node of its cavity edge (u_x, u_y)."""
+
     def edge_dofs(column: int, count: int) -> NDArray[np.intp]:
+        index, renumber = section.index, section.renumber
         ends = renumber[index[:count, column]], renumber[index[1 : count + 1, column]]
         lookup = {tuple(sorted(pair)): f for f, pair in enumerate(mesh.facets.T.tolist())}
         facets = np.array([lookup[tuple(sorted(pair))] for pair in zip(*ends, strict=True)])
-        return basis.facet_dofs[:, facets].T  # (count, 2): u_x, u_y at each midpoint
+        return basis.facet_dofs[:, facets].T
 
-    bone_dofs = np.empty((len(points), 2), dtype=np.intp)
-    bone_dofs[lateral] = edge_dofs(ACROSS_CORTEX + ACROSS_CAVITY, rows - 1)
-    bone_dofs[medial] = edge_dofs(ACROSS_CORTEX, rows - 1)
+    dofs = np.empty((len(springs.points), 2), dtype=np.intp)
+    dofs[springs.lateral] = edge_dofs(ACROSS_CORTEX + ACROSS_CAVITY, section.rows - 1)
+    dofs[springs.medial] = edge_dofs(ACROSS_CORTEX, section.rows - 1)
+    return dofs
 
-    fixed = basis.get_dofs(lambda p: np.isclose(p[1], ys[-1])).all()
-    free = np.setdiff1d(np.arange(basis.N), fixed)
-    column = np.full(basis.N + 3, -1)
-    column[free] = np.arange(len(free))
-    stem_columns = len(free) + np.arange(3)
-    size = len(free) + 3
-    tangents = np.stack([-normals[:, 1], normals[:, 0]], axis=1)
-    lever = points - centre  # the stem's motion at each spring: u + θ × r
-    rigid = np.stack(
-        [
-            np.stack([np.ones(len(points)), np.zeros(len(points)), -lever[:, 1]], 1),
-            np.stack([np.zeros(len(points)), np.ones(len(points)), lever[:, 0]], 1),
-        ],
-        axis=1,
-    )  # (m, 2, 3)
 
-    def spring_rows(direction: FloatArray) -> tuple[FloatArray, NDArray[np.intp]]:
-        """(m, 5) coefficients and columns of d·(u_stem − u_bone) for each spring."""
-        coefficients = np.concatenate([-direction, np.einsum("mi,mij->mj", direction, rigid)], axis=1)
-        columns = np.concatenate([column[bone_dofs], np.tile(stem_columns, (len(points), 1))], axis=1)
-        return coefficients, columns
-
-    normal_rows, columns = spring_rows(normals)
-    shear_rows, _ = spring_rows(tangents)
-    base = sp.block_diag([bone[free][:, free], sp.csr_matrix((3, 3))], format="csr")  # the stem: springs only
-    rhs = np.zeros(size)
-    rhs[stem_columns] = load
-    closed = np.ones(len(points), dtype=bool)
-    slipping = np.zeros(len(points), dtype=bool)  # closed springs at their friction limit
-    direction = np.ones(len(points))  # the sign of a slipping spring's slip
-    passes = 0
-    while True:
-        passes += 1
-        if passes > MAX_PASSES:
-            raise RuntimeError(f"the stem twin's contact set did not settle in {MAX_PASSES} passes")
+def _settle_contact(
+    base: sp.csr_matrix,
+    rhs: FloatArray,
+    rows: tuple[FloatArray, FloatArray],
+    columns: NDArray[np.intp],
+    springs: _Springs,
+    friction: float | None,
+) -> tuple[FloatArray, NDArray[np.bool_], NDArray[np.bool_], FloatArray, int]:
+    """The active set: solve with the closed springs (sticking or slipping), update which
+    are closed and which slip, until neither changes. ``rows``: each spring's (m, 5)
+    coefficients of its opening and its slip. Returns the solution, closed, slipping,
+    each slipping spring's slip sign, and the passes."""
+    normal_rows, shear_rows = rows
+    size = len(rhs)
+    k_normal, k_shear, areas = springs.k_normal, springs.k_shear, springs.areas
+    closed = np.ones(len(areas), dtype=bool)
+    slipping = np.zeros(len(areas), dtype=bool)  # closed springs at their friction limit
+    direction = np.ones(len(areas))  # the sign of a slipping spring's slip
+    for passes in range(1, MAX_PASSES + 1):
         # (rows, columns' coefficients, weight): symmetric springs, and friction's τ = μσ,
         # whose shear row takes the normal spring's opening (not symmetric)
         terms = [(normal_rows, normal_rows, np.where(closed, k_normal * areas, 0.0))]
@@ -273,28 +286,92 @@ def stem_twin(
         if friction is not None:  # the elastic shear would exceed μσ: the spring slips
             now_slipping = now & (k_shear * np.abs(slip) > friction * k_normal * -opening)
         now_direction = np.where(now_slipping, np.sign(slip), direction)
-        if (
+        settled = (
             np.array_equal(now, closed)
             and np.array_equal(now_slipping, slipping)
             and np.array_equal(now_direction, direction)
-        ):
-            break
+        )
+        if settled:
+            return solution, closed, slipping, direction, passes
         closed, slipping, direction = now, now_slipping, now_direction
-    stress = np.where(closed, -k_normal * opening, 0.0)  # compressive, MPa
-    spring_force = (stress * areas)[:, None] * normals  # on the stem, along n (away from the bone)
-    shear = np.zeros(len(points))
-    if k_shear > 0:
-        limited = friction * stress * direction if friction is not None else 0.0  # μσ, along the slip
-        shear = np.where(closed, np.where(slipping, limited, k_shear * slip), 0.0)
-        spring_force -= (shear * areas)[:, None] * tangents
-    total = np.array(
-        [
-            spring_force[:, 0].sum(),
-            spring_force[:, 1].sum(),
-            np.sum(lever[:, 0] * spring_force[:, 1] - lever[:, 1] * spring_force[:, 0]),
-        ]
+    raise RuntimeError(f"the stem twin's contact set did not settle in {MAX_PASSES} passes")
+
+
+def stem_twin(
+    request: dict,
+    youngs_modulus_mpa: float = BONE_MODULUS_MPA,
+    poisson_ratio: float = BONE_POISSON,
+    lateral_wall_mm: tuple[float, float] = LATERAL_WALL_MM,
+    medial_wall_mm: tuple[float, float] = MEDIAL_WALL_MM,
+    distal_mm: float = DISTAL_MM,
+    thickness_mm: float = 10.0,
+    plate_thickness_mm: float | None = PLATE_THICKNESS_MM,
+    plate_modulus_mpa: float = PLATE_MODULUS_MPA,
+    plate_poisson_ratio: float = PLATE_POISSON,
+    friction: float | None = None,
+) -> StemTwin:
+    """Solve the twin of the rbsm stem request (``examples/stem_interface_2d.py``'s
+    ``stem_request``: two bodies, the femur fixed, one interface whose springs run down
+    the lateral side and up the medial one, one load case on the stem).
+
+    plate_thickness_mm : the side plate (None: none) ; friction : μ of Coulomb's limit on
+    the shear springs (None: elastic shear while closed, as the rbsm model has it)."""
+    from skfem import Basis, ElementTriP2, ElementVector, MeshTri, asm
+    from skfem.models.elasticity import lame_parameters, linear_elasticity
+
+    springs = _springs_of(request)
+    section = _section(springs, lateral_wall_mm, medial_wall_mm, distal_mm, plate_thickness_mm is not None)
+    mesh = MeshTri(section.corners, section.cells)
+    element = ElementVector(ElementTriP2())
+    basis = Basis(mesh, element, intorder=4)
+    lam, mu = lame_parameters(youngs_modulus_mpa, poisson_ratio)
+    in_bone = section.in_bone
+    bone_basis = basis if in_bone.all() else Basis(mesh, element, intorder=4, elements=np.flatnonzero(in_bone))
+    bone = thickness_mm * asm(linear_elasticity(lam, mu), bone_basis)  # plane strain, N/mm
+    if plate_thickness_mm is not None:  # a thin plate in plane stress: λ* = 2λμ / (λ + 2μ)
+        lam_p, mu_p = lame_parameters(plate_modulus_mpa, plate_poisson_ratio)
+        bone = bone + plate_thickness_mm * asm(linear_elasticity(2 * lam_p * mu_p / (lam_p + 2 * mu_p), mu_p), basis)
+
+    fixed = basis.get_dofs(lambda p: np.isclose(p[1], section.bottom_y)).all()
+    free = np.setdiff1d(np.arange(basis.N), fixed)
+    column = np.full(basis.N + 3, -1)
+    column[free] = np.arange(len(free))
+    stem_columns = len(free) + np.arange(3)
+    m = len(springs.points)
+    tangents = np.stack([-springs.normals[:, 1], springs.normals[:, 0]], axis=1)
+    lever = springs.points - springs.centre  # the stem's motion at each spring: u + θ × r
+    rigid = np.stack(
+        [np.stack([np.ones(m), np.zeros(m), -lever[:, 1]], 1), np.stack([np.zeros(m), np.ones(m), lever[:, 0]], 1)],
+        axis=1,
+    )  # (m, 2, 3)
+    # each spring's d·(u_stem − u_bone): (m, 5) coefficients on its bone point and the stem
+    columns = np.concatenate([column[_bone_dofs(section, springs, mesh, basis)], np.tile(stem_columns, (m, 1))], axis=1)
+    normal_rows, shear_rows = (
+        np.concatenate([-d, np.einsum("mi,mij->mj", d, rigid)], axis=1) for d in (springs.normals, tangents)
     )
-    zones = {z["name"]: float(np.mean(stress[z["springs"]])) for z in interface.get("zones", [])}
+    base = sp.block_diag([bone[free][:, free], sp.csr_matrix((3, 3))], format="csr")  # the stem: springs only
+    rhs = np.zeros(len(free) + 3)
+    rhs[stem_columns] = springs.load
+    solution, closed, slipping, direction, passes = _settle_contact(
+        base, rhs, (normal_rows, shear_rows), columns, springs, friction
+    )
+    opening = np.einsum("mk,mk->m", normal_rows, solution[columns])
+    slip = np.einsum("mk,mk->m", shear_rows, solution[columns])
+    stress = np.where(closed, -springs.k_normal * opening, 0.0)  # compressive, MPa
+    spring_force = (stress * springs.areas)[:, None] * springs.normals  # on the stem, along n (away from the bone)
+    shear = np.zeros(m)
+    if springs.k_shear > 0:
+        limited = friction * stress * direction if friction is not None else 0.0  # μσ, along the slip
+        shear = np.where(closed, np.where(slipping, limited, springs.k_shear * slip), 0.0)
+        spring_force -= (shear * springs.areas)[:, None] * tangents
+    total = spring_force.sum(axis=0)
+    zones = {z["name"]: float(np.mean(stress[z["springs"]])) for z in springs.zones}
     return StemTwin(
-        stress, shear, zones, solution[stem_columns], float(np.linalg.norm(total[:2] + load[:2])), passes, len(free)
+        stress,
+        shear,
+        zones,
+        solution[stem_columns],
+        float(np.linalg.norm(total + springs.load[:2])),
+        passes,
+        len(free),
     )

@@ -390,26 +390,9 @@ def solve_layer_contact(
     # An element whose normal misses the head (an infinite gap) can never carry pressure.
     reachable = np.isfinite(gaps_mm)
     p = np.where(reachable, np.maximum(np.asarray(start_mpa, dtype=np.float64), 0.0), 0.0)
-
-    def balanced(p: FloatArray) -> FloatArray | None:
-        """p corrected multiplicatively to carry the load, or None when it cannot."""
-        for _ in range(4):
-            force = (areas * p) @ normals
-            if np.linalg.norm(force - target) <= 1e-13 * scale:
-                return p
-            weighted = normals * (areas * p)[:, None]
-            # least squares: on a flat surface every normal is the same, the matrix rank 1
-            c = np.linalg.lstsq(weighted.T @ normals, target - force, rcond=None)[0]
-            p = p * np.maximum(1.0 + normals @ c, 0.0)
-        force = (areas * p) @ normals
-        return p if np.linalg.norm(force - target) <= 1e-9 * scale else None
-
     if not np.any(p > 0):
-        # No start: the pressures p = N c that carry the load, (Σ A_i n_i n_iᵀ) c = −R, where they press
-        weighted = np.where(reachable, areas, 0.0)[:, None] * normals
-        c = np.linalg.lstsq(weighted.T @ normals, target, rcond=None)[0]
-        p = np.where(reachable, np.maximum(normals @ c, 0.0), 0.0)
-    p = balanced(p)
+        p = _carrying(areas, normals, reachable, target)
+    p = _balanced(p, areas, normals, target)
     if p is None:
         return LayerContact("not_converged", "no contact can carry the load", *_empty(len(areas)), 0)
     direction = np.zeros_like(p)
@@ -442,25 +425,58 @@ def solve_layer_contact(
             p = stepped
             w = w - step * compliance_of_direction
         else:
-            p = balanced(np.where(overlap, -step * s, np.maximum(stepped, 0.0)))
+            p = _balanced(np.where(overlap, -step * s, np.maximum(stepped, 0.0)), areas, normals, target)
             if p is None:
                 break
             w = compliance(p)
         change = float(np.sum(areas * np.abs(p - before))) / scale
         if change <= tolerance:
-            p = balanced(p)  # the steps' round-off, taken out of the load carried
-            if p is None:
+            settled = _settled(compliance, p, normals, gaps_mm, target, iteration)
+            if settled is None:
                 break
-            w = compliance(p)  # afresh: the updates' round-off does not reach the answer
-            gap = w + gaps_mm
-            u = _rigid_fit(normals, areas, gap, p > 0.0)
-            return LayerContact("converged", None, p, w, u, gap + normals @ u, iteration)
-    return LayerContact(
-        "not_converged",
-        f"the layer contact did not settle within {max_iterations} iterations (tolerance {tolerance:g})",
-        *_empty(len(areas)),
-        max_iterations,
-    )
+            return settled
+    message = f"the layer contact did not settle within {max_iterations} iterations (tolerance {tolerance:g})"
+    return LayerContact("not_converged", message, *_empty(len(areas)), max_iterations)
+
+
+def _balanced(p: FloatArray, areas: FloatArray, normals: FloatArray, target: FloatArray) -> FloatArray | None:
+    """p corrected multiplicatively, p_i (1 + n_i·c), to carry the load Σ A p n =
+    ``target`` (a few least-squares corrections), or None when it cannot."""
+    scale = float(np.linalg.norm(target))
+    for _ in range(4):
+        force = (areas * p) @ normals
+        if np.linalg.norm(force - target) <= 1e-13 * scale:
+            return p
+        weighted = normals * (areas * p)[:, None]
+        # least squares: on a flat surface every normal is the same, the matrix rank 1
+        c = np.linalg.lstsq(weighted.T @ normals, target - force, rcond=None)[0]
+        p = p * np.maximum(1.0 + normals @ c, 0.0)
+    force = (areas * p) @ normals
+    return p if np.linalg.norm(force - target) <= 1e-9 * scale else None
+
+
+def _settled(
+    compliance: LayerCompliance, p: FloatArray, normals: FloatArray, gaps_mm: FloatArray, target: FloatArray, steps: int
+) -> LayerContact | None:
+    """The converged contact: the steps' round-off taken out of the load carried
+    (``_balanced``), and the deflection made afresh from the pressures so that the
+    updates' round-off does not reach the answer. None when the load cannot be carried."""
+    areas = compliance.areas_mm2
+    balanced = _balanced(p, areas, normals, target)
+    if balanced is None:
+        return None
+    w = compliance(balanced)
+    gap = w + gaps_mm
+    u = _rigid_fit(normals, areas, gap, balanced > 0.0)
+    return LayerContact("converged", None, balanced, w, u, gap + normals @ u, steps)
+
+
+def _carrying(areas: FloatArray, normals: FloatArray, reachable: NDArray[np.bool_], target: FloatArray) -> FloatArray:
+    """Without a start: the pressures p = N c that carry the load, (Σ A_i n_i n_iᵀ) c =
+    ``target``, where they press (and only on the reachable elements)."""
+    weighted = np.where(reachable, areas, 0.0)[:, None] * normals
+    c = np.linalg.lstsq(weighted.T @ normals, target, rcond=None)[0]
+    return np.where(reachable, np.maximum(normals @ c, 0.0), 0.0)
 
 
 def _empty(n: int) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:

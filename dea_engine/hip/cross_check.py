@@ -195,6 +195,37 @@ def solve_level(
     }
 
 
+def _converged_figures(
+    request: HipRequest, articulation: Articulation, levels: list[dict], layers: int, dea_pressure: FloatArray | None
+) -> dict:
+    """The converged twin's figures: its pressures, their peak, mean and area, the change
+    from the level before, and the DEA's differences from it (where the DEA converged);
+    ``depth_warnings``: a warning when the contact is too small for the layers;
+    ``peak_change_percent``: for the refinement block."""
+    last = levels[-1]
+    pressure, area = last["pressure"], last["area"]
+    peak = float(pressure.max())
+    total = float(pressure @ articulation.areas_mm2)
+    deep = depth_warning(request.cartilage.thickness_mm, area, layers)
+    out: dict = {
+        "peak_pressure_mpa": peak,
+        "mean_pressure_mpa": total / area if area > 0 else 0.0,
+        "contact_area_mm2": area,
+        "contact_area_percent": 100.0 * area / articulation.articular_area_mm2,
+        "pressure_mpa": pressure.tolist(),
+        "depth_warnings": [] if deep is None else [deep],
+    }
+    out["peak_change_percent"] = (
+        float(100.0 * (peak - levels[-2]["pressure"].max()) / peak) if len(levels) > 1 else None
+    )
+    if dea_pressure is not None:
+        dea_peak = float(dea_pressure.max())
+        dea_area = float(articulation.areas_mm2[dea_pressure > 0].sum())
+        out["peak_difference_percent"] = 100.0 * (dea_peak - peak) / peak
+        out["area_difference_percent"] = 100.0 * (dea_area - area) / area
+    return out
+
+
 def fe_twin(
     request: HipRequest,
     articulation: Articulation,
@@ -212,7 +243,6 @@ def fe_twin(
     youngs, poisson, winkler, warnings = material(request.cartilage)
     dea_converged = solution.status == "converged"
     dea_pressure = -solution.states[0].normal_stress if dea_converged else None
-    areas = articulation.areas_mm2
     assert request.cross_check is not None
     layers = layers_for(articulation, request.cartilage.thickness_mm, request.cross_check.layers)
     levels: list[dict] = []
@@ -261,26 +291,9 @@ def fe_twin(
         "warnings": warnings,
     }
     if contact.status == "converged":
-        pressure = last["pressure"]
-        peak = float(pressure.max())
-        total = float(pressure @ areas)
-        out |= {
-            "peak_pressure_mpa": peak,
-            "mean_pressure_mpa": total / last["area"] if last["area"] > 0 else 0.0,
-            "contact_area_mm2": last["area"],
-            "contact_area_percent": 100.0 * last["area"] / articulation.articular_area_mm2,
-            "pressure_mpa": pressure.tolist(),
-        }
-        deep = depth_warning(request.cartilage.thickness_mm, last["area"], layers)
-        if deep is not None:
-            out["warnings"] = [*warnings, deep]
-        if len(levels) > 1:
-            before = levels[-2]["pressure"].max()
-            out["refinement"]["peak_change_percent"] = float(100.0 * (peak - before) / peak)
-        if dea_converged:
-            dea_peak = float(dea_pressure.max())
-            dea_area = float(areas[dea_pressure > 0].sum())
-            out["peak_difference_percent"] = 100.0 * (dea_peak - peak) / peak
-            out["area_difference_percent"] = 100.0 * (dea_area - last["area"]) / last["area"]
+        figures = _converged_figures(request, articulation, levels, layers, dea_pressure)
+        out["refinement"]["peak_change_percent"] = figures.pop("peak_change_percent")
+        out["warnings"] = [*warnings, *figures.pop("depth_warnings")]
+        out |= figures
     out["seconds"] = time.perf_counter() - started
     return out

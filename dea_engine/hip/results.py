@@ -89,39 +89,64 @@ def _collector_paused():
             gc.enable()
 
 
-@_collector_paused()
-def hip_result(
-    articulation: Articulation,
-    frames: Frames,
-    solutions: list[Solution],
-    version: str,
-    correction: Correction | None = None,
-    threshold_mpa: float | None = None,
-) -> dict:
-    """The contract result: geometry (with the correction and the coverage indices),
-    mesh, one entry per case, the summary and the cycle metrics."""
+#: A case's fields that only a converged frame has (None otherwise).
+CONVERGED_FIELDS = (
+    "peak_pressure_mpa",
+    "peak_location_mm",
+    "peak_region",
+    "mean_pressure_mpa",
+    "contact_area_mm2",
+    "contact_area_percent",
+    "center_of_pressure_mm",
+    "head_displacement_mm",
+    "force_balance_error_n",
+    "pressure_mpa",
+)
+#: The summary's fields taken from its peak case.
+PEAK_CASE_FIELDS = (
+    "peak_pressure_mpa",
+    "peak_region",
+    "cycle_percent",
+    "contact_area_percent",
+    "contact_force_percent_bw",
+    "mean_pressure_mpa",
+    "contact_area_mm2",
+)
+
+
+def _frame_fields(articulation: Articulation, frames: Frames, pressure: FloatArray, solutions: list[Solution]) -> dict:
+    """Each frame's converged fields (``CONVERGED_FIELDS``), as (k, ...) arrays and lists.
+    One pass over the (k, n) pressures gives each frame's total Σ p ΔS (N), its first
+    moment Σ p ΔS x (N·mm; over the total, the centre of pressure) and the springs'
+    force on the head Σ p ΔS n (N): the pressures against ΔS (1, x, n)."""
     n = len(articulation.areas_mm2)
-    pressure, converged = pressure_matrix(solutions, n)
     areas = articulation.areas_mm2
-    # One pass over the (k, n) pressures gives each frame's total Σ p ΔS (N), its first
-    # moment Σ p ΔS x (N·mm; over the total, the centre of pressure) and the springs'
-    # force on the head Σ p ΔS n (N): the pressures against ΔS (1, x, n).
     sums = pressure @ (areas[:, None] * np.column_stack([np.ones(n), articulation.centroids_mm, articulation.normals]))
     total, moment, carried = sums[:, 0], sums[:, 1:4], sums[:, 4:7]
     contact_area = (pressure > 0.0) @ areas
     peak_index = np.argmax(pressure, axis=1)
-    peak = pressure[np.arange(len(pressure)), peak_index]
     with np.errstate(invalid="ignore", divide="ignore"):
         mean = np.where(contact_area > 0, total / contact_area, 0.0)
         centre_of_pressure = moment / total[:, None]
-    balance = np.linalg.norm(frames.forces_n + carried, axis=1)
-    percent = 100.0 * contact_area / articulation.articular_area_mm2
-    displacement = np.array([s.displacement if s.status == "converged" else np.zeros(3) for s in solutions])
-    magnitude = np.linalg.norm(frames.forces_n, axis=1)
-    pressure_lists = pressure.tolist()
+    return {
+        "peak_pressure_mpa": pressure[np.arange(len(pressure)), peak_index],
+        "peak_location_mm": articulation.centroids_mm[peak_index].tolist(),
+        "peak_region": [REGIONS[r] for r in articulation.regions[peak_index]],
+        "mean_pressure_mpa": mean,
+        "contact_area_mm2": contact_area,
+        "contact_area_percent": 100.0 * contact_area / articulation.articular_area_mm2,
+        "center_of_pressure_mm": centre_of_pressure.tolist(),
+        "head_displacement_mm": [s.displacement.tolist() if s.status == "converged" else None for s in solutions],
+        "force_balance_error_n": np.linalg.norm(frames.forces_n + carried, axis=1),
+        "pressure_mpa": pressure.tolist(),
+    }
 
+
+def _cases(frames: Frames, solutions: list[Solution], converged: NDArray[np.bool_], fields: dict) -> list[dict]:
+    """One entry per frame (101 at most: bookkeeping, not springs)."""
+    magnitude = np.linalg.norm(frames.forces_n, axis=1)
     cases = []
-    for k, solution in enumerate(solutions):  # one entry per frame (101 at most): bookkeeping, not springs
+    for k, solution in enumerate(solutions):
         entry: dict = {
             "label": frames.labels[k],
             "status": solution.status,
@@ -138,85 +163,74 @@ def hip_result(
                 zip(("flexion", "adduction", "rotation"), frames.posture_deg[k].tolist(), strict=True)
             )
         if converged[k]:
-            entry |= {
-                "peak_pressure_mpa": float(peak[k]),
-                "peak_location_mm": articulation.centroids_mm[peak_index[k]].tolist(),
-                "peak_region": REGIONS[articulation.regions[peak_index[k]]],
-                "mean_pressure_mpa": float(mean[k]),
-                "contact_area_mm2": float(contact_area[k]),
-                "contact_area_percent": float(percent[k]),
-                "center_of_pressure_mm": centre_of_pressure[k].tolist(),
-                "head_displacement_mm": displacement[k].tolist(),
-                "force_balance_error_n": float(balance[k]),
-                "pressure_mpa": pressure_lists[k],
-            }
+            entry |= {name: _plain(fields[name][k]) for name in CONVERGED_FIELDS}
         else:
-            entry |= dict.fromkeys(
-                (
-                    "peak_pressure_mpa",
-                    "peak_location_mm",
-                    "peak_region",
-                    "mean_pressure_mpa",
-                    "contact_area_mm2",
-                    "contact_area_percent",
-                    "center_of_pressure_mm",
-                    "head_displacement_mm",
-                    "force_balance_error_n",
-                    "pressure_mpa",
-                )
-            )
+            entry |= dict.fromkeys(CONVERGED_FIELDS)
         cases.append(entry)
+    return cases
 
-    summary: dict = dict.fromkeys(
-        (
-            "peak_pressure_mpa",
-            "peak_case",
-            "peak_region",
-            "cycle_percent",
-            "contact_area_percent",
-            "contact_force_percent_bw",
-        )
-    )
+
+def _plain(value):
+    """A numpy scalar as a Python float; lists as they are."""
+    return float(value) if isinstance(value, np.floating) else value
+
+
+def _summary(cases: list[dict], converged: NDArray[np.bool_], peak: FloatArray) -> dict:
+    """The cycle's peak case's fields, and the counts."""
+    first = ("peak_pressure_mpa", "peak_case", "peak_region", "cycle_percent", "contact_area_percent")
+    summary: dict = dict.fromkeys((*first, "contact_force_percent_bw"))
     summary["cases_converged"] = int(converged.sum())
-    summary["cases"] = len(solutions)
+    summary["cases"] = len(cases)
     summary["mean_pressure_mpa"] = summary["contact_area_mm2"] = None
     if converged.any():
         best = int(np.flatnonzero(converged)[np.argmax(peak[converged])])
-        summary |= {
-            k: cases[best][k]
-            for k in (
-                "peak_pressure_mpa",
-                "peak_region",
-                "cycle_percent",
-                "contact_area_percent",
-                "contact_force_percent_bw",
-                "mean_pressure_mpa",
-                "contact_area_mm2",
-            )
-        }
+        summary |= {k: cases[best][k] for k in PEAK_CASE_FIELDS}
         summary["peak_case"] = cases[best]["label"]
+    return summary
+
+
+def _geometry(articulation: Articulation, correction: Correction | None) -> dict:
+    indices, index_warnings = coverage_indices(articulation)
+    region_areas = np.bincount(articulation.regions, weights=articulation.areas_mm2, minlength=len(REGIONS))
+    return {
+        "side": articulation.side,
+        "head_center_mm": articulation.head_center_mm.tolist(),
+        "head_radius_mm": articulation.radius_mm,
+        "articular_area_mm2": articulation.articular_area_mm2,
+        "elements": len(articulation.areas_mm2),
+        "ce_angle_deg": articulation.ce_angle_deg,
+        "fit_rms_mm": articulation.fit_rms_mm,
+        "pole": articulation.pole.tolist(),
+        "region_areas_mm2": dict(zip(REGIONS, region_areas.tolist(), strict=True)),
+        "correction": None if correction is None else correction.model_dump(),
+        "indices": indices,
+        "warnings": [*articulation.warnings, *index_warnings],
+    }
+
+
+@_collector_paused()
+def hip_result(
+    articulation: Articulation,
+    frames: Frames,
+    solutions: list[Solution],
+    version: str,
+    correction: Correction | None = None,
+    threshold_mpa: float | None = None,
+) -> dict:
+    """The contract result: geometry (with the correction and the coverage indices),
+    mesh, one entry per case, the summary and the cycle metrics."""
+    areas = articulation.areas_mm2
+    pressure, converged = pressure_matrix(solutions, len(areas))
+    fields = _frame_fields(articulation, frames, pressure, solutions)
+    cases = _cases(frames, solutions, converged, fields)
+    summary = _summary(cases, converged, fields["peak_pressure_mpa"])
     metrics, exposure, overload = cycle_metrics(pressure, converged, areas, frames, threshold_mpa)
     summary |= metrics
     summary["threshold_mpa"] = threshold_mpa
-    indices, index_warnings = coverage_indices(articulation)
-    region_areas = np.bincount(articulation.regions, weights=areas, minlength=len(REGIONS))
     return {
         "analysis": "hip_contact",
         "engine_version": version,
-        "geometry": {
-            "side": articulation.side,
-            "head_center_mm": articulation.head_center_mm.tolist(),
-            "head_radius_mm": articulation.radius_mm,
-            "articular_area_mm2": articulation.articular_area_mm2,
-            "elements": n,
-            "ce_angle_deg": articulation.ce_angle_deg,
-            "fit_rms_mm": articulation.fit_rms_mm,
-            "pole": articulation.pole.tolist(),
-            "region_areas_mm2": dict(zip(REGIONS, region_areas.tolist(), strict=True)),
-            "correction": None if correction is None else correction.model_dump(),
-            "indices": indices,
-            "warnings": [*articulation.warnings, *index_warnings],
-        },
+        "geometry": _geometry(articulation, correction),
         "mesh": {
             "vertices_mm": articulation.vertices_mm.tolist(),
             "faces": articulation.faces.tolist(),

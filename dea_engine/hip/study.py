@@ -28,7 +28,7 @@ import json
 import math
 from collections import Counter
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.optimize import minimize
@@ -466,7 +466,6 @@ def run(
     checked = checked_variants(request)
     study, builder, variants, meshes = checked.study, checked.builder, checked.variants, checked.meshes
     base, objective = study.base, study.objective
-    base_key = builder.result_key(base)
     refine = objective is not None and objective.refine
     total = checked.units
     resumed = resumable(resume, variants)
@@ -480,24 +479,14 @@ def run(
             progress(min(done, total), total)
         return result
 
-    entries, baseline, best_index, best_value, best_result = [], None, None, None, None
-    baseline_variant = None  # the first variant whose result is the baseline's
-    for k, (values, req) in enumerate(variants):
-        result = None if k < len(resumed) else solve(req)
-        entries.append(resumed[k] if result is None else entry(values, result, objective))
-        if checkpoint is not None and result is not None:
-            checkpoint(entries)
-        if builder.result_key(req) == base_key and baseline_variant is None:
-            baseline, baseline_variant = result, k  # None when resumed: solved again below
-        if objective is not None and entries[-1]["feasible"]:
-            value = _row_figure(entries[-1], objective.metric)
-            assert value is not None
-            if _better(value, best_value, objective):
-                best_index, best_value, best_result = k, value, result
+    grid = _solve_grid(checked, resumed, solve, checkpoint)
+    entries, baseline, best_index, best_value, best_result = (
+        grid.entries, grid.baseline, grid.best_index, grid.best_value, grid.best_result
+    )  # fmt: skip
     if baseline is None:
-        baseline = solve(base if baseline_variant is None else variants[baseline_variant][1])
+        baseline = solve(base if grid.baseline_variant is None else variants[grid.baseline_variant][1])
     if best_index is not None and best_result is None:  # the best's row was resumed
-        best_result = baseline if best_index == baseline_variant else solve(variants[best_index][1])
+        best_result = baseline if best_index == grid.baseline_variant else solve(variants[best_index][1])
 
     refined = refined_result = None
     if refine and best_index is not None:
@@ -526,6 +515,41 @@ def run(
         "best_result": best_result,
         "refined_result": refined_result,
     }
+
+
+@dataclass
+class _Grid:
+    """A study's grid solved: its rows, the baseline's result (None when its row was
+    resumed) and the first variant that is the baseline, and the feasible best by the
+    objective (its variant, value and result; the result None when resumed)."""
+
+    entries: list[dict] = field(default_factory=list)
+    baseline: dict | None = None
+    baseline_variant: int | None = None
+    best_index: int | None = None
+    best_value: float | None = None
+    best_result: dict | None = None
+
+
+def _solve_grid(checked: Checked, resumed: list[dict], solve, checkpoint) -> _Grid:
+    """Each variant solved in order (or its row taken from ``resumed``), the rows passed
+    to ``checkpoint`` after each solve, the baseline and the best kept as they come."""
+    objective = checked.study.objective
+    base_key = checked.builder.result_key(checked.study.base)
+    grid = _Grid()
+    for k, (values, req) in enumerate(checked.variants):
+        result = None if k < len(resumed) else solve(req)
+        grid.entries.append(resumed[k] if result is None else entry(values, result, objective))
+        if checkpoint is not None and result is not None:
+            checkpoint(grid.entries)
+        if checked.builder.result_key(req) == base_key and grid.baseline_variant is None:
+            grid.baseline, grid.baseline_variant = result, k  # None when resumed: solved again
+        if objective is not None and grid.entries[-1]["feasible"]:
+            value = _row_figure(grid.entries[-1], objective.metric)
+            assert value is not None
+            if _better(value, grid.best_value, objective):
+                grid.best_index, grid.best_value, grid.best_result = k, value, result
+    return grid
 
 
 def resumable(rows: list[dict] | None, variants: list[tuple[tuple[float, ...], HipRequest]]) -> list[dict]:

@@ -14,6 +14,7 @@ right for a right hip (to the left for a left hip, which is the mirror image).
 from __future__ import annotations
 
 import io
+from dataclasses import dataclass
 
 import numpy as np
 import trimesh
@@ -299,6 +300,9 @@ def pressure_glb(result: dict, label: str | None = None) -> bytes:
 
 
 #: What ``variant=`` may name in a study's pictures, and the result each one is.
+INFEASIBLE = "infeasible (outside a bound, or not converged)"
+
+
 def study_png(result: dict) -> bytes:
     """PNG of a study's objective (or, without one, the peak pressure) over its grid: a
     heat map over the first two axes, or a line over a single one. Infeasible variants
@@ -307,78 +311,103 @@ def study_png(result: dict) -> bytes:
     objective = result["objective"]
     metric = (objective["minimise"] or objective["maximise"]) if objective else "peak_pressure_mpa"
     axes_in = result["axes"]
-    variants = result["variants"]
     best = result["best"]
     held = best["values"] if best else [a["values"][0] for a in axes_in]
-    shown = [(k, v) for k, v in enumerate(variants) if all(v["values"][i] == held[i] for i in range(2, len(axes_in)))]
-    value = np.array([np.nan if v["summary"].get(metric) is None else v["summary"][metric] for _, v in shown])
-    feasible = np.array([v["feasible"] for _, v in shown])
+    shown = [
+        (k, v)
+        for k, v in enumerate(result["variants"])
+        if all(v["values"][i] == held[i] for i in range(2, len(axes_in)))
+    ]
+    grid = _StudyGrid(
+        first=np.array([v["values"][0] for _, v in shown], dtype=np.float64),
+        second=None if len(axes_in) == 1 else np.array([v["values"][1] for _, v in shown], dtype=np.float64),
+        value=np.array([np.nan if v["summary"].get(metric) is None else v["summary"][metric] for _, v in shown]),
+        feasible=np.array([v["feasible"] for _, v in shown], dtype=bool),
+        best=next((k for k, (index, _) in enumerate(shown) if best and index == best["variant"]), None),
+    )
     figure = Figure(figsize=(6.8, 5.0), dpi=110)
     axes = figure.add_subplot()
-    first = np.array([v["values"][0] for _, v in shown], dtype=np.float64)
-    label = metric
-    best_k = best["variant"] if best else None
-    if len(axes_in) == 1:
-        order = np.argsort(first)
-        axes.plot(first[order], value[order], color="tab:red", marker="o", label="variants")
-        axes.plot(
-            first[~feasible],
-            value[~feasible],
-            "kx",
-            markersize=10,
-            label="infeasible (outside a bound, or not converged)",
-        )
-        axes.set_xlabel(axes_in[0]["path"])
-        axes.set_ylabel(label)
-        axes.grid(alpha=0.3)
-        for k, (index, _) in enumerate(shown):
-            if index == best_k:
-                axes.plot(
-                    first[k], value[k], marker="*", color="gold", markeredgecolor="black", markersize=18, label="best"
-                )
-        axes.legend(fontsize=8)
+    if grid.second is None:
+        _study_line(axes, grid, axes_in[0]["path"], metric)
     else:
-        second = np.array([v["values"][1] for _, v in shown], dtype=np.float64)
-        xs, ys = np.unique(first), np.unique(second)
-        grid = np.full((len(ys), len(xs)), np.nan)
-        grid[np.searchsorted(ys, second), np.searchsorted(xs, first)] = value
-        image = axes.pcolormesh(
-            _edges(xs),
-            _edges(ys),
-            grid,
-            cmap="viridis_r" if objective is None or objective["minimise"] else "viridis",
-            shading="flat",
+        cmap = "viridis_r" if objective is None or objective["minimise"] else "viridis"
+        _study_map(figure, axes, grid, (axes_in[0]["path"], axes_in[1]["path"]), metric, cmap)
+    axes.set_title(_study_title(objective, metric, axes_in, held), fontsize=9, parse_math=False)
+    figure.tight_layout()
+    return _png(figure)
+
+
+@dataclass(frozen=True)
+class _StudyGrid:
+    """The variants shown: their first (and second) axis values, the metric, which are
+    feasible, and the position of the best among them (None: not shown)."""
+
+    first: FloatArray
+    second: FloatArray | None
+    value: FloatArray
+    feasible: NDArray[np.bool_]
+    best: int | None
+
+
+def _star(axes, x: float, y: float) -> None:
+    axes.plot(x, y, marker="*", color="gold", markeredgecolor="black", markersize=18, label="best")
+
+
+def _study_line(axes, grid: _StudyGrid, path: str, metric: str) -> None:
+    """One axis: the metric along it, the infeasible crossed out, the best starred."""
+    order = np.argsort(grid.first)
+    axes.plot(grid.first[order], grid.value[order], color="tab:red", marker="o", label="variants")
+    axes.plot(grid.first[~grid.feasible], grid.value[~grid.feasible], "kx", markersize=10, label=INFEASIBLE)
+    if grid.best is not None:
+        _star(axes, grid.first[grid.best], grid.value[grid.best])
+    axes.set_xlabel(path)
+    axes.set_ylabel(metric)
+    axes.grid(alpha=0.3)
+    axes.legend(fontsize=8)
+
+
+def _study_map(figure, axes, grid: _StudyGrid, paths: tuple[str, str], metric: str, cmap: str) -> None:
+    """Two axes: the metric as a heat map with each cell's value written in it."""
+    first, second = grid.first, grid.second
+    assert second is not None
+    xs, ys = np.unique(first), np.unique(second)
+    cells = np.full((len(ys), len(xs)), np.nan)
+    cells[np.searchsorted(ys, second), np.searchsorted(xs, first)] = grid.value
+    image = axes.pcolormesh(_edges(xs), _edges(ys), cells, cmap=cmap, shading="flat")
+    figure.colorbar(image, ax=axes, shrink=0.85).set_label(metric)
+    outline = [patheffects.withStroke(linewidth=3.5, foreground="black")]
+    axes.plot(
+        first[~grid.feasible],
+        second[~grid.feasible],
+        "x",
+        color="white",
+        markersize=11,
+        markeredgewidth=2.0,
+        path_effects=outline,
+        label=INFEASIBLE,
+    )
+    halo = [patheffects.withStroke(linewidth=2, foreground="white")]
+    for k, value in enumerate(grid.value):
+        axes.annotate(
+            f"{value:.3g}",
+            (first[k], second[k]),
+            ha="center",
+            va="bottom",
+            fontsize=7,
+            xytext=(0, 7),
+            textcoords="offset points",
+            color="black",
+            path_effects=halo,
         )
-        figure.colorbar(image, ax=axes, shrink=0.85).set_label(label)
-        axes.plot(
-            first[~feasible],
-            second[~feasible],
-            "x",
-            color="white",
-            markersize=11,
-            markeredgewidth=2.0,
-            path_effects=[patheffects.withStroke(linewidth=3.5, foreground="black")],
-            label="infeasible (outside a bound, or not converged)",
-        )
-        for k, (index, _) in enumerate(shown):
-            axes.annotate(
-                f"{value[k]:.3g}",
-                (first[k], second[k]),
-                ha="center",
-                va="bottom",
-                fontsize=7,
-                xytext=(0, 7),
-                textcoords="offset points",
-                color="black",
-                path_effects=[patheffects.withStroke(linewidth=2, foreground="white")],
-            )
-            if index == best_k:
-                axes.plot(
-                    first[k], second[k], marker="*", color="gold", markeredgecolor="black", markersize=18, label="best"
-                )
-        axes.set_xlabel(axes_in[0]["path"])
-        axes.set_ylabel(axes_in[1]["path"])
-        axes.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, frameon=False)
+    if grid.best is not None:
+        _star(axes, first[grid.best], second[grid.best])
+    axes.set_xlabel(paths[0])
+    axes.set_ylabel(paths[1])
+    axes.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, frameon=False)
+
+
+def _study_title(objective: dict | None, metric: str, axes_in: list[dict], held: list[float]) -> str:
+    """What is optimised subject to what, and the values the further axes are held at."""
     goal = ("minimise" if objective["minimise"] else "maximise") if objective else "no objective: shown"
     bounds = [
         (f"{b['min']:g} ≤ " if b["min"] is not None else "")
@@ -386,12 +415,10 @@ def study_png(result: dict) -> bytes:
         + (f" ≤ {b['max']:g}" if b["max"] is not None else "")
         for b in (objective["subject_to"] if objective else [])
     ]
-    title = f"{goal} {label}" + (f" subject to {', '.join(bounds)}" if bounds else "")
+    title = f"{goal} {metric}" + (f" subject to {', '.join(bounds)}" if bounds else "")
     if len(axes_in) > 2:
         title += "\n(" + ", ".join(f"{a['path']} = {held[i]:g}" for i, a in enumerate(axes_in) if i >= 2) + ")"
-    axes.set_title(title, fontsize=9, parse_math=False)
-    figure.tight_layout()
-    return _png(figure)
+    return title
 
 
 def _edges(centres: FloatArray) -> FloatArray:

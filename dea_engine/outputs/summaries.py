@@ -132,17 +132,7 @@ def study_summary_lines(result: dict) -> list[str]:
     names = [a["path"].rsplit(".", 1)[-1] for a in result["axes"]]
     lines = ["  ".join(f"{n:>14}" for n in names) + "  " + "  ".join(f"{c:>22}" for c in columns) + "  feasible"]
     best = result["best"]["variant"] if result["best"] else None
-    for k, v in enumerate(result["variants"]):
-        figures = "  ".join(f"{'n/a' if _figure(v, c) is None else format(_figure(v, c), '.4g'):>22}" for c in columns)
-        mark = "yes" if v["feasible"] else "no"
-        lines.append(
-            "  ".join(f"{x:>14g}" for x in v["values"])
-            + "  "
-            + figures
-            + f"  {mark}"
-            + ("  <- best" if k == best else "")
-            + ("" if v["status"] == "converged" else f"  ({v['status']})")
-        )
+    lines += [_variant_line(v, columns, k == best) for k, v in enumerate(result["variants"])]
     s = result["summary"]
     lines.append(f"{s['variants']} variants, {s['converged']} converged, {s['feasible']} feasible")
     if result["best"] is not None:
@@ -150,13 +140,32 @@ def study_summary_lines(result: dict) -> list[str]:
         lines.append(f"best: {values}: {metric} {s['best_value']:.4g} (baseline {s['baseline_value']:.4g})")
     elif objective is not None:
         lines.append("best: none (no variant is feasible)")
-    refined = result["refined"]
-    if refined is not None:
-        values = ", ".join(f"{n} = {x:.3g}" for n, x in zip(names, refined["values"], strict=True))
-        found = f"{metric} {refined['value']:.4g}" if refined["value"] is not None else "nothing feasible"
-        verdict = "better than the grid's best" if refined["improved"] else "no better than the grid's best"
-        lines.append(f"refined ({refined['evaluations']} solves): {values}: {found}, {verdict}")
+    if result["refined"] is not None:
+        lines.append(_refined_line(result["refined"], names, metric))
     return lines
+
+
+def _variant_line(variant: dict, columns: list[str], best: bool) -> str:
+    """One row of the table: the values, each column's figure, feasible, best, status."""
+    figures = []
+    for column in columns:
+        figure = _figure(variant, column)
+        figures.append(f"{'n/a' if figure is None else format(figure, '.4g'):>22}")
+    return (
+        "  ".join(f"{x:>14g}" for x in variant["values"])
+        + "  "
+        + "  ".join(figures)
+        + f"  {'yes' if variant['feasible'] else 'no'}"
+        + ("  <- best" if best else "")
+        + ("" if variant["status"] == "converged" else f"  ({variant['status']})")
+    )
+
+
+def _refined_line(refined: dict, names: list[str], metric: str) -> str:
+    values = ", ".join(f"{n} = {x:.3g}" for n, x in zip(names, refined["values"], strict=True))
+    found = f"{metric} {refined['value']:.4g}" if refined["value"] is not None else "nothing feasible"
+    verdict = "better than the grid's best" if refined["improved"] else "no better than the grid's best"
+    return f"refined ({refined['evaluations']} solves): {values}: {found}, {verdict}"
 
 
 def activities_lines() -> list[str]:

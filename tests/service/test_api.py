@@ -10,10 +10,10 @@ import pytest
 from fastapi.testclient import TestClient
 from sqlalchemy import func, select
 
-from service.app import create_app
-from service.db import make_engine
-from service.models import Job
-from service.worker import JobWorker, heartbeat
+from service.api.app import create_app
+from service.core.db import make_engine
+from service.core.models import Job
+from service.queue.worker import JobWorker, heartbeat
 
 ROOT = Path(__file__).resolve().parents[2]
 HIP = json.loads((ROOT / "examples" / "typical_hip_radiograph.json").read_text())

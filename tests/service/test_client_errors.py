@@ -9,10 +9,10 @@ import pytest
 from fastapi.testclient import TestClient
 
 import dea_engine.outputs.pictures
-from service.app import create_app
-from service.auth import create_key
-from service.db import make_engine, session_factory, transaction
-from service.worker import JobWorker
+from service.api.app import create_app
+from service.api.auth import create_key
+from service.core.db import make_engine, session_factory, transaction
+from service.queue.worker import JobWorker
 
 SMALL = {
     "analysis": "hip_contact",

@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 from fastapi.testclient import TestClient
 
-from service.app import create_app
+from service.api.app import create_app
 from tests.service.conftest import fresh_settings
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"

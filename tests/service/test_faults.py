@@ -164,8 +164,8 @@ def test_a_running_job_deleted_stops_its_computation_and_comes_back_never(kind, 
 
 
 def _enqueue(settings, request) -> str:
-    from service.db import make_engine, session_factory, transaction
-    from service.jobs import create
+    from service.api.jobs import create
+    from service.core.db import make_engine, session_factory, transaction
 
     with transaction(session_factory(make_engine(settings.database_url))) as session:
         job = create(session, request, settings, None)
@@ -173,8 +173,8 @@ def _enqueue(settings, request) -> str:
 
 
 def _job(settings, job_id):
-    from service.db import make_engine, session_factory
-    from service.models import Job
+    from service.core.db import make_engine, session_factory
+    from service.core.models import Job
 
     with session_factory(make_engine(settings.database_url))() as session:
         return session.get(Job, job_id)
@@ -186,9 +186,9 @@ def test_a_computation_that_raises_fails_after_its_retries_and_the_worker_goes_o
     next job succeeds on the same worker."""
     from sqlalchemy import update
 
-    from service.db import make_engine
-    from service.models import Job
-    from service.worker import JobWorker
+    from service.core.db import make_engine
+    from service.core.models import Job
+    from service.queue.worker import JobWorker
     from tests.service.conftest import fresh_settings
 
     settings = fresh_settings(backend, tmp_path, retry_backoff_seconds=0.0, **ROOMY)
@@ -211,7 +211,7 @@ def test_a_computation_that_raises_fails_after_its_retries_and_the_worker_goes_o
 
 
 def test_time_limit_fails_the_job_after_its_retries_and_the_worker_goes_on(backend, tmp_path):
-    from service.worker import JobWorker
+    from service.queue.worker import JobWorker
     from tests.service.conftest import fresh_settings
 
     settings = fresh_settings(backend, tmp_path, retry_backoff_seconds=0.0, **ROOMY)
@@ -236,7 +236,7 @@ def test_a_compute_process_killed_while_idle_is_replaced_for_the_next_job(backen
     its pool broken, `submit` raised out of the worker's loop, and the worker then
     claimed every job and dropped it until its lease expired (7 and 9 attempts seen).
     Now the next job gets a new compute process and succeeds at its first attempt."""
-    from service.worker import JobWorker
+    from service.queue.worker import JobWorker
     from tests.service.conftest import fresh_settings
 
     settings = fresh_settings(backend, tmp_path, retry_backoff_seconds=0.0)
@@ -263,7 +263,7 @@ def test_a_stopped_worker_waits_for_its_compute_pools_to_end_before_it_exits(tmp
     killed to end, the last one included, before it returns."""
     import threading
 
-    from service.worker import JobWorker
+    from service.queue.worker import JobWorker
     from tests.service.conftest import fresh_settings
 
     settings = fresh_settings("sqlite", tmp_path, retry_backoff_seconds=0.0)
@@ -286,7 +286,7 @@ def test_a_stopped_worker_waits_for_its_compute_pools_to_end_before_it_exits(tmp
 
 
 def test_out_of_memory_fails_the_job_and_the_worker_goes_on(backend, tmp_path):
-    from service.worker import JobWorker
+    from service.queue.worker import JobWorker
     from tests.service.conftest import fresh_settings
 
     # 500 MB of address space: the small job fits, the 400,000-element one does not.
@@ -315,7 +315,7 @@ def test_a_compute_process_that_dies_while_it_starts_does_not_kill_its_worker(tm
     at every start. Now the worker goes on, and the job fails saying why."""
     import threading
 
-    from service.worker import JobWorker
+    from service.queue.worker import JobWorker
     from tests.service.conftest import fresh_settings
 
     settings = fresh_settings("sqlite", tmp_path, job_memory_mb=256, retry_backoff_seconds=0.0, max_attempts=1)
@@ -436,7 +436,7 @@ def test_a_worker_whose_supervisor_died_while_it_started_stops(tmp_path):
 
 
 def _initialise_then_wait(progress, parent: int) -> None:  # runs in the child
-    from service.compute import _initialise
+    from service.queue.compute import _initialise
 
     try:
         _initialise(progress, None, parent)

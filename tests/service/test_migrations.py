@@ -4,9 +4,9 @@ from alembic.autogenerate import compare_metadata
 from alembic.runtime.migration import MigrationContext
 from sqlalchemy import inspect
 
-from service.db import make_engine
-from service.migrate import current_revision, downgrade, head_revision, upgrade
-from service.models import Base
+from service.core.db import make_engine
+from service.core.migrate import current_revision, downgrade, head_revision, upgrade
+from service.core.models import Base
 
 
 def test_upgrade_downgrade_and_no_drift(settings):

@@ -8,11 +8,11 @@ from fastapi.testclient import TestClient
 from sqlalchemy import event, update
 from sqlalchemy.exc import OperationalError
 
-from service.app import create_app
-from service.db import make_engine
-from service.models import Job
-from service.settings import Settings
-from service.worker import JobWorker
+from service.api.app import create_app
+from service.core.db import make_engine
+from service.core.models import Job
+from service.core.settings import Settings
+from service.queue.worker import JobWorker
 
 SMALL = {
     "analysis": "hip_contact",
@@ -186,7 +186,7 @@ def test_a_briefly_locked_database_gives_503_then_recovers_by_itself(tmp_path):
     import sqlite3
     import threading
 
-    from service.migrate import upgrade
+    from service.core.migrate import upgrade
 
     path = tmp_path / "dea.sqlite3"
     settings = Settings(database_url=f"sqlite:///{path}", database_timeout_seconds=0.3)

@@ -10,12 +10,12 @@ import uuid
 from sqlalchemy import select, update
 from sqlalchemy.orm import undefer
 
-from service import queue
-from service.db import make_engine, session_factory, transaction
-from service.jobs import create
-from service.models import Job
-from service.settings import Settings
-from service.worker import JobWorker
+from service.api.jobs import create
+from service.core.db import make_engine, session_factory, transaction
+from service.core.models import Job
+from service.core.settings import Settings
+from service.queue import leases
+from service.queue.worker import JobWorker
 from tests.service.conftest import fresh_settings
 
 SMALL = {
@@ -46,7 +46,7 @@ def _claim_all(url: str, name: str, out, start) -> None:
     engine = make_engine(url)
     start.wait()  # every process is up before any claims: the claims really race
     claimed = []
-    while (c := queue.claim(engine, name, 60.0)) is not None:
+    while (c := leases.claim(engine, name, 60.0)) is not None:
         claimed.append(c.job_id)
     out.put(claimed)
 
@@ -74,16 +74,16 @@ def test_expired_lease_is_claimed_again_and_the_old_worker_is_fenced(settings):
     machine (issue 23: the held-claim check failed whenever the claims were 0.2 s apart)."""
     (job_id,) = _enqueue(settings, 1)
     engine = make_engine(settings.database_url)
-    first = queue.claim(engine, "slow", lease_seconds=60.0)
+    first = leases.claim(engine, "slow", lease_seconds=60.0)
     assert first is not None and first.attempt == 1
-    assert queue.claim(engine, "other", 60.0) is None  # held
+    assert leases.claim(engine, "other", 60.0) is None  # held
     with engine.begin() as connection:  # its worker went silent: the lease ran out a second ago
         connection.execute(update(Job).where(Job.id == job_id).values(lease_expires_at=time.time() - 1.0))
-    second = queue.claim(engine, "fast", 60.0)
+    second = leases.claim(engine, "fast", 60.0)
     assert second is not None and second.job_id == job_id and second.attempt == 2
-    assert not queue.renew(engine, first, "slow", 60.0, 1, 1)  # fenced
-    assert not queue.succeed(engine, first, "slow", b"stale", 1)
-    assert queue.succeed(engine, second, "fast", b"fresh", 1)
+    assert not leases.renew(engine, first, "slow", 60.0, 1, 1)  # fenced
+    assert not leases.succeed(engine, first, "slow", b"stale", 1)
+    assert leases.succeed(engine, second, "fast", b"fresh", 1)
     job = _job(settings, job_id)
     assert job.status == "succeeded" and job.result_gz == b"fresh" and job.attempts == 2
 
@@ -92,12 +92,12 @@ def test_failures_retry_with_backoff_then_end_failed(settings):
     (job_id,) = _enqueue(settings, 1)
     engine = make_engine(settings.database_url)
     for attempt in range(1, settings.max_attempts + 1):
-        c = queue.claim(engine, "w", 60.0)
+        c = leases.claim(engine, "w", 60.0)
         assert c is not None and c.attempt == attempt
-        status = queue.fail(engine, c, "w", f"boom {attempt}", backoff_seconds=0.05)
+        status = leases.fail(engine, c, "w", f"boom {attempt}", backoff_seconds=0.05)
         assert status == ("failed" if attempt == settings.max_attempts else "queued")
         if status == "queued":
-            assert queue.claim(engine, "w", 60.0) is None  # not due during the backoff
+            assert leases.claim(engine, "w", 60.0) is None  # not due during the backoff
             time.sleep(0.05 * 2 ** (attempt - 1) + 0.05)
     job = _job(settings, job_id)
     assert job.status == "failed" and job.error == f"boom {settings.max_attempts}" and job.finished_at
@@ -106,14 +106,14 @@ def test_failures_retry_with_backoff_then_end_failed(settings):
 def test_cancel_while_running_discards_the_result(settings):
     (job_id,) = _enqueue(settings, 1)
     engine = make_engine(settings.database_url)
-    c = queue.claim(engine, "w", 60.0)
+    c = leases.claim(engine, "w", 60.0)
     factory = session_factory(engine)
-    from service.jobs import cancel
+    from service.api.jobs import cancel
 
     with transaction(factory) as session:
         cancel(session, job_id)
-    assert not queue.renew(engine, c, "w", 60.0, 0, 1)
-    assert not queue.succeed(engine, c, "w", b"late", 1)
+    assert not leases.renew(engine, c, "w", 60.0, 0, 1)
+    assert not leases.succeed(engine, c, "w", b"late", 1)
     assert _job(settings, job_id).status == "cancelled"
 
 
@@ -122,21 +122,21 @@ def test_delete_while_running_writes_nothing_back(settings):
     on the row, so nothing brings the job back, neither a renewal nor a late result."""
     (job_id,) = _enqueue(settings, 1)
     engine = make_engine(settings.database_url)
-    c = queue.claim(engine, "w", 60.0)
-    from service.jobs import delete_job
+    c = leases.claim(engine, "w", 60.0)
+    from service.api.jobs import delete_job
 
     with transaction(session_factory(engine)) as session:
         assert delete_job(session, job_id).status == "cancelled"
-    assert not queue.renew(engine, c, "w", 60.0, 0, 1)
-    assert not queue.succeed(engine, c, "w", b"late", 1)
-    assert queue.fail(engine, c, "w", "late", 0.1) == ""
+    assert not leases.renew(engine, c, "w", 60.0, 0, 1)
+    assert not leases.succeed(engine, c, "w", b"late", 1)
+    assert leases.fail(engine, c, "w", "late", 0.1) == ""
     with transaction(session_factory(engine)) as session:
         assert session.get(Job, job_id) is None
 
 
 def test_worker_solves_what_the_engine_solves(settings):
     from dea_engine import run
-    from service.store import unpack
+    from service.core.store import unpack
 
     (job_id,) = _enqueue(settings, 1)
     assert JobWorker(settings, f"w-{uuid.uuid4().hex[:6]}").run_once()
@@ -188,14 +188,14 @@ def test_a_client_that_floods_the_queue_does_not_hold_every_worker_while_another
     b = enqueue("b" * 32, 1)
     keyless = enqueue(None, 1)
     engine = make_engine(settings.database_url)
-    order = [queue.claim(engine, f"w{k}", 60.0).job_id for k in range(4)]
+    order = [leases.claim(engine, f"w{k}", 60.0).job_id for k in range(4)]
     assert order == [a[0], b[0], keyless[0], a[1]]
     # A worker whose lease ran out holds no share: its job is due again, and A's count is 1.
     with transaction(factory) as session:
         session.execute(update(Job).where(Job.id == a[0]).values(lease_expires_at=time.time() - 1))
-    assert queue.claim(engine, "w4", 60.0).job_id == a[0]
+    assert leases.claim(engine, "w4", 60.0).job_id == a[0]
     # With the others done, the rest of A's jobs run in their order.
     with transaction(factory) as session:
         session.execute(update(Job).where(Job.id.in_(order)).values(status="succeeded"))
-    assert [queue.claim(engine, f"x{k}", 60.0).job_id for k in range(4)] == a[2:]
-    assert queue.claim(engine, "x5", 60.0) is None
+    assert [leases.claim(engine, f"x{k}", 60.0).job_id for k in range(4)] == a[2:]
+    assert leases.claim(engine, "x5", 60.0) is None

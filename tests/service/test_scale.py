@@ -6,11 +6,11 @@ import time
 import pytest
 from sqlalchemy import create_engine, func, select, text
 
-from service.db import make_engine, session_factory, transaction
-from service.jobs import create
-from service.migrate import upgrade
-from service.models import Job
-from service.settings import Settings
+from service.api.jobs import create
+from service.core.db import make_engine, session_factory, transaction
+from service.core.migrate import upgrade
+from service.core.models import Job
+from service.core.settings import Settings
 from tests.service.conftest import POSTGRES_URL, reset_postgres
 
 SMALL = {

@@ -9,11 +9,11 @@ import httpx
 from fastapi.testclient import TestClient
 from sqlalchemy import select
 
-from service.app import create_app
-from service.auth import create_key, key_hash, revoke_key
-from service.db import make_engine, session_factory, transaction
-from service.models import ApiKey
-from service.settings import Settings
+from service.api.app import create_app
+from service.api.auth import create_key, key_hash, revoke_key
+from service.core.db import make_engine, session_factory, transaction
+from service.core.models import ApiKey
+from service.core.settings import Settings
 
 SMALL = {
     "analysis": "hip_contact",

@@ -21,9 +21,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
 
 from slow_clients import cap_body, closed_by_server, non_reader, slow_readers, status_of, store_large_result
 
-from service import middleware
-from service.app import create_app
-from service.auth import create_key
+from service.api import middleware
+from service.api.app import create_app
+from service.api.auth import create_key
 from tests.service.conftest import POSTGRES_URL, reset_postgres
 from tests.service.live import LiveServer
 
@@ -127,8 +127,8 @@ def test_a_submission_that_meshes_a_large_surface_waits_for_a_heavy_work_slot(tm
     eight such submissions at once took /healthz to 2.7-8.9 s. Now it waits its turn,
     and without a slot in time it is 503 with Retry-After; a small request does not wait."""
     monkeypatch.setattr(middleware, "HEAVY_WAIT_SECONDS", 0.5)
-    from service.migrate import upgrade
-    from service.settings import Settings
+    from service.core.migrate import upgrade
+    from service.core.settings import Settings
 
     settings = Settings(database_url=f"sqlite:///{tmp_path / 'h.sqlite3'}", auth_mode="keyless")
     upgrade(settings)
@@ -153,8 +153,8 @@ def test_a_result_deleted_while_it_is_sent_ends_its_stream_short_with_a_warning(
     a wrong one) and the log says why, without a traceback."""
     import sqlite3
 
-    from service.migrate import upgrade
-    from service.settings import Settings
+    from service.core.migrate import upgrade
+    from service.core.settings import Settings
 
     url = f"sqlite:///{tmp_path / 'cut.sqlite3'}"
     settings = Settings(database_url=url, auth_mode="keyless")

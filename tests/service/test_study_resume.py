@@ -68,8 +68,8 @@ def test_a_study_whose_worker_is_killed_resumes_from_its_checkpoint(tmp_path, ba
 def _stored_result(url: str, job_id: str) -> dict:
     from sqlalchemy import create_engine, select
 
-    from service.models import Job
-    from service.store import unpack
+    from service.core.models import Job
+    from service.core.store import unpack
 
     engine = create_engine(url)
     try:

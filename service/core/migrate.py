@@ -10,8 +10,8 @@ from alembic.runtime.migration import MigrationContext
 from alembic.script import ScriptDirectory
 from sqlalchemy import Engine
 
-from .db import make_engine
-from .settings import ROOT, Settings
+from service.core.db import make_engine
+from service.core.settings import ROOT, Settings
 
 
 def alembic_config(settings: Settings) -> Config:

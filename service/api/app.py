@@ -1,9 +1,9 @@
 """The FastAPI application: ``create_app(settings)`` builds it with its own engine.
 
-The request meets, in order: the ASGI middlewares (``service.middleware``; the key is
+The request meets, in order: the ASGI middlewares (``service.api.middleware``; the key is
 checked in ``auth.Gate`` before the body is read), FastAPI's validation of the
-contract's schemas, a route (``service.routes``, a module per resource) and, for
-anything refused, a handler of ``service.errors``.
+contract's schemas, a route (``service.api.routes``, a module per resource) and, for
+anything refused, a handler of ``service.api.errors``.
 """
 
 from __future__ import annotations
@@ -16,15 +16,23 @@ from fastapi.routing import APIRoute
 from fastapi_offline import FastAPIOffline
 
 from dea_engine import __version__
-
-from .auth import Authenticator, Gate, RateLimiter
-from .db import is_sqlite, make_engine, session_factory
-from .dependencies import Database
-from .errors import install_error_handlers, send_refusal
-from .middleware import BodyGuard, Cors, DocsPolicy, Downloads, Failsafe, HeavyGate, HeavyWork, PrivateResponses
-from .migrate import head_revision
-from .routes import ROUTERS
-from .settings import Settings, get_settings
+from service.api.auth import Authenticator, Gate, RateLimiter
+from service.api.dependencies import Database
+from service.api.errors import install_error_handlers, send_refusal
+from service.api.middleware import (
+    BodyGuard,
+    Cors,
+    DocsPolicy,
+    Downloads,
+    Failsafe,
+    HeavyGate,
+    HeavyWork,
+    PrivateResponses,
+)
+from service.api.routes import ROUTERS
+from service.core.db import is_sqlite, make_engine, session_factory
+from service.core.migrate import head_revision
+from service.core.settings import Settings, get_settings
 
 #: Paths whose work is heavy whatever their body (``HeavyWork``).
 HEAVY_SUFFIXES = ("/v1/geometry/preview", "/result.png", "/result.glb", "/result.frames", "/result.vtp")

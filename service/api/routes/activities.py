@@ -5,9 +5,8 @@ from __future__ import annotations
 from fastapi import APIRouter
 
 from dea_engine.api import activities
-
-from ..dependencies import ClientDep
-from ..errors import ERRORS
+from service.api.dependencies import ClientDep
+from service.api.errors import ERRORS
 
 router = APIRouter(prefix="/v1/activities", tags=["activities"])
 

@@ -14,7 +14,7 @@ from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 from sqlalchemy import Engine
 from sqlalchemy.orm import Session, sessionmaker
 
-from .settings import Settings
+from service.core.settings import Settings
 
 
 @dataclass(frozen=True)

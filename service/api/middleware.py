@@ -6,7 +6,7 @@ per key and address) -> ``BodyGuard`` (the body whole, within its size and time)
 ``HeavyWork`` (meshing, drawing, large bodies: a few at a time) -> ``Failsafe`` (an
 unexpected error is a 500 problem, never a reset connection) -> the routes.
 
-Each refusal is a problem+json answer (``service.problems``) sent before the costly part
+Each refusal is a problem+json answer (``service.api.problems``) sent before the costly part
 it guards has begun.
 """
 
@@ -24,8 +24,8 @@ import anyio
 import anyio.from_thread
 from starlette.middleware.cors import CORSMiddleware
 
-from .problems import problem
-from .streaming import ResponseCut
+from service.api.problems import problem
+from service.api.streaming import ResponseCut
 
 log = logging.getLogger("dea.api")
 
@@ -217,7 +217,7 @@ def busy_response():
 class HeavyWork:
     """Requests on ``paths`` (meshing a preview, drawing a picture) and those with a large
     body (parsing it) each hold one of the ``gate``'s slots while the route works, and
-    give it back as the answer starts: sending it (a stream, ``service.streaming``) is
+    give it back as the answer starts: sending it (a stream, ``service.api.streaming``) is
     not heavy, and a client that reads slowly must not hold a slot."""
 
     def __init__(self, app, gate: HeavyGate, suffixes: tuple[str, ...]):
@@ -255,7 +255,7 @@ class HeavyWork:
 class Downloads:
     """At most ``per_key`` answers under ``/v1/jobs/{id}/result`` (the result, its
     pictures and exports) in progress for one API key, and ``per_address`` for one
-    client address; one more is 429 with Retry-After. With ``service.streaming`` and the
+    client address; one more is 429 with Retry-After. With ``service.api.streaming`` and the
     write deadline, this is what bounds what clients that do not read can hold."""
 
     def __init__(self, app, per_key: int, per_address: int):

@@ -2,7 +2,7 @@
 delete), ``results`` (the result, its PNG and GLB), ``activities``, ``geometry``
 (preview), ``health`` (liveness, readiness, metrics) and ``viewer`` (the browser page,
 static files). Each route parses, calls
-``service.jobs`` or the engine, and shapes the answer; nothing else lives here."""
+``service.api.jobs`` or the engine, and shapes the answer; nothing else lives here."""
 
 from . import activities, geometry, health, jobs, results, viewer
 

@@ -8,8 +8,8 @@ import time
 from sqlalchemy import case, func, select
 from sqlalchemy.orm import Session
 
-from .models import JOB_STATUSES, Job, Worker
-from .settings import Settings
+from service.core.models import JOB_STATUSES, Job, Worker
+from service.core.settings import Settings
 
 #: Upper bounds (seconds) of the job-duration histogram: claim to finish.
 DURATION_BUCKETS = (0.05, 0.1, 0.25, 0.5, 1.0, 2.5, 5.0, 10.0, 30.0, 60.0, 300.0)

@@ -13,11 +13,10 @@ from sqlalchemy import and_, delete, or_, select, update
 from sqlalchemy.orm import Session
 
 from dea_engine import InputError, validate
-
-from .models import FINISHED, Job
-from .schemas import Estimate, JobLinks, JobOut, Progress
-from .settings import Settings
-from .store import pack, unpack
+from service.api.schemas import Estimate, JobLinks, JobOut, Progress
+from service.core.models import FINISHED, Job
+from service.core.settings import Settings
+from service.core.store import pack, unpack
 
 
 class Conflict(Exception):

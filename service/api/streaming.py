@@ -26,9 +26,9 @@ from collections.abc import Iterator
 from fastapi.responses import StreamingResponse
 from sqlalchemy import func, select, text
 
-from .db import is_sqlite
-from .dependencies import Database
-from .models import Job
+from service.api.dependencies import Database
+from service.core.db import is_sqlite
+from service.core.models import Job
 
 log = logging.getLogger("dea.api")
 

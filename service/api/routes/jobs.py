@@ -9,12 +9,19 @@ from fastapi.responses import JSONResponse
 from sqlalchemy.exc import IntegrityError
 
 from dea_engine import InputError, meshing_estimate
-
-from .. import jobs
-from ..dependencies import ClientDep, DatabaseDep, SettingsDep
-from ..errors import ERRORS
-from ..problems import documented
-from ..schemas import EXAMPLE_REQUEST, IDEMPOTENCY_KEY, PATIENT_REF, ContractRequest, JobList, JobOut, JobStatus
+from service.api import jobs
+from service.api.dependencies import ClientDep, DatabaseDep, SettingsDep
+from service.api.errors import ERRORS
+from service.api.problems import documented
+from service.api.schemas import (
+    EXAMPLE_REQUEST,
+    IDEMPOTENCY_KEY,
+    PATIENT_REF,
+    ContractRequest,
+    JobList,
+    JobOut,
+    JobStatus,
+)
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
 

@@ -9,14 +9,13 @@ from fastapi import APIRouter, Query, Request, Response
 from fastapi.responses import StreamingResponse
 
 from dea_engine.result_schemas import ContractResult
-
-from .. import jobs
-from ..dependencies import ClientDep, Database, DatabaseDep, SettingsDep
-from ..errors import ERRORS
-from ..problems import documented
-from ..settings import Settings
-from ..store import unpack
-from ..streaming import gunzipped, spooled, stored_result, stored_size
+from service.api import jobs
+from service.api.dependencies import ClientDep, Database, DatabaseDep, SettingsDep
+from service.api.errors import ERRORS
+from service.api.problems import documented
+from service.api.streaming import gunzipped, spooled, stored_result, stored_size
+from service.core.settings import Settings
+from service.core.store import unpack
 
 router = APIRouter(prefix="/v1/jobs/{job_id}", tags=["jobs"])
 

@@ -9,11 +9,11 @@ from fastapi import APIRouter, Request, Response
 from fastapi.responses import JSONResponse
 from sqlalchemy import text
 
-from ..dependencies import ClientDep, DatabaseDep, SettingsDep
-from ..errors import ERRORS
-from ..metrics import live_workers, metrics_text
-from ..migrate import current_revision
-from ..schemas import Health, Readiness
+from service.api.dependencies import ClientDep, DatabaseDep, SettingsDep
+from service.api.errors import ERRORS
+from service.api.schemas import Health, Readiness
+from service.core.metrics import live_workers, metrics_text
+from service.core.migrate import current_revision
 
 log = logging.getLogger("dea.api")
 

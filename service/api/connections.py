@@ -11,7 +11,7 @@ file descriptors (then asyncio logs a traceback for every refused ``accept``). H
 - ``uvicorn_config``: the server with that protocol, the request concurrency limit
   (503 beyond it) and the file-descriptor limit raised to what the system allows.
 The body's own deadline (``DEA_BODY_TIMEOUT_SECONDS``, 408) is ``BodyGuard``'s, in
-``service.middleware``.
+``service.api.middleware``.
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ import h11
 import uvicorn
 from uvicorn.protocols.http.h11_impl import H11Protocol
 
-from .settings import Settings
+from service.core.settings import Settings
 
 log = logging.getLogger("dea.connections")
 

@@ -4,7 +4,7 @@
   queued job that is due, or a running one whose lease has expired (its worker died),
   and it increments ``attempts``. On PostgreSQL the inner select is
   ``FOR UPDATE SKIP LOCKED``, so concurrent workers take different jobs without
-  waiting. On SQLite the transaction begins IMMEDIATE (``service.db``), so claims
+  waiting. On SQLite the transaction begins IMMEDIATE (``service.core.db``), so claims
   are serialised by the write lock.
 * **Fair shares**: among the due jobs, those of the client (API key) with the fewest
   jobs running now come first, then the oldest. A client that floods the queue keeps
@@ -28,8 +28,8 @@ from dataclasses import dataclass
 
 from sqlalchemy import Engine, and_, func, or_, select, update
 
-from .db import is_sqlite
-from .models import Job
+from service.core.db import is_sqlite
+from service.core.models import Job
 
 JOBS = Job.__table__
 

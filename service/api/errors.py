@@ -17,11 +17,10 @@ from starlette.routing import Match
 from dea_engine import InputError
 from dea_engine.errors import NothingToDraw, json_path
 from dea_engine.schemas import describe_error, field_path
-
-from . import jobs
-from .auth import Forbidden, RateLimited, Unauthorized
-from .middleware import Busy, busy_response, send_response
-from .problems import documented, problem
+from service.api import jobs
+from service.api.auth import Forbidden, RateLimited, Unauthorized
+from service.api.middleware import Busy, busy_response, send_response
+from service.api.problems import documented, problem
 
 log = logging.getLogger("dea.api")
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from fastapi.responses import JSONResponse
 
-from .schemas import Problem
+from service.api.schemas import Problem
 
 PROBLEM = "application/problem+json"
 

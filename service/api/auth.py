@@ -39,7 +39,7 @@ from sqlalchemy import select, update
 from sqlalchemy.exc import DBAPIError
 from sqlalchemy.orm import Session, sessionmaker
 
-from .models import KEY_SCOPES, ApiKey
+from service.core.models import KEY_SCOPES, ApiKey
 
 log = logging.getLogger("dea.auth")
 LOOPBACK_HOSTS = ("127.0.0.1", "::1", "localhost")

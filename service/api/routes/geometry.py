@@ -6,10 +6,9 @@ from __future__ import annotations
 from fastapi import APIRouter
 
 from dea_engine.api import preview
-
-from ..dependencies import ClientDep, SettingsDep
-from ..errors import ERRORS
-from ..schemas import Preview, PreviewRequest
+from service.api.dependencies import ClientDep, SettingsDep
+from service.api.errors import ERRORS
+from service.api.schemas import Preview, PreviewRequest
 
 router = APIRouter(prefix="/v1/geometry", tags=["geometry"])
 

@@ -79,8 +79,7 @@ def _solve(
     A study resumes from the rows in ``resume_gz`` and writes its rows, as it solves
     them, to ``checkpoint_path`` (whole, then renamed: the worker never reads half a file)."""
     from dea_engine import InputError, run
-
-    from .store import pack, unpack
+    from service.core.store import pack, unpack
 
     def report(done: int, total: int) -> None:
         _progress[0], _progress[1] = done, total

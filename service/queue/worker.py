@@ -1,8 +1,8 @@
 """Worker processes: claim a job, solve it under a renewed lease, store the result.
 
 A worker is one process (started with ``spawn``, one BLAS thread) that loops: claim
-(``service.queue``), solve with ``dea_engine.run`` in its compute process
-(``service.compute``: killed on a time limit, a lost lease or a cancellation), and
+(``service.queue.leases``), solve with ``dea_engine.run`` in its compute process
+(``service.queue.compute``: killed on a time limit, a lost lease or a cancellation), and
 store the compressed result, or record the failure. While it solves, a thread renews
 the lease every third of ``DEA_LEASE_SECONDS`` (at least every second) and reports the
 frames done. If a renewal finds the lease gone (expired and taken by another worker, or
@@ -25,12 +25,12 @@ from sqlalchemy import Engine
 from sqlalchemy.dialects import postgresql, sqlite
 from sqlalchemy.exc import DBAPIError
 
-from . import queue
-from .compute import ComputeDied, Computer, JobTimeout, Stopped
-from .db import is_sqlite, make_engine
-from .models import Worker
-from .settings import Settings
-from .store import unpack
+from service.core.db import is_sqlite, make_engine
+from service.core.models import Worker
+from service.core.settings import Settings
+from service.core.store import unpack
+from service.queue import leases
+from service.queue.compute import ComputeDied, Computer, JobTimeout, Stopped
 
 log = logging.getLogger("dea.worker")
 T = TypeVar("T")
@@ -123,11 +123,11 @@ class JobWorker:
 
     def run_once(self) -> bool:
         """Claim and finish one job; False when none was due."""
-        claim = queue.claim(self.engine, self.id, self.settings.lease_seconds)
+        claim = leases.claim(self.engine, self.id, self.settings.lease_seconds)
         if claim is None:
             return False
         if claim.attempt > claim.max_attempts:  # its workers kept dying: give up on it
-            queue.fail(
+            leases.fail(
                 self.engine,
                 claim,
                 self.id,
@@ -166,7 +166,7 @@ class JobWorker:
             lease.finished.set()
             keeper.join()
         if kind == "ok":
-            if self._until_stored(claim, lambda: queue.succeed(self.engine, claim, self.id, payload, frames)):
+            if self._until_stored(claim, lambda: leases.succeed(self.engine, claim, self.id, payload, frames)):
                 log.info("job %s succeeded (%d frames)", claim.job_id, frames, extra=self._fields(claim, "succeeded"))
             else:
                 log.warning(
@@ -176,11 +176,11 @@ class JobWorker:
                 )
         elif kind == "bad_input":  # refused at the door normally; if not, retrying cannot help
             bad = f"bad input: {payload}"
-            self._until_stored(claim, lambda: queue.fail(self.engine, claim, self.id, bad, 0.0, retry=False))
+            self._until_stored(claim, lambda: leases.fail(self.engine, claim, self.id, bad, 0.0, retry=False))
         else:
             self._keep_checkpoint(claim)  # the rows solved since the last renewal: the retry starts from them
             backoff = self.settings.retry_backoff_seconds
-            status = self._until_stored(claim, lambda: queue.fail(self.engine, claim, self.id, str(payload), backoff))
+            status = self._until_stored(claim, lambda: leases.fail(self.engine, claim, self.id, str(payload), backoff))
             log.error(
                 "job %s attempt %d failed (%s): now %s",
                 claim.job_id,
@@ -191,7 +191,7 @@ class JobWorker:
             )
         return True
 
-    def _until_stored(self, claim: queue.Claim, write: Callable[[], T]) -> T:
+    def _until_stored(self, claim: leases.Claim, write: Callable[[], T]) -> T:
         """``write()``, tried again while the database is away, for up to
         ``STORE_RETRY_SECONDS``: a finished computation is not thrown away for an outage.
         Safe to repeat, as every write is fenced by owner and attempt: if a commit went
@@ -217,27 +217,27 @@ class JobWorker:
                 time.sleep(pause)
                 pause = min(2 * pause, 4.0)
 
-    def _fields(self, claim: queue.Claim, status: str) -> dict:
+    def _fields(self, claim: leases.Claim, status: str) -> dict:
         return {"job_id": claim.job_id, "worker_id": self.id, "attempt": claim.attempt, "status": status}
 
-    def _keep_checkpoint(self, claim: queue.Claim) -> None:
+    def _keep_checkpoint(self, claim: leases.Claim) -> None:
         """Store the study's rows written since the last time, if any (fenced)."""
         rows = self.computer.latest_checkpoint()
         if rows is None:
             return
         try:
-            queue.save_checkpoint(self.engine, claim, self.id, rows)
+            leases.save_checkpoint(self.engine, claim, self.id, rows)
         except DBAPIError as exc:  # the next renewal, or the next attempt, tries again
             self.computer.forget_checkpoint()
             log.warning("job %s: its checkpoint was not stored (%s)", claim.job_id, _reason(exc))
 
-    def _keep_lease(self, claim: queue.Claim, lease: _Lease) -> None:
+    def _keep_lease(self, claim: leases.Claim, lease: _Lease) -> None:
         # Renew well inside the lease, and at least every second so that progress shows.
         interval = min(self.settings.lease_seconds / 3.0, 1.0)
         while not lease.finished.wait(interval):
             try:
                 done, total = self.computer.done_total()
-                if not queue.renew(self.engine, claim, self.id, self.settings.lease_seconds, done, total):
+                if not leases.renew(self.engine, claim, self.id, self.settings.lease_seconds, done, total):
                     lease.lost = True
                     return
                 self._keep_checkpoint(claim)
