@@ -21,6 +21,7 @@ import sys
 import tempfile
 import time
 
+import doc_writer
 import httpx
 from bench_service import process_rss_mb, start_serve
 
@@ -164,7 +165,9 @@ def largest_jobs() -> list[str]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--write-docs", action="store_true", help=doc_writer.HELP)
     args = parser.parse_args()
+    doc_writer.record(args.write_docs, __file__)
     with tempfile.TemporaryDirectory() as folder:
         server, base = start_serve(f"sqlite:///{folder}/bounds.sqlite3", folder, workers=1)
         try:

@@ -16,6 +16,7 @@ import statistics
 import tempfile
 import time
 
+import doc_writer
 from bench_service import JOB
 
 from service.api.jobs import create
@@ -30,7 +31,9 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=2000)
     parser.add_argument("--claims", type=int, default=200)
     parser.add_argument("--database-url")
+    parser.add_argument("--write-docs", action="store_true", help=doc_writer.HELP)
     args = parser.parse_args()
+    doc_writer.record(args.write_docs, __file__)
     url = args.database_url or f"sqlite:///{tempfile.mkdtemp()}/claim.sqlite3"
     if not url.startswith("sqlite"):
         from sqlalchemy import create_engine, text

@@ -24,6 +24,7 @@ import subprocess
 import sys
 import time
 
+import doc_writer
 import numpy as np
 
 
@@ -132,7 +133,9 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--sizes", type=int, nargs="*", default=[10_000, 100_000, 1_000_000])
     parser.add_argument("--child", nargs=2, metavar=("N", "LAW"), help=argparse.SUPPRESS)
+    parser.add_argument("--write-docs", action="store_true", help=doc_writer.HELP)
     args = parser.parse_args()
+    doc_writer.record(args.write_docs, __file__)
     if args.child:
         print(json.dumps(child(int(args.child[0]), args.child[1], args.repeat)))
         return

@@ -22,6 +22,8 @@ import sys
 import time
 from pathlib import Path
 
+import doc_writer
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
@@ -65,7 +67,9 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--element-area", type=float, default=1.0)
     parser.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
+    parser.add_argument("--write-docs", action="store_true", help=doc_writer.HELP)
     args = parser.parse_args()
+    doc_writer.record(args.write_docs, __file__)
     if args.child:
         one_configuration(args.repeat, args.element_area)
         return

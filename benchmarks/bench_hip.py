@@ -22,6 +22,7 @@ import statistics
 import time
 from pathlib import Path
 
+import doc_writer
 import numpy as np
 
 from dea_engine import __version__, run
@@ -53,7 +54,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=7)
     parser.add_argument("--skip-million", action="store_true")
+    parser.add_argument("--write-docs", action="store_true", help=doc_writer.HELP)
     args = parser.parse_args()
+    doc_writer.record(args.write_docs, __file__)
 
     request = json.loads((ROOT / "examples" / "typical_hip_radiograph.json").read_text())
     run(request)  # warm caches (data file, imports)

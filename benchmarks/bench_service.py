@@ -28,6 +28,7 @@ import tempfile
 import time
 from pathlib import Path
 
+import doc_writer
 import httpx
 from sqlalchemy import create_engine, text
 
@@ -154,7 +155,9 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=500)
     parser.add_argument("--latency-jobs", type=int, default=50)
     parser.add_argument("--skip-postgres", action="store_true")
+    parser.add_argument("--write-docs", action="store_true", help=doc_writer.HELP)
     args = parser.parse_args()
+    doc_writer.record(args.write_docs, __file__)
     with tempfile.TemporaryDirectory() as folder:
         bench(f"sqlite:///{folder}/bench.sqlite3", args.jobs, args.latency_jobs)
     if not args.skip_postgres:

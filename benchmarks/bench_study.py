@@ -29,6 +29,7 @@ import tempfile
 import time
 from pathlib import Path
 
+import doc_writer
 from bench_hip import median_time
 
 from dea_engine import run, validate
@@ -64,7 +65,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--skip-service", action="store_true")
+    parser.add_argument("--write-docs", action="store_true", help=doc_writer.HELP)
     args = parser.parse_args()
+    doc_writer.record(args.write_docs, __file__)
     plan = json.loads((ROOT / "examples" / "pao_plan.json").read_text())
     refined = copy.deepcopy(plan)
     refined["objective"]["refine"] = True

@@ -25,6 +25,7 @@ import tempfile
 import time
 from pathlib import Path
 
+import doc_writer
 import httpx
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -43,7 +44,9 @@ def main() -> None:
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--write-docs", action="store_true", help=doc_writer.HELP)
     args = parser.parse_args()
+    doc_writer.record(args.write_docs, __file__)
     hip = json.loads((ROOT / "examples" / "typical_hip_radiograph.json").read_text())
     plan = json.loads((ROOT / "examples" / "pao_plan.json").read_text())
     folder = tempfile.mkdtemp(prefix="dea-bench-viewer-")

@@ -27,6 +27,7 @@ import threading
 import time
 from pathlib import Path
 
+import doc_writer
 import httpx
 from bench_service import _children, _port
 from sqlalchemy import create_engine, func, select, text
@@ -144,7 +145,9 @@ def main() -> int:
     parser.add_argument("--database", choices=["sqlite", "postgresql"], default="sqlite")
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--log", help="keep the servers' log in this file")
+    parser.add_argument("--write-docs", action="store_true", help=doc_writer.HELP)
     args = parser.parse_args()
+    doc_writer.record(args.write_docs, __file__)
     rng = random.Random(args.seed)
     kinds = requests()
     expected = [json.loads(json.dumps(run(r))) for r in kinds]

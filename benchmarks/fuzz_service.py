@@ -27,6 +27,7 @@ import tempfile
 import time
 from pathlib import Path
 
+import doc_writer
 from bench_service import start_serve
 from sqlalchemy import create_engine, text
 
@@ -112,7 +113,9 @@ def main() -> int:
     parser.add_argument("--max-examples", type=int, default=120)
     parser.add_argument("--seed", type=int, default=20261214)
     parser.add_argument("--only", default=",".join(CONFIGURATIONS))
+    parser.add_argument("--write-docs", action="store_true", help=doc_writer.HELP)
     args = parser.parse_args()
+    doc_writer.record(args.write_docs, __file__)
     total, status = 0, 0
     for configuration in args.only.split(","):
         report = fuzz(configuration, args.max_examples, args.seed)

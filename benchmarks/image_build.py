@@ -23,6 +23,8 @@ import time
 import uuid
 from pathlib import Path
 
+import doc_writer
+
 ROOT = Path(__file__).resolve().parents[1]
 BASE_IMAGE = "dea-base:bookworm"
 #: What the build context leaves out (as .dockerignore, and more: nothing of this
@@ -141,7 +143,9 @@ def build(tag: str, timings: dict) -> dict:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--keep", action="store_true", help="keep the image (tagged dea:bench)")
+    parser.add_argument("--write-docs", action="store_true", help=doc_writer.HELP)
     args = parser.parse_args()
+    doc_writer.record(args.write_docs, __file__)
     problem = daemon_problem()
     if problem:
         print(problem, file=sys.stderr)

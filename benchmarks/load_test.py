@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 import httpx
 
 sys.path.insert(0, os.path.dirname(__file__))
+import doc_writer
 from bench_service import JOB, _children, _descendants, process_rss_mb, start_serve
 
 #: Memory is "flat" when no process's RSS in the second half of the run exceeds its peak
@@ -204,7 +205,9 @@ def main() -> int:
     parser.add_argument("--readers", type=int, default=4)
     parser.add_argument("--database-url")
     parser.add_argument("--deadline-seconds", type=float, default=600)
+    parser.add_argument("--write-docs", action="store_true", help=doc_writer.HELP)
     args = parser.parse_args()
+    doc_writer.record(args.write_docs, __file__)
     folder = tempfile.mkdtemp()
     report = run_load(args.jobs, args.clients, args.readers, args.database_url, args.deadline_seconds, folder)
     print(f"(server log: {folder}/serve.log)")

@@ -28,6 +28,7 @@ import tempfile
 import time
 import uuid
 
+import doc_writer
 import httpx
 from bench_service import process_rss_mb, start_serve
 from sqlalchemy import create_engine
@@ -209,7 +210,9 @@ def main() -> None:
     parser.add_argument("--readers", type=int, default=40)
     parser.add_argument("--megabytes", type=float, default=52.0, help="size of the stored (gzip) result")
     parser.add_argument("--postgres", help="a PostgreSQL URL instead of a temporary SQLite file")
+    parser.add_argument("--write-docs", action="store_true", help=doc_writer.HELP)
     args = parser.parse_args()
+    doc_writer.record(args.write_docs, __file__)
     with tempfile.TemporaryDirectory() as folder:
         url = args.postgres or f"sqlite:///{folder}/slow.sqlite3"
         server, base = start_serve(url, folder, workers=0, max_downloads_per_address=str(2 * args.readers))

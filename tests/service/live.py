@@ -7,6 +7,7 @@ process behind. The ``live_server`` fixture (``conftest.py``) stops what it star
 
 from __future__ import annotations
 
+import ctypes
 import os
 import signal
 import socket
@@ -18,6 +19,24 @@ from pathlib import Path
 
 import httpx
 import pytest
+
+#: prctl(2)'s option that signals a child when the process that started it dies.
+PR_SET_PDEATHSIG = 1
+
+
+def _dies_with_this_process(then=None):
+    """A ``preexec_fn``: the server gets SIGTERM (and stops its workers) when the test
+    process that started it dies, so a killed test run leaves no server behind to claim
+    the next run's jobs from the same database (seen on 2026-12-21: two orphaned
+    servers took jobs from a later run's ``test_gw`` databases); then ``then()``."""
+    libc = ctypes.CDLL(None, use_errno=True)
+
+    def preexec() -> None:
+        libc.prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
+        if then is not None:
+            then()
+
+    return preexec
 
 
 def free_port() -> int:
@@ -72,7 +91,7 @@ class LiveServer:
                 stdout=log,
                 stderr=subprocess.STDOUT,
                 start_new_session=True,
-                preexec_fn=preexec_fn,
+                preexec_fn=_dies_with_this_process(preexec_fn),
             )
         server = cls(f"http://127.0.0.1:{port}", port, process, log_path, database_url)
         if wait:

@@ -52,13 +52,67 @@ def _argv(service: str) -> list[str]:
     return [str(Path(sys.executable).with_name("dea")), *command[1:]]
 
 
-def test_compose_file_is_the_layout_the_docs_describe():
-    services = COMPOSE["services"]
-    assert set(services) == {"db", "api", "worker"}
-    assert services["api"]["ports"] == [f"{_instructions()['env']['DEA_PORT']}:8000"]
-    assert services["api"]["depends_on"]["db"]["condition"] == "service_healthy"
-    assert "pg_isready" in services["db"]["healthcheck"]["test"]
-    assert services["db"]["volumes"] == ["db-data:/var/lib/postgresql/data"]
+def compose_problems(compose: dict) -> list[str]:
+    """What in compose.yaml does not fit the image and the CLI (issue 23: the old test
+    restated the file): each service's command parses as a ``dea`` command, each DEA_
+    variable is a setting, the API's published port reaches the port the image listens
+    on, the API waits for a healthy database, and every service shares the database URL."""
+    import argparse
+
+    from dea_engine.cli import build_parser
+    from service.cli import add_service_commands
+    from service.core.settings import Settings
+
+    parser, commands = build_parser()
+    add_service_commands(commands)
+    parser.exit_on_error = False
+    for sub in commands.choices.values():
+        sub.exit_on_error = False
+    problems = []
+    services = compose["services"]
+    for name, service in services.items():
+        if name == "db":
+            continue
+        command = service["command"]
+        try:
+            if command[0] != "dea":
+                raise argparse.ArgumentError(None, f"{command[0]} is not dea")
+            parser.parse_args(command[1:])
+        except (argparse.ArgumentError, SystemExit) as error:
+            problems.append(f"{name}: {' '.join(command)} is not a dea command ({error})")
+        problems += [
+            f"{name}: {variable} is no setting (pydantic-settings would ignore it)"
+            for variable in service.get("environment", {})
+            if variable.startswith("DEA_") and variable[4:].lower() not in Settings.model_fields
+        ]
+    port = _instructions()["env"]["DEA_PORT"]
+    published = [str(p).rsplit(":", 1)[-1] for p in services["api"].get("ports", [])]
+    if published != [port]:
+        problems.append(f"the API's published ports {published} do not reach the image's port {port}")
+    if services["api"].get("depends_on", {}).get("db", {}).get("condition") != "service_healthy":
+        problems.append("the API does not wait for a healthy database")
+    urls = {s.get("environment", {}).get("DEA_DATABASE_URL") for n, s in services.items() if n != "db"}
+    if len(urls) != 1:
+        problems.append(f"the services name different databases: {sorted(map(str, urls))}")
+    return problems
+
+
+def test_compose_fits_the_image_and_the_cli():
+    assert compose_problems(COMPOSE) == []
+
+
+def test_the_compose_check_sees_a_wrong_edit():
+    import copy
+
+    wrong = copy.deepcopy(COMPOSE)
+    wrong["services"]["worker"]["command"] = ["dea", "worker", "--concurency", "2"]
+    wrong["services"]["api"]["environment"]["DEA_WORKER"] = "0"
+    wrong["services"]["api"]["ports"] = ["8000:8080"]
+    wrong["services"]["worker"]["environment"]["DEA_DATABASE_URL"] = "postgresql+psycopg://dea@db/other"
+    found = " | ".join(compose_problems(wrong))
+    for problem in ("worker: dea worker --concurency 2 is not a dea command", "DEA_WORKER is no setting",
+                    "do not reach the image's port 8000", "different databases"):  # fmt: skip
+        assert problem in found, found
 
 
 def test_compose_services_run_as_written_and_drain_jobs_on_postgresql(tmp_path):

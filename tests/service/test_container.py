@@ -33,7 +33,11 @@ def test_hadolint_passes():
 
 
 def _instructions() -> dict:
-    text = DOCKERFILE.read_text().replace("\\\n", " ")
+    return _instructions_of(DOCKERFILE.read_text())
+
+
+def _instructions_of(text: str) -> dict:
+    text = text.replace("\\\n", " ")
     final = text.split("\nFROM ")[-1]  # the runtime stage
     env = dict(re.findall(r'(\w+)=("[^"]*"|\S+)', re.search(r"^ENV (.+)$", final, re.M).group(1)))
     env = {k: v.strip('"') for k, v in env.items()}
@@ -42,15 +46,68 @@ def _instructions() -> dict:
     return {"env": env, "cmd": cmd, "health": health, "user": re.search(r"^USER (\S+)$", final, re.M).group(1)}
 
 
-def test_dockerfile_is_what_the_issue_asks():
+def _volumes(text: str) -> list[str]:
+    return json.loads(re.search(r"^VOLUME (\[.+\])$", text, re.M).group(1))
+
+
+def dockerfile_problems(text: str) -> list[str]:
+    """What in the runtime stage does not fit together (issue 23: the old test restated
+    the file's values; these are relations that a wrong edit breaks): every DEA_ name
+    a setting, the SQLite file inside a volume the image's user owns, the port the
+    service listens on exposed and health-checked, the command a console script of the
+    package, the user not root, and the image built offline in two stages."""
+    from service.core.settings import Settings
+
+    parts = _instructions_of(text)
+    final = text.replace("\\\n", " ").split("\nFROM ")[-1]
+    problems = [
+        f"ENV {name} is no setting (pydantic-settings would ignore it)"
+        for name in parts["env"]
+        if name.startswith("DEA_") and name[4:].lower() not in Settings.model_fields
+    ]
+    database = parts["env"].get("DEA_DATABASE_URL", "")
+    volumes = _volumes(final)
+    if not any(database.startswith(f"sqlite:///{v.rstrip('/')}/") for v in volumes):
+        problems.append(f"the database {database} is not inside a volume {volumes}")
+    user = parts["user"].split(":")[0]
+    if user in ("0", "root"):
+        problems.append("the service runs as root")
+    if not any(re.search(rf"chown [^\n]*{re.escape(user)}[^\n]* {re.escape(v)}\b", final) for v in volumes):
+        problems.append(f"user {user} does not own the volume {volumes}")
+    port = parts["env"].get("DEA_PORT")
+    if f"\nEXPOSE {port}\n" not in final + "\n":
+        problems.append(f"DEA_PORT {port} is not exposed")
+    if f"127.0.0.1:{port}/healthz" not in " ".join(parts["health"]):
+        problems.append(f"the health check does not ask port {port}")
+    import tomllib
+
+    scripts = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["scripts"]
+    if parts["cmd"][0] not in scripts:
+        problems.append(f"CMD {parts['cmd'][0]} is not a console script of the package")
+    if text.count("\nFROM ${BASE}") != 2 or "--no-index" not in text:
+        problems.append("not two stages built offline from a wheelhouse")
+    return problems
+
+
+def test_the_dockerfile_fits_together():
+    assert dockerfile_problems(DOCKERFILE.read_text()) == []
+
+
+@pytest.mark.parametrize(
+    "edit, problem",
+    [
+        (("DEA_DATABASE_URL=", "DEA_DATABSE_URL="), "ENV DEA_DATABSE_URL is no setting"),
+        (("sqlite:////data/", "sqlite:////tmp/"), "is not inside a volume"),
+        (("EXPOSE 8000", "EXPOSE 8080"), "DEA_PORT 8000 is not exposed"),
+        (("USER 10001:10001", "USER root"), "runs as root"),
+        (('CMD ["dea", "serve"]', 'CMD ["dea-serve"]'), "not a console script"),
+    ],
+)
+def test_the_dockerfile_check_sees_a_wrong_edit(edit, problem):
     text = DOCKERFILE.read_text()
-    parts = _instructions()
-    assert "\nARG BASE=python:3.11-slim\n" in text  # the default base; debootstrap's where Docker Hub is away
-    assert text.count("\nFROM ${BASE}") == 2 and "AS build" in text  # multi-stage
-    assert "ARG WHEELHOUSE=" in text and "--no-index" in text  # builds offline from a wheelhouse
-    assert parts["user"] != "0" and not parts["user"].startswith("root")
-    assert 'VOLUME ["/data"]' in text and parts["cmd"] == ["dea", "serve"]
-    assert parts["env"]["DEA_HOST"] == "0.0.0.0" and parts["env"]["DEA_DATABASE_URL"].startswith("sqlite:////data/")
+    assert edit[0] in text
+    found = dockerfile_problems(text.replace(edit[0], edit[1]))
+    assert any(problem in p for p in found), found
 
 
 @pytest.mark.soak  # 30 s: a wheel built and installed whole; test_image.py does it again inside the image
