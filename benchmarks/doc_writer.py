@@ -23,6 +23,8 @@ import sys
 from pathlib import Path
 
 DOCS = Path(__file__).resolve().parents[1] / "docs" / "benchmarks.md"
+#: Environment settings that change a benchmark's figures (BLAS threads), named in its command.
+THREAD_SETTINGS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 HELP = "also write the printed figures into docs/benchmarks.md, with the date and the machine"
 
 
@@ -83,7 +85,9 @@ def record(enabled: bool, script: str, docs: Path = DOCS) -> None:
         return
     name = Path(script).stem
     args = [a for a in sys.argv[1:] if a != "--write-docs"]
-    command = " ".join(["python", f"benchmarks/{name}.py", *args])
+    # the settings that change a figure, as the command would be typed to repeat it
+    env = [f"{k}={os.environ[k]}" for k in THREAD_SETTINGS if k in os.environ]
+    command = " ".join([*env, "python", f"benchmarks/{name}.py", *args])
     tee = _Tee(sys.stdout)
     sys.stdout = tee
     failed = []
