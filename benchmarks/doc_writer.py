@@ -9,11 +9,14 @@ is what the script printed.
     parser.add_argument("--write-docs", action="store_true", help=doc_writer.HELP)
     args = parser.parse_args()
     doc_writer.record(args.write_docs, __file__)
+    ...
+
+    if __name__ == "__main__":
+        doc_writer.run(main)
 """
 
 from __future__ import annotations
 
-import atexit
 import datetime
 import io
 import os
@@ -78,9 +81,12 @@ class _Tee(io.TextIOBase):
         self.stream.flush()
 
 
+_recording: dict = {}
+
+
 def record(enabled: bool, script: str, docs: Path = DOCS) -> None:
-    """From now on, keep what this process prints; at a clean exit, write it into the
-    script's section of ``docs``. A run that raises writes nothing."""
+    """From now on, keep what this process prints (when ``enabled``); ``run`` writes it
+    into the script's section of ``docs`` when ``main`` succeeds."""
     if not enabled:
         return
     name = Path(script).stem
@@ -90,23 +96,34 @@ def record(enabled: bool, script: str, docs: Path = DOCS) -> None:
     command = " ".join([*env, "python", f"benchmarks/{name}.py", *args])
     tee = _Tee(sys.stdout)
     sys.stdout = tee
-    failed = []
-    previous_hook = sys.excepthook
+    _recording.update(name=name, command=command, tee=tee, docs=docs)
 
-    def hook(*exc_info):
-        failed.append(True)
-        previous_hook(*exc_info)
 
-    sys.excepthook = hook
+def run(main):
+    """``main()``; when it returns (or exits) with 0 or None, what it printed is written
+    into its section (if ``record`` was enabled). A run that raises or fails writes
+    nothing. Returns ``main``'s own return value."""
+    try:
+        code = main()
+    except SystemExit as stop:
+        _finish(stop.code in (None, 0))
+        raise
+    except BaseException:
+        _finish(False)
+        raise
+    _finish(code in (None, 0))
+    return code
 
-    def write() -> None:
-        sys.stdout = tee.stream
-        if failed:
-            print(f"not written into {docs}: the run failed", file=sys.stderr)
-            return
-        when = datetime.datetime.now(datetime.UTC)
-        text = section(name, command, tee.copy.getvalue(), when, machine())
-        docs.write_text(replace_section(docs.read_text(encoding="utf-8"), name, text), encoding="utf-8")
-        print(f"wrote {name}'s figures into {docs}")
 
-    atexit.register(write)
+def _finish(succeeded: bool) -> None:
+    if not _recording:
+        return
+    tee, docs, name, command = (_recording[k] for k in ("tee", "docs", "name", "command"))
+    sys.stdout = tee.stream
+    _recording.clear()
+    if not succeeded:
+        print(f"not written into {docs}: the run failed", file=sys.stderr)
+        return
+    text = section(name, command, tee.copy.getvalue(), datetime.datetime.now(datetime.UTC), machine())
+    docs.write_text(replace_section(docs.read_text(encoding="utf-8"), name, text), encoding="utf-8")
+    print(f"wrote {name}'s figures into {docs}")

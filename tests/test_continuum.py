@@ -186,6 +186,7 @@ def sphere_on_flat_layer(h: float, n: int = 17, force: float = 500.0) -> dict:
     }
 
 
+@pytest.mark.soak  # 50-60 s of FE on three levels; the peak case's cross-check stays in the quick suite
 def test_fe_refinement_converges_on_three_levels(monkeypatch):
     """Uniform refinement (triangles cut in four, layers doubled) of a sphere on a layer:
     the FE peak and the head's travel settle, at an observed order above one."""
@@ -244,6 +245,7 @@ def test_congruent_hemisphere_fe_agrees_with_dea(tilt_deg, rim_within_deg):
     assert fe["max_penetration_mm"] < 1e-6
 
 
+@pytest.mark.soak  # 28 s: the FE on a wide flat layer at three thicknesses
 def test_a_sphere_on_a_flat_layer_winkler_overshoots_and_the_thin_limit_meets():
     """Where the springs are wrong: at h/a ≈ 0.44 the Winkler peak is about 36 % above the
     continuum's and its area 14 % smaller; as h/a → 0 they meet (h/a 0.04: 1 %)."""

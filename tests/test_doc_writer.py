@@ -33,7 +33,8 @@ def _script(tmp_path: Path, body: str) -> Path:
         "import sys\n"
         f"sys.path.insert(0, {str(ROOT / 'benchmarks')!r})\n"
         "from pathlib import Path\nimport doc_writer\n"
-        f"doc_writer.record('--write-docs' in sys.argv, __file__, Path({str(tmp_path / 'page.md')!r}))\n" + body
+        f"doc_writer.record('--write-docs' in sys.argv, __file__, Path({str(tmp_path / 'page.md')!r}))\n"
+        "def main():\n" + "".join(f"    {line}\n" for line in body.splitlines()) + "doc_writer.run(main)\n"
     )
     (tmp_path / "page.md").write_text("# Benchmarks\n")
     return script
@@ -44,13 +45,15 @@ def test_a_run_writes_what_it_printed_and_a_failed_run_nothing(tmp_path):
     done = subprocess.run([sys.executable, str(script), "--write-docs"], capture_output=True, text=True, timeout=60)
     assert done.returncode == 0, done.stderr
     page = (tmp_path / "page.md").read_text()
-    assert "median 1.5 ms" in page and "`python benchmarks/bench_probe.py` on " in page
+    assert "median 1.5 ms" in page and "python benchmarks/bench_probe.py` on " in page
     assert doc_writer.machine() in page
 
-    failing = _script(tmp_path, "print('median 9 ms')\n1 / 0\n")
-    done = subprocess.run([sys.executable, str(failing), "--write-docs"], capture_output=True, text=True, timeout=60)
-    assert done.returncode != 0 and "not written" in done.stderr
-    assert "median 9 ms" not in (tmp_path / "page.md").read_text()
+    for failure in ("1 / 0", "raise SystemExit('the suite failed')", "return 1"):
+        failing = _script(tmp_path, f"print('median 9 ms')\n{failure}\n")
+        args = [sys.executable, str(failing), "--write-docs"]
+        done = subprocess.run(args, capture_output=True, text=True, timeout=60)
+        assert "not written" in done.stderr, (failure, done.stderr)
+        assert "median 9 ms" not in (tmp_path / "page.md").read_text(), failure
 
 
 def test_every_written_section_is_a_script_s_and_closed():
@@ -60,4 +63,5 @@ def test_every_written_section_is_a_script_s_and_closed():
     for name in names:
         assert (ROOT / "benchmarks" / f"{name}.py").exists(), name
         assert page.count(f"<!-- end of {name} -->") == 1, name
-        assert "--write-docs" in (ROOT / "benchmarks" / f"{name}.py").read_text(), name
+        source = (ROOT / "benchmarks" / f"{name}.py").read_text()
+        assert "--write-docs" in source and "doc_writer.run(main)" in source, name

@@ -309,6 +309,7 @@ def test_on_a_congruent_hemisphere_the_layer_follows_the_continuum_off_the_axis(
     assert abs(fe["peak_difference_percent"]) < 2.0, fe["peak_difference_percent"]
 
 
+@pytest.mark.soak  # 50 s: the FE twin of the typical hip; the layer's flat and hemisphere checks stay quick
 def test_on_the_typical_hip_the_layer_follows_the_continuum():
     """Walking's peak frame: Winkler − FE −12.2 % in peak (its contact carries load to
     the free rim, which the continuum sheds inward); layer − FE −0.5 % (docs)."""

@@ -19,6 +19,7 @@ from tests.service.live import LiveServer
 
 
 @pytest.mark.slow
+@pytest.mark.soak  # 55 s: the largest requests of each kind against a live API
 def test_no_request_takes_the_api_past_its_memory_budget(tmp_path):
     server = LiveServer.start(tmp_path, f"sqlite:///{tmp_path / 'b.sqlite3'}", workers=1, auth_mode="keyless")
     try:

@@ -14,6 +14,7 @@ import time
 from pathlib import Path
 
 import httpx
+import pytest
 import yaml
 from sqlalchemy.engine import make_url
 
@@ -115,6 +116,7 @@ def test_the_compose_check_sees_a_wrong_edit():
         assert problem in found, found
 
 
+@pytest.mark.soak  # 40 s: three workers draining on PostgreSQL; the file's relations are checked quickly above
 def test_compose_services_run_as_written_and_drain_jobs_on_postgresql(tmp_path):
     reset_postgres(POSTGRES_URL)
     port = free_port()

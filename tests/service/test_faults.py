@@ -347,6 +347,7 @@ def test_a_compute_process_that_dies_while_it_starts_does_not_kill_its_worker(tm
         worker.computer.kill()
 
 
+@pytest.mark.soak  # 25 s of a database proxy going down and coming back
 def test_postgresql_going_away_gives_503s_and_everything_recovers_by_itself(tmp_path, live_server):
     """The database server unreachable for a few seconds, while a job computes: requests
     answer 503 problems and write nothing, the worker keeps its finished result and stores

@@ -1,7 +1,8 @@
 """schemathesis against a live `dea serve` (benchmarks/fuzz_service.py's ``fuzz``): every
 phase, stateful included, and every check, ``use_after_free`` included, with a fixed
-seed. The suite runs a short pass on both databases and both modes (SQLite keyed,
-PostgreSQL keyless); the benchmark runs all four at over 10,000 cases.
+seed. The whole suite runs a short pass on both databases and both modes (SQLite keyed,
+PostgreSQL keyless; the quick suite SQLite keyed alone); the benchmark runs all four at
+over 10,000 cases.
 
 ``use_after_free`` failed (ST301) while DELETE of a queued or running job only cancelled
 it and left it readable; DELETE now removes every job (tests/service/test_api.py), and
@@ -23,7 +24,8 @@ from service.cli import openapi_document  # noqa: E402
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("configuration", ["sqlite-keyed", "postgresql-keyless"])
+# PostgreSQL keyless is a soak (45 s); SQLite keyed, the spec clients are generated from, stays quick.
+@pytest.mark.parametrize("configuration", ["sqlite-keyed", pytest.param("postgresql-keyless", marks=pytest.mark.soak)])
 def test_schemathesis_finds_no_server_error_and_no_spec_mismatch(configuration):
     report = fuzz(configuration, max_examples=2, seed=20261214)
     assert not report["failed"], report["output"][-6000:] + report["log"][-3000:]
