@@ -47,7 +47,12 @@ def _database(kind: str, folder: str) -> str:
     return POSTGRES_URL
 
 
-def fuzz(configuration: str, max_examples: int, seed: int) -> dict:
+#: schemathesis's phases: every one. The coverage phase (about 2,000 boundary cases) is
+#: most of a short pass's time.
+PHASES = "examples,coverage,fuzzing,stateful"
+
+
+def fuzz(configuration: str, max_examples: int, seed: int, phases: str = PHASES) -> dict:
     """One configuration: {"cases": int, "failures": int, "seconds": float, "output": str, "log": str}."""
     database, mode = configuration.split("-")
     with tempfile.TemporaryDirectory() as folder:
@@ -78,7 +83,7 @@ def fuzz(configuration: str, max_examples: int, seed: int) -> dict:
                     "--checks",
                     "all",
                     "--phases",
-                    "examples,coverage,fuzzing,stateful",
+                    phases,
                     "--max-examples",
                     str(max_examples),
                     "--seed",

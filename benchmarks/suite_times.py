@@ -32,6 +32,28 @@ def run(command: list[str] | str, cwd: Path, timeout: float) -> tuple[float, str
     return time.perf_counter() - started, done.stdout + done.stderr, done.returncode
 
 
+def _counts(out: str) -> str:
+    """pytest's last count line, e.g. '483 passed, 16 deselected in 298.1s'."""
+    lines = re.findall(r"^=* ?(\d+ (?:passed|failed).* in [\d.]+s)", out, re.M)
+    return lines[-1] if lines else "no count line"
+
+
+def _slowest(out: str, tests: int = 10, files: int = 8) -> str:
+    """The slowest tests and the test files' totals (setup, call and teardown), from
+    ``--durations=0``: what decides the wall time, a file being one process's unit."""
+    rows = [
+        (float(s), what, node) for s, what, node in re.findall(r"^([\d.]+)s (call|setup|teardown)\s+(\S+)", out, re.M)
+    ]
+    per_file: dict[str, float] = {}
+    for seconds, _, node in rows:
+        per_file[node.split("::")[0]] = per_file.get(node.split("::")[0], 0.0) + seconds
+    lines = [f"  test seconds in all: {sum(r[0] for r in rows):.0f} s; slowest tests:"]
+    lines += [f"    {s:6.1f} s {what:<8} {node}" for s, what, node in sorted(rows, reverse=True)[:tests]]
+    lines.append("  slowest files (their tests' seconds added):")
+    lines += [f"    {s:6.1f} s {name}" for name, s in sorted(per_file.items(), key=lambda x: -x[1])[:files]]
+    return "\n".join(lines)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--ci", action="store_true", help="also time .ci/run (about 20-30 minutes)")
@@ -51,20 +73,16 @@ def main() -> None:
         print(f"fresh clone of {commit.strip()}: install {seconds:.0f} s")
         quick = [
             ".venv/bin/python", "-m", "pytest", "-m", "not soak", "-n", str(args.processes),
-            "--dist", "loadfile", "-q", "--durations=8",
+            "--dist", "loadfile", "-q", "--durations=0",
         ]  # fmt: skip
         seconds, out, code = run(quick, clone, 3600)
-        counts = re.findall(r"^=+ (.+) in [\d.]+s.*=+$", out, re.M)
-        print(f"quick suite (-m 'not soak', -n {args.processes}): {seconds:.0f} s wall, exit {code}: {counts[-1:]}")
-        slowest = re.search(r"slowest \d+ durations =+\n(.*?)\n\n", out, re.S)
-        if slowest:
-            print("  slowest:\n" + "\n".join("    " + line for line in slowest.group(1).splitlines()))
+        print(f"quick suite (-m 'not soak', -n {args.processes}): {seconds:.0f} s wall, exit {code}: {_counts(out)}")
+        print(_slowest(out))
         if code != 0:
             raise SystemExit(f"the quick suite failed:\n{out[-5000:]}")
         if args.ci:
             seconds, out, code = run(["bash", ".ci/run"], clone, 3600)
-            counts = re.findall(r"^=+ (.+) in [\d.]+s.*=+$", out, re.M)
-            print(f".ci/run: {seconds / 60:.1f} min wall, exit {code}: {counts[-1:]}")
+            print(f".ci/run: {seconds / 60:.1f} min wall, exit {code}: {_counts(out)}")
             if code != 0:
                 raise SystemExit(f".ci/run failed:\n{out[-5000:]}")
 

@@ -10,6 +10,7 @@ import time
 from pathlib import Path
 
 import httpx
+import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
 
@@ -78,6 +79,7 @@ def test_header_deadline_body_deadline_and_connection_cap(tmp_path):
         server.stop()
 
 
+@pytest.mark.soak  # 18 s of a server at its file-descriptor limit
 def test_running_out_of_file_descriptors_is_logged_once_per_interval(tmp_path):
     def few_descriptors():
         resource.setrlimit(resource.RLIMIT_NOFILE, (128, 128))

@@ -78,6 +78,8 @@ def test_typical_hip_through_the_live_service(server):
     assert bad.status_code == 422 and bad.json()["errors"][0]["field"] == "mesh.element_area_mm2"
 
 
+# PostgreSQL's run is a soak (10-16 s); SQLite's stays in the quick suite.
+@pytest.mark.parametrize("server", ["sqlite", pytest.param("postgresql", marks=pytest.mark.soak)], indirect=True)
 def test_a_finite_element_cross_check_runs_on_the_workers(server):
     """The FE twin is a job like any other: progress counts its two levels after the
     frame, the result carries it, and it is the engine's own result. One twice too large

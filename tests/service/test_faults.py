@@ -210,6 +210,8 @@ def test_a_computation_that_raises_fails_after_its_retries_and_the_worker_goes_o
         worker.computer.kill()
 
 
+# PostgreSQL's run is a soak (10-16 s); SQLite's stays in the quick suite.
+@pytest.mark.parametrize("backend", ["sqlite", pytest.param("postgresql", marks=pytest.mark.soak)], indirect=True)
 def test_time_limit_fails_the_job_after_its_retries_and_the_worker_goes_on(backend, tmp_path):
     from service.queue.worker import JobWorker
     from tests.service.conftest import fresh_settings
