@@ -7,6 +7,8 @@ Prints medians and the fastest of ``--repeat`` runs (and peak RSS) of:
 * its stages: meshing (radiograph -> articulation), the 101 solves (as ``run`` solves them,
   and one after another), building the result;
 * one frame's solve, warm-started from the previous frame (the cycle's typical step);
+* the same cycle with an ellipsoidal head (semi-axes 0.15-0.5 mm short of the radius):
+  run(), and every frame's gaps to the turned head;
 * the same cycle on the ``layer`` foundation: run(), its compliance, its 101 solves;
 * 10^6 elements on a hemisphere (element area 0.0039 mm²): meshing, one solve.
 
@@ -90,6 +92,14 @@ def main() -> None:
         ("one frame, hip path, cold start", lambda: solve_linear_unilateral(system, peak, options)),
         ("one frame, general solver, warm start", lambda: solve(system, peak, options, start)),
         ("one frame, general solver, cold start", lambda: solve(system, peak, options)),
+    ]
+    r = articulation.radius_mm
+    ellipsoid = {"shape": "ellipsoid", "semi_axes_mm": [r - 0.3, r - 0.5, r - 0.15]}
+    aspherical = {**request, "geometry": {**request["geometry"], "head": ellipsoid}}
+    aspherical_req = parse(HipRequest, aspherical)
+    rows += [
+        ("run(), whole cycle, an ellipsoidal head (issue 24)", lambda: run(aspherical)),
+        ("  its gaps, every frame's", lambda: analysis.head_gaps(aspherical_req, articulation, frames)),
     ]
     layered = {**request, "cartilage": {**request.get("cartilage", {}), "foundation": "layer"}}
     layer_req = parse(HipRequest, layered)

@@ -194,7 +194,7 @@ _TAGGED_UNIONS = {
     "geometry": {"spherical_cap", "radiograph", "mesh"},
     "cartilage": {"linear", "nonlinear"},
 }
-_HIP_TAGGED_UNIONS = _TAGGED_UNIONS | {"loads": {"cases", "activity"}}
+_HIP_TAGGED_UNIONS = _TAGGED_UNIONS | {"loads": {"cases", "activity"}, "head": {"sphere", "ellipsoid"}}
 
 
 def _request_path(loc: tuple[str | int, ...], unions: dict[str, set[str]]) -> tuple[str | int, ...]:
@@ -277,6 +277,25 @@ class Correction(ContractModel):
     anteversion_deg: Annotated[float, Field(ge=-90, le=90)] = 0.0
 
 
+class SphereHead(ContractModel):
+    """The head is the sphere of the geometry's centre and radius (as without ``head``)."""
+
+    shape: Literal["sphere"]
+
+
+class EllipsoidHead(ContractModel):
+    """An ellipsoidal head about the head centre: semi-axes (mm) along x, y, z of the
+    joint frame at the neutral posture; it turns with the femur's posture in each frame.
+    Each semi-axis is within the cartilage thickness of the head radius."""
+
+    shape: Literal["ellipsoid"]
+    semi_axes_mm: Annotated[list[Radius], Field(min_length=3, max_length=3)]
+
+
+#: The femoral head's own shape (the contract's ``geometry.head``; left out: the sphere).
+Head = Annotated[SphereHead | EllipsoidHead, Field(discriminator="shape")]
+
+
 class SphericalCapGeometry(ContractModel):
     """The articular surface is every point of the head sphere within ``half_angle_deg`` of
     ``axis`` (centre -> the socket's pole). ``radial_clearance_mm``: the socket's radius
@@ -291,6 +310,7 @@ class SphericalCapGeometry(ContractModel):
     radial_clearance_mm: Annotated[float, Field(ge=0, le=100.0)] = 0.0
     fossa: Cone | None = None
     correction: Correction | None = None
+    head: Head | None = None
 
 
 class FemoralHead(ContractModel):
@@ -339,6 +359,7 @@ class RadiographGeometry(ContractModel):
     fossa_outline_mm: Annotated[list[Point2], Field(min_length=3)] | None = None
     fossa_outline_px: Annotated[list[Point2], Field(min_length=3)] | None = None
     correction: Correction | None = None
+    head: Head | None = None
 
     @model_validator(mode="after")
     def _units_agree(self) -> RadiographGeometry:
@@ -378,6 +399,7 @@ class MeshGeometry(ContractModel):
     head_center_mm: Point3
     head_radius_mm: Radius
     correction: Correction | None = None
+    head: Head | None = None
 
 
 HipGeometry = Annotated[SphericalCapGeometry | RadiographGeometry | MeshGeometry, Field(discriminator="kind")]

@@ -298,6 +298,7 @@ def test_a_layer_thicker_than_the_contact_is_wide_is_said_to_leave_out_the_depth
     assert depth_warning(2.66, 0.0, 1) is None  # no contact, nothing to say about its depth
 
 
+@pytest.mark.soak  # 18 s of FE; the linear twins stay in the quick suite
 def test_a_nonlinear_law_is_twinned_by_its_small_strain_modulus_and_says_so():
     req = json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text())
     req["loads"]["frames"] = "peak"

@@ -24,7 +24,7 @@ def _recording(fail_at=()):
     """A frame solve that records the start it was given and carries its force."""
     starts = []
 
-    def frame(force, start):
+    def frame(k, force, start):
         starts.append(None if start is None else np.array(start))
         if len(starts) - 1 in fail_at:
             return Solution("not_converged", "no", None, None, 1), None

@@ -300,7 +300,8 @@ def test_on_a_congruent_hemisphere_the_layer_is_within_one_percent_of_winkler(ti
     assert abs(change) < 0.01, change
 
 
-@pytest.mark.parametrize("tilt_deg", [0.0, 30.0])
+# the tilted load is a soak (20-26 s of FE); the axial one stays in the quick suite
+@pytest.mark.parametrize("tilt_deg", [0.0, pytest.param(30.0, marks=pytest.mark.soak)])
 def test_on_a_congruent_hemisphere_the_layer_follows_the_continuum_off_the_axis(tilt_deg):
     """Winkler − FE is −0.09 % at 0° and −5.5 % at 30° (the rim); layer − FE −0.6 % and
     +0.7 % (docs/continuum.md)."""

@@ -79,6 +79,7 @@ def test_shear_while_closed_makes_the_elastic_bones_contact_set_cycle_and_says_s
         stem_twin(stem_interface_2d.stem_request(1000.0))
 
 
+@pytest.mark.soak  # 12 s of FE passes; the frictionless twin stays in the quick suite
 def test_with_the_seeds_friction_the_shear_columns_settle_within_coulombs_limit():
     """The seed's FE limited the shear by friction (μ 0.05 at K_s 1000, 0.11 at 2000).
     With it the twin settles, every closed spring within |τ| ≤ μσ (at the seed's μ

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from dataclasses import replace
 from typing import ClassVar, Protocol
 
 import numpy as np
@@ -22,6 +23,11 @@ class Surface(Protocol):
     vertices_mm: FloatArray  # (V, 3) mm
     faces: IntArray  # (n, 3) vertex indices
     areas_mm2: FloatArray  # (n,) mm²
+
+
+def with_gaps(system: SpringSystem, gaps_mm: FloatArray) -> SpringSystem:
+    """``system`` with its one group's gaps replaced (one frame's, mm)."""
+    return replace(system, groups=(replace(system.groups[0], gaps_mm=gaps_mm),))
 
 
 class Foundation(ABC):
@@ -57,7 +63,9 @@ class Foundation(ABC):
         forces_n: FloatArray,
         options: SolverOptions,
         progress=None,
+        gaps_mm: FloatArray | None = None,
     ) -> list[Solution]:
         """Each frame's equilibrium under ``forces_n`` (frames, 3) N, in frame order, on the
         springs of ``system`` (one group, one spring per face of ``surface``).
-        ``progress(done, total)`` counts frames."""
+        ``progress(done, total)`` counts frames. ``gaps_mm`` (frames, n): each frame's own
+        gaps (a head that is not a sphere turns with the posture), instead of the group's."""

@@ -11,7 +11,7 @@ from ..errors import InputError
 from ..schemas import LinearCartilage, NonlinearCartilage
 from ..solver import Solution, SolverOptions, SpringSystem, solve_linear_unilateral
 from ..springs import GroupState
-from .base import Foundation, Surface
+from .base import Foundation, Surface, with_gaps
 from .layer_compliance import LayerCompliance, free_edge_excess, mesh_kernel_fit, solve_layer_contact, surface_laplacian
 from .stepping import warm_started
 
@@ -50,20 +50,27 @@ def layer_compliance(surface: Surface, cartilage: LinearCartilage | NonlinearCar
 
 
 def solve_layer_frames(
-    system: SpringSystem, compliance: LayerCompliance, forces_n: FloatArray, options: SolverOptions, progress=None
+    system: SpringSystem,
+    compliance: LayerCompliance,
+    forces_n: FloatArray,
+    options: SolverOptions,
+    progress=None,
+    gaps_mm: FloatArray | None = None,
 ) -> list[Solution]:
     """Each frame on the layer (``stepping.warm_started``, carrying the pressures; the
     first frame, and one after a frame without an equilibrium, from its Winkler springs'
     answer). A frame is reported in the Winkler springs' terms: the layer's compression
     w as the strain −w/h, the contact pressure as the normal stress −p, and the
     relative force residual |R + Σ A p n| / |R| as its one residual. A frame that the
-    springs find ``unstable`` is so on the layer (with their message)."""
-    group = system.groups[0]
+    springs find ``unstable`` is so on the layer (with their message). ``gaps_mm``
+    (frames, n): each frame's own gaps."""
 
-    def frame(force: FloatArray, start: FloatArray | None) -> tuple[Solution, FloatArray | None]:
+    def frame(k: int, force: FloatArray, start: FloatArray | None) -> tuple[Solution, FloatArray | None]:
+        frame_system = system if gaps_mm is None else with_gaps(system, gaps_mm[k])
+        group = frame_system.groups[0]
         springs = None  # the Winkler springs' answer to this frame, where it was needed
         if start is None:
-            springs = solve_linear_unilateral(system, force, options)
+            springs = solve_linear_unilateral(frame_system, force, options)
             start = np.zeros(len(group.areas_mm2)) if springs.states is None else -springs.states[0].normal_stress
         contact = None
         if springs is None or springs.status != "unstable":
@@ -87,7 +94,7 @@ def solve_layer_frames(
         # carry a load only where the springs can: a frame that no position of the head
         # lets the springs carry is unstable on the layer too, for their reason.
         if springs is None:
-            springs = solve_linear_unilateral(system, force, options)
+            springs = solve_linear_unilateral(frame_system, force, options)
         if springs.status == "unstable":
             return Solution("unstable", springs.message, None, None, springs.iterations), None
         assert contact is not None
@@ -115,8 +122,9 @@ class Layer(Foundation):
     def estimate(self, elements: int, frames: int) -> cost.Estimate:
         return cost.layer(elements, frames)
 
-    def solve_frames(self, system, surface, cartilage, forces_n, options, progress=None) -> list[Solution]:
-        return solve_layer_frames(system, layer_compliance(surface, cartilage), forces_n, options, progress)
+    def solve_frames(self, system, surface, cartilage, forces_n, options, progress=None, gaps_mm=None):
+        compliance = layer_compliance(surface, cartilage)
+        return solve_layer_frames(system, compliance, forces_n, options, progress, gaps_mm)
 
 
 LAYER = Layer()

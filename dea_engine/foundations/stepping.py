@@ -17,9 +17,9 @@ from ..solver import Solution
 
 FloatArray = NDArray[np.float64]
 
-#: ``solve_frame(force (3,) N, start or None) -> (solution, carried)``: ``carried`` is
+#: ``solve_frame(k, force (3,) N, start or None) -> (solution, carried)``: ``carried`` is
 #: what the next frame extrapolates from (None when the frame has no equilibrium).
-FrameSolve = Callable[[FloatArray, FloatArray | None], tuple[Solution, FloatArray | None]]
+FrameSolve = Callable[[int, FloatArray, FloatArray | None], tuple[Solution, FloatArray | None]]
 
 
 def warm_started(
@@ -32,14 +32,14 @@ def warm_started(
     equilibrium. ``progress(done, total)`` is called after each frame."""
     solutions: list[Solution] = []
     last = before = None
-    for force in forces_n:
+    for k, force in enumerate(forces_n):
         if last is None or before is None:
             start = last
         else:
             start = 2.0 * last - before
             if floor is not None:
                 start = np.maximum(start, floor)
-        solution, carried = solve_frame(force, start)
+        solution, carried = solve_frame(k, force, start)
         if carried is None:
             before = last = None
         else:

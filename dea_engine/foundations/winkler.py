@@ -16,7 +16,7 @@ from ..solver import (
     solve_linear_unilateral,
     solve_linear_unilateral_many,
 )
-from .base import Foundation
+from .base import Foundation, with_gaps
 from .stepping import warm_started
 
 FloatArray = NDArray[np.float64]
@@ -27,12 +27,15 @@ FloatArray = NDArray[np.float64]
 COARSE_STRIDE = 10
 
 
-def solve_in_order(system: SpringSystem, forces_n: FloatArray, options: SolverOptions, progress=None) -> list[Solution]:
+def solve_in_order(
+    system: SpringSystem, forces_n: FloatArray, options: SolverOptions, progress=None, gaps_mm=None
+) -> list[Solution]:
     """Solve each frame after the other (``stepping.warm_started``), carrying the head's
-    displacement from frame to frame."""
+    displacement from frame to frame; ``gaps_mm`` (frames, n): each frame's own gaps."""
 
-    def frame(force: FloatArray, start: FloatArray | None) -> tuple[Solution, FloatArray | None]:
-        solution = solve_linear_unilateral(system, force, options, start)
+    def frame(k: int, force: FloatArray, start: FloatArray | None) -> tuple[Solution, FloatArray | None]:
+        frame_system = system if gaps_mm is None else with_gaps(system, gaps_mm[k])
+        solution = solve_linear_unilateral(frame_system, force, options, start)
         return solution, solution.displacement if solution.status == "converged" else None
 
     return warm_started(forces_n, frame, progress)
@@ -46,6 +49,7 @@ def solve_frames(system: SpringSystem, forces_n: FloatArray, options: SolverOpti
     count = len(forces_n)
     if count <= 2 or not fast_path_applies(system):
         return solve_in_order(system, forces_n, options, progress)
+    # Side by side, the frames share one system: frames with gaps of their own go in order.
     coarse = np.unique(np.append(np.arange(0, count, COARSE_STRIDE), count - 1))
     fine = np.setdiff1d(np.arange(count), coarse)
     solutions: list[Solution | None] = [None] * count
@@ -75,7 +79,9 @@ class Winkler(Foundation):
     def estimate(self, elements: int, frames: int) -> cost.Estimate:
         return cost.winkler(elements, frames)
 
-    def solve_frames(self, system, surface, cartilage, forces_n, options, progress=None) -> list[Solution]:
+    def solve_frames(self, system, surface, cartilage, forces_n, options, progress=None, gaps_mm=None):
+        if gaps_mm is not None:
+            return solve_in_order(system, forces_n, options, progress, gaps_mm)
         return solve_frames(system, forces_n, options, progress)
 
 

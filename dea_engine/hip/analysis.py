@@ -33,7 +33,7 @@ from ..schemas import (
 from ..solver import SolverOptions, SpringSystem
 from ..springs import SpringGroup
 from ..version import __version__
-from . import cross_check
+from . import cross_check, head
 from . import loads as hip_loads
 from .correction import corrected
 from .geometry import (
@@ -143,6 +143,32 @@ def spring_system(articulation: Articulation, request: HipRequest) -> SpringSyst
     )
 
 
+def head_gaps(
+    req: HipRequest, articulation: Articulation, frames: Frames, check_only: bool = False
+) -> FloatArray | None:
+    """(k, n) each frame's gaps to the request's own head (``hip.head``), or None for the
+    sphere; ``InputError`` at ``geometry.head`` for a head that cannot be. ``check_only``:
+    the checks alone, every frame's gaps made only where the head may reach through the
+    socket in some posture (``head.cannot_reach_through``)."""
+    shape = req.geometry.head
+    if head.is_sphere(shape):
+        return None
+    assert shape is not None and shape.shape == "ellipsoid"
+    head.check_semi_axes(shape, articulation.radius_mm, req.cartilage.thickness_mm, "geometry.head")
+    if req.cross_check is not None:
+        raise InputError.at(
+            "cross_check",
+            "the finite-element twin is made for a spherical head so far; send the request without cross_check",
+        )
+    if check_only and head.cannot_reach_through(articulation, shape):
+        return None
+    if frames.posture_deg is None:  # explicit cases: the neutral posture
+        rotations = np.tile(np.eye(3), (len(frames.labels), 1, 1))
+    else:
+        rotations = hip_loads.posture_rotations(frames.posture_deg)
+    return head.frame_gaps(articulation, shape, rotations, frames.labels)
+
+
 def check_foundation(req: HipRequest) -> None:
     """``InputError`` at ``cartilage`` when its foundation cannot carry this cartilage."""
     foundation_of(req.cartilage).check_cartilage(req.cartilage)
@@ -205,8 +231,11 @@ def solve_request(req: HipRequest, articulation: Articulation, progress=None) ->
     options = SolverOptions(req.solver.tolerance, req.solver.max_iterations)
     total = progress_units(req, frames)
     frame_progress = None if progress is None else (lambda done, _: progress(done, total))
+    gaps = head_gaps(req, articulation, frames)
     foundation = foundation_of(req.cartilage)
-    solutions = foundation.solve_frames(system, articulation, req.cartilage, frames.forces_n, options, frame_progress)
+    solutions = foundation.solve_frames(
+        system, articulation, req.cartilage, frames.forces_n, options, frame_progress, gaps_mm=gaps
+    )
     result = hip_result(
         articulation, frames, solutions, __version__, req.geometry.correction, req.metrics.threshold_mpa
     )
@@ -296,6 +325,7 @@ def validate(request: dict, max_elements: int | None = None, fe_memory_limit_mb:
         check_elements(req.geometry, req.mesh.element_area_mm2, max_elements)
     frames = frames_for(req)
     articulation = articulation_for(req)
+    head_gaps(req, articulation, frames, check_only=True)
     estimated = estimate(req, articulation, frames)
     if req.cross_check is not None:
         cross_check.check(req, articulation, frames.labels)

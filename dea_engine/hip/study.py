@@ -315,6 +315,9 @@ def checked_variants(request: dict, max_elements: int | None = None) -> Checked:
         return len(meshes.uncorrected(req).areas_mm2)
 
     elements = max(_named(study, variants, req, meshed) for req in distinct.values())
+    for req in [study.base, *(r for _, r in variants)]:  # a head reaching through a turned socket
+        if req.geometry.head is not None:
+            _named(study, variants, req, lambda r: analysis.head_gaps(r, meshes(r), frames_for(r), check_only=True))
     base_key = builder.result_key(study.base)
     in_grid = any(builder.result_key(req) == base_key for _, req in variants)
     return Checked(study, builder, variants, meshes, elements, max(counts), in_grid)

@@ -100,8 +100,10 @@ def test_worker_killed_mid_job_is_replaced_and_the_job_finishes_once(kind, tmp_p
     assert computing and not any(Path(f"/proc/{pid}").exists() for pid in computing)
 
 
-# PostgreSQL's run is a soak (16 s, the lease and a restart); SQLite's stays in the quick suite.
-@pytest.mark.parametrize("kind", ["sqlite", pytest.param("postgresql", marks=pytest.mark.soak)])
+# A soak on both databases (20-26 s each: the lease and a restart); a worker killed mid-job
+# (below) stays in the quick suite.
+@pytest.mark.soak
+@pytest.mark.parametrize("kind", ["sqlite", "postgresql"])
 def test_everything_killed_and_restarted_finishes_every_job(kind, tmp_path, live_server):
     url = _database(kind, tmp_path)
     server = _start(live_server, url, lease=2.0)
