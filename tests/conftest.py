@@ -21,23 +21,28 @@ import pytest
 
 os.environ.setdefault("DEA_AUTH_MODE", "keyless")
 
-#: Test files by the time they take, longest first: the soak files (minutes each), then
-#: the others by their seconds in the quick suite under ``-n 2`` here (2026-12-15).
+#: Test files by the time they take, longest first. In `.ci/run` on 2026-12-21 (31 min 21 s,
+#: 528 tests) the chaos soak (two passes of about five minutes) still ran alone at the end,
+#: while the other process had nothing left: it goes first now, then the other soak files
+#: (minutes each), then the rest by their seconds in that day's quick suite (``-n 3``,
+#: ``benchmarks/suite_times.py``), the soak tests moved there in issue 23 added.
 LONGEST_FIRST = (
-    "tests/service/test_image.py",
-    "tests/service/test_load.py",
-    "tests/test_layer.py",  # its h = 20 mm FE alone takes about 4 minutes
     "tests/service/test_chaos.py",
-    "tests/service/test_faults.py",  # 90 s of them in the quick suite
-    "tests/service/test_fuzz.py",  # 55
-    "tests/test_continuum.py",  # 52
-    "tests/service/test_end_to_end.py",  # 50
+    "tests/service/test_image.py",
+    "tests/test_layer.py",  # its h = 20 mm FE alone takes about 4 minutes
+    "tests/service/test_load.py",
+    "tests/service/test_faults.py",  # 93 s quick, and about 60 s of soak
+    "tests/test_continuum.py",  # 51 s quick, and about 110 s of soak
+    "tests/service/test_fuzz.py",  # 21 s quick, and 45-95 s twice in soak
+    "tests/service/test_end_to_end.py",  # 72
+    "tests/service/test_bounds.py",  # 55 s of soak
+    "tests/service/test_compose.py",  # 40 s of soak
     "tests/service/test_scale.py",
-    "tests/service/test_bounds.py",  # 25
-    "tests/service/test_security.py",  # 24
-    "tests/service/test_viewer.py",  # 22
-    "tests/service/test_queue.py",  # 22
-    "tests/service/test_operations.py",  # 20
+    "tests/service/test_operations.py",  # 43
+    "tests/test_cli.py",  # 40
+    "tests/service/test_viewer.py",  # 38
+    "tests/service/test_queue.py",  # 38
+    "tests/service/test_security.py",
 )
 
 
