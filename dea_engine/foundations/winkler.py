@@ -49,7 +49,6 @@ def solve_frames(system: SpringSystem, forces_n: FloatArray, options: SolverOpti
     count = len(forces_n)
     if count <= 2 or not fast_path_applies(system):
         return solve_in_order(system, forces_n, options, progress)
-    # Side by side, the frames share one system: frames with gaps of their own go in order.
     coarse = np.unique(np.append(np.arange(0, count, COARSE_STRIDE), count - 1))
     fine = np.setdiff1d(np.arange(count), coarse)
     solutions: list[Solution | None] = [None] * count
@@ -80,6 +79,7 @@ class Winkler(Foundation):
         return cost.winkler(elements, frames)
 
     def solve_frames(self, system, surface, cartilage, forces_n, options, progress=None, gaps_mm=None):
+        # Side by side, the frames share one system's gaps: frames with gaps of their own go in order.
         if gaps_mm is not None:
             return solve_in_order(system, forces_n, options, progress, gaps_mm)
         return solve_frames(system, forces_n, options, progress)

@@ -197,33 +197,29 @@ def solve_level(
 
 def _converged_figures(
     request: HipRequest, articulation: Articulation, levels: list[dict], layers: int, dea_pressure: FloatArray | None
-) -> dict:
-    """The converged twin's figures: its pressures, their peak, mean and area, the change
-    from the level before, and the DEA's differences from it (where the DEA converged);
-    ``depth_warnings``: a warning when the contact is too small for the layers;
-    ``peak_change_percent``: for the refinement block."""
+) -> tuple[dict, float | None, list[str]]:
+    """The converged twin's figures (its pressures, their peak, mean and area, and the
+    DEA's differences from it where the DEA converged), the peak's change from the level
+    before (None on one level) and a warning when the contact is too small for the layers."""
     last = levels[-1]
     pressure, area = last["pressure"], last["area"]
     peak = float(pressure.max())
     total = float(pressure @ articulation.areas_mm2)
     deep = depth_warning(request.cartilage.thickness_mm, area, layers)
-    out: dict = {
+    figures: dict = {
         "peak_pressure_mpa": peak,
         "mean_pressure_mpa": total / area if area > 0 else 0.0,
         "contact_area_mm2": area,
         "contact_area_percent": 100.0 * area / articulation.articular_area_mm2,
         "pressure_mpa": pressure.tolist(),
-        "depth_warnings": [] if deep is None else [deep],
     }
-    out["peak_change_percent"] = (
-        float(100.0 * (peak - levels[-2]["pressure"].max()) / peak) if len(levels) > 1 else None
-    )
     if dea_pressure is not None:
         dea_peak = float(dea_pressure.max())
         dea_area = float(articulation.areas_mm2[dea_pressure > 0].sum())
-        out["peak_difference_percent"] = 100.0 * (dea_peak - peak) / peak
-        out["area_difference_percent"] = 100.0 * (dea_area - area) / area
-    return out
+        figures["peak_difference_percent"] = 100.0 * (dea_peak - peak) / peak
+        figures["area_difference_percent"] = 100.0 * (dea_area - area) / area
+    change = float(100.0 * (peak - levels[-2]["pressure"].max()) / peak) if len(levels) > 1 else None
+    return figures, change, [] if deep is None else [deep]
 
 
 def fe_twin(
@@ -291,9 +287,9 @@ def fe_twin(
         "warnings": warnings,
     }
     if contact.status == "converged":
-        figures = _converged_figures(request, articulation, levels, layers, dea_pressure)
-        out["refinement"]["peak_change_percent"] = figures.pop("peak_change_percent")
-        out["warnings"] = [*warnings, *figures.pop("depth_warnings")]
+        figures, change, deep = _converged_figures(request, articulation, levels, layers, dea_pressure)
         out |= figures
+        out["refinement"]["peak_change_percent"] = change
+        out["warnings"] = [*warnings, *deep]
     out["seconds"] = time.perf_counter() - started
     return out

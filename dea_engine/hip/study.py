@@ -483,9 +483,8 @@ def run(
         return result
 
     grid = _solve_grid(checked, resumed, solve, checkpoint)
-    entries, baseline, best_index, best_value, best_result = (
-        grid.entries, grid.baseline, grid.best_index, grid.best_value, grid.best_result
-    )  # fmt: skip
+    entries, baseline = grid.entries, grid.baseline
+    best_index, best_value, best_result = grid.best_index, grid.best_value, grid.best_result
     if baseline is None:
         baseline = solve(base if grid.baseline_variant is None else variants[grid.baseline_variant][1])
     if best_index is not None and best_result is None:  # the best's row was resumed
