@@ -442,11 +442,14 @@ def solve_linear_unilateral_many(
     loads: FloatArray,
     options: SolverOptions | None = None,
     starts: FloatArray | None = None,
+    gaps_mm: FloatArray | None = None,
 ) -> list[Solution | None]:
     """``solve_linear_unilateral``'s active-set iteration for k loads at once, each with
     its own contact set: loads (k, dof_count) N, starts (k, dof_count) mm or None (all
     from u = 0). The k sets are iterated side by side as (k, n) arrays, so a cycle costs
-    a few dozen numpy calls instead of a few dozen per frame.
+    a few dozen numpy calls instead of a few dozen per frame. ``gaps_mm`` (k, n), finite:
+    each load's own gaps (a head turned with each frame's posture) in place of the
+    group's; the gap part of eq. 26–28 is then (S_k ∘ g_k) @ (c n) per load.
 
     Returns one entry per load: its ``Solution`` where the fast path decided, None where
     it could not (a singular tangent, a set not settled, a residual above tolerance) and
@@ -457,10 +460,20 @@ def solve_linear_unilateral_many(
     group = system.groups[0]
     n = group.normal_rows.shape[0]
     chunk = max(1, FAST_PATH_BATCH_VALUES // max(n, 1))
+    if gaps_mm is not None:
+        gaps_mm = np.asarray(gaps_mm, dtype=np.float64)
+        if gaps_mm.shape != (len(loads), n) or not np.all(np.isfinite(gaps_mm)):
+            raise ValueError(f"gaps_mm must be finite, one row of {n} per load: got shape {gaps_mm.shape}")
     out: list[Solution | None] = []
     for first in range(0, len(loads), chunk):
         part = slice(first, first + chunk)
-        out += _fast_path_chunk(system, loads[part], options, None if starts is None else starts[part])
+        out += _fast_path_chunk(
+            system,
+            loads[part],
+            options,
+            None if starts is None else starts[part],
+            None if gaps_mm is None else gaps_mm[part],
+        )
     return out
 
 
@@ -483,24 +496,39 @@ def _fast_path_products(group: SpringGroup) -> FloatArray:
 
 
 def _fast_path_chunk(
-    system: SpringSystem, loads: FloatArray, options: SolverOptions, starts: FloatArray | None
+    system: SpringSystem,
+    loads: FloatArray,
+    options: SolverOptions,
+    starts: FloatArray | None,
+    load_gaps: FloatArray | None = None,
 ) -> list[Solution | None]:
     """``solve_linear_unilateral_many`` on loads (k, m) whose (k, n) arrays fit in the
     cache (``FAST_PATH_BATCH_VALUES``). The contact sets are kept as 0.0 and 1.0, so that
-    they multiply without a copy, and the gaps are added in place."""
+    they multiply without a copy, and the gaps are added in place. ``load_gaps`` (k, n):
+    each load's own gaps instead of the group's."""
     group = system.groups[0]
     rows_t = group.normal_rows.T  # (m, n), contiguous
     m = rows_t.shape[0]
     products = _fast_path_products(group)
-    gaps = group.gaps_mm if np.any(group.gaps_mm) else None
+    if load_gaps is None:
+        gaps = group.gaps_mm if np.any(group.gaps_mm) else None
+    else:  # the stiffness-weighted directions c_i n_i, which each load's S_k ∘ g_k multiplies
+        products = products[:, : m * m]
+        weighted_rows = (group.areas_mm2 * group.law.modulus_mpa / group.thickness_mm)[:, None] * group.normal_rows
     scale = system.dof_scale
     k = len(loads)
     u = np.zeros((k, m)) if starts is None else np.array(starts, dtype=np.float64)
-    engaged = _engaged(u @ rows_t, gaps)  # (k, n), 1.0 where the spring is closed
-    solutions: list[Solution | None] = [None] * k
     pending = np.arange(k)
+
+    def gaps_of(which: NDArray[np.int64]) -> FloatArray | None:
+        return gaps if load_gaps is None else load_gaps[which]
+
+    engaged = _engaged(u @ rows_t, gaps_of(pending))  # (k, n), 1.0 where the spring is closed
+    solutions: list[Solution | None] = [None] * k
     for attempt in range(1, FAST_PATH_MAX_SETS + 1):
-        assembled = engaged @ products  # (p, m² + m)
+        assembled = engaged @ products  # (p, m² + m), or (p, m²) with each load's gaps
+        if load_gaps is not None:
+            assembled = np.concatenate([assembled, (engaged * load_gaps[pending]) @ weighted_rows], axis=1)
         tangent = assembled[:, : m * m].reshape(-1, m, m)
         eigenvalues = np.linalg.eigvalsh(scale[:, None] * tangent * scale[None, :])
         # An unresisted direction: the general solver knows what to do.
@@ -513,7 +541,7 @@ def _fast_path_chunk(
                 break
         u[pending] = np.linalg.solve(tangent, (loads[pending] - assembled[:, m * m :])[:, :, None])[:, :, 0]
         opening = u[pending] @ rows_t  # (p, n) mm, ε h without the gaps
-        now = _engaged(opening, gaps)
+        now = _engaged(opening, gaps_of(pending))
         settled = np.all(now == engaged, axis=1)
         if settled.any():
             _settle(system, loads, u, opening[settled], now[settled], pending[settled], attempt, options, solutions)

@@ -160,3 +160,34 @@ def test_a_cycle_solved_side_by_side_equals_the_cycle_solved_in_order(monkeypatc
             assert a.status == b.status == "converged"
             np.testing.assert_allclose(a.displacement, b.displacement, rtol=1e-9, atol=1e-13)
             np.testing.assert_allclose(a.states[0].normal_stress, b.states[0].normal_stress, rtol=1e-8, atol=1e-12)
+
+
+def test_loads_with_gaps_of_their_own_side_by_side_equal_each_alone(handovers):
+    """Per-load gaps (``gaps_mm``, a head turned with each frame) side by side against
+    each load alone on its system with those gaps (``with_gaps``), which the tests above
+    hold to the general solver: gaps that differ per load by up to 0.3 mm, so that the
+    contact sets differ too, each started from the congruent joint's equilibrium (from
+    u = 0 no spring with a gap is closed, and the tangent is singular); and an infinite
+    gap, which the side by side refuses."""
+    from dea_engine.foundations.base import with_gaps
+
+    system = _system()
+    n = system.groups[0].size
+    rng = np.random.default_rng(11)
+    loads = rng.normal(size=(12, 3)) * 300 + np.array([-300, 1500, -1000])
+    gaps = rng.uniform(0.0, 0.3, size=(12, n))
+    options = SolverOptions(tolerance=1e-10)
+    starts = np.array([s.displacement for s in solver.solve_linear_unilateral_many(system, loads, options)])
+    together = solver.solve_linear_unilateral_many(system, loads, options, starts, gaps_mm=gaps)
+    engaged_counts = set()
+    for k, side in enumerate(together):
+        alone = solve_linear_unilateral(with_gaps(system, gaps[k]), loads[k], options, starts[k])
+        assert side is not None and side.status == alone.status == "converged"
+        np.testing.assert_allclose(side.displacement, alone.displacement, rtol=1e-12, atol=1e-15)
+        np.testing.assert_allclose(side.states[0].normal_stress, alone.states[0].normal_stress, rtol=1e-10, atol=1e-14)
+        np.testing.assert_array_equal(side.states[0].engaged, alone.states[0].engaged)
+        engaged_counts.add(int(side.states[0].engaged.sum()))
+    assert len(engaged_counts) > 1 and handovers == []
+    gaps[3, 0] = np.inf
+    with pytest.raises(ValueError, match="finite"):
+        solver.solve_linear_unilateral_many(system, loads, options, gaps_mm=gaps)

@@ -41,30 +41,40 @@ def solve_in_order(
     return warm_started(forces_n, frame, progress)
 
 
-def solve_frames(system: SpringSystem, forces_n: FloatArray, options: SolverOptions, progress=None) -> list[Solution]:
+def solve_frames(
+    system: SpringSystem, forces_n: FloatArray, options: SolverOptions, progress=None, gaps_mm=None
+) -> list[Solution]:
     """Each frame's equilibrium, in frame order: the coarse frames (``COARSE_STRIDE``)
     solved in order as ``solve_in_order`` does, and the rest side by side from the
     coarse ones interpolated. A frame the side-by-side iteration cannot decide goes to
-    the general ``solve``. ``progress(done, total)`` counts frames."""
+    the general ``solve``. ``progress(done, total)`` counts frames. ``gaps_mm`` (frames,
+    n): each frame's own gaps (a head that is not the sphere), finite for the side by
+    side; a spring that misses the head (an infinite gap) sends every frame in order."""
     count = len(forces_n)
-    if count <= 2 or not fast_path_applies(system):
-        return solve_in_order(system, forces_n, options, progress)
+    own_gaps = gaps_mm is not None
+    if count <= 2 or not fast_path_applies(system) or (own_gaps and not np.all(np.isfinite(gaps_mm))):
+        return solve_in_order(system, forces_n, options, progress, gaps_mm)
     coarse = np.unique(np.append(np.arange(0, count, COARSE_STRIDE), count - 1))
     fine = np.setdiff1d(np.arange(count), coarse)
     solutions: list[Solution | None] = [None] * count
     coarse_progress = None if progress is None else (lambda done, _: progress(done, count))
-    for k, solution in zip(coarse, solve_in_order(system, forces_n[coarse], options, coarse_progress), strict=True):
+    coarse_gaps = gaps_mm[coarse] if own_gaps else None
+    for k, solution in zip(
+        coarse, solve_in_order(system, forces_n[coarse], options, coarse_progress, coarse_gaps), strict=True
+    ):
         solutions[k] = solution
     known = [k for k in coarse if solutions[k].status == "converged"]
     starts = None
     if known:
         displacements = np.array([solutions[k].displacement for k in known])
         starts = np.stack([np.interp(fine, known, column) for column in displacements.T], axis=1)
+    fine_gaps = gaps_mm[fine] if own_gaps else None
     for j, (k, solution) in enumerate(
-        zip(fine, solve_linear_unilateral_many(system, forces_n[fine], options, starts), strict=True)
+        zip(fine, solve_linear_unilateral_many(system, forces_n[fine], options, starts, fine_gaps), strict=True)
     ):
         if solution is None:  # the side-by-side iteration could not decide: the general solver
-            solution = solve(system, forces_n[k], options, None if starts is None else starts[j])
+            frame_system = with_gaps(system, gaps_mm[k]) if own_gaps else system
+            solution = solve(frame_system, forces_n[k], options, None if starts is None else starts[j])
         solutions[k] = solution
     if progress is not None:
         progress(count, count)
@@ -79,10 +89,7 @@ class Winkler(Foundation):
         return cost.winkler(elements, frames)
 
     def solve_frames(self, system, surface, cartilage, forces_n, options, progress=None, gaps_mm=None):
-        # Side by side, the frames share one system's gaps: frames with gaps of their own go in order.
-        if gaps_mm is not None:
-            return solve_in_order(system, forces_n, options, progress, gaps_mm)
-        return solve_frames(system, forces_n, options, progress)
+        return solve_frames(system, forces_n, options, progress, gaps_mm)
 
 
 WINKLER = Winkler()

@@ -65,19 +65,23 @@ def ellipsoid_distances(
 ) -> FloatArray:
     """(k, n) signed distance from each point (n, 3) along its direction (n, 3) to the
     ellipsoid turned by each rotation (k, 3, 3): the root of |a + t b| = 1 nearer to the
-    point (negative inside the ellipsoid); inf where the line misses it."""
-    inverse = 1.0 / np.asarray(semi_axes_mm, dtype=np.float64)
-    k = len(rotations)
-    # every frame's Qᵀ at once, one product: (3, 3k), column 3k + i is row i of Q_kᵀ
-    stacked = np.ascontiguousarray(rotations.transpose(1, 0, 2).reshape(3, 3 * k))
+    point (negative inside the ellipsoid); inf where the line misses it.
 
-    def turned(vectors: FloatArray) -> FloatArray:  # (n, k, 3): D⁻¹ Q_kᵀ v for each v, contiguous
-        return (vectors @ stacked).reshape(len(vectors), k, 3) * inverse
+    The quadratic's coefficients are quadratic forms of one symmetric matrix a frame,
+    M_k = Q_k D⁻² Q_kᵀ: |b|² = nᵀM n, a·b = cᵀM n, |a|² = cᵀM c. Each is M's six
+    entries (k, 6) times the six products of the spring's coordinates (6, n): three
+    matrix products for every frame and spring at once."""
+    inverse_squared = 1.0 / np.asarray(semi_axes_mm, dtype=np.float64) ** 2
+    m = np.einsum("kij,j,klj->kil", rotations, inverse_squared, rotations)  # (k, 3, 3)
+    rows, cols = np.triu_indices(3)
+    weights = np.where(rows == cols, 1.0, 2.0)  # an off-diagonal entry counts twice
+    entries = m[:, rows, cols] * weights  # (k, 6)
 
-    a, b = turned(points), turned(directions)
-    bb = np.einsum("nki,nki->kn", b, b)
-    ab = np.einsum("nki,nki->kn", a, b)
-    aa = np.einsum("nki,nki->kn", a, a)
+    def form(u: FloatArray, v: FloatArray) -> FloatArray:  # (k, n): uᵀ M_k v
+        symmetric = 0.5 * (u[:, rows] * v[:, cols] + u[:, cols] * v[:, rows])  # (n, 6)
+        return entries @ symmetric.T
+
+    bb, ab, aa = form(directions, directions), form(points, directions), form(points, points)
     discriminant = ab**2 - bb * (aa - 1.0)
     hits = discriminant >= 0.0
     root = np.sqrt(np.where(hits, discriminant, 0.0))
