@@ -8,7 +8,8 @@ Prints medians and the fastest of ``--repeat`` runs (and peak RSS) of:
   and one after another), building the result;
 * one frame's solve, warm-started from the previous frame (the cycle's typical step);
 * the same cycle with an ellipsoidal head (semi-axes 0.15-0.5 mm short of the radius):
-  run(), and every frame's gaps to the turned head;
+  run(), and every frame's gaps to the turned head; and with that ellipsoid as a mesh of
+  20,480 faces (an icosphere, subdivision 5, scaled), as a CT head would come;
 * the same cycle on the ``layer`` foundation: run(), its compliance, its 101 solves;
 * 10^6 elements on a hemisphere (element area 0.0039 mm²): meshing, one solve.
 
@@ -26,6 +27,7 @@ from pathlib import Path
 
 import doc_writer
 import numpy as np
+import trimesh
 
 from dea_engine import __version__, run
 from dea_engine.foundations import layer, winkler
@@ -100,6 +102,15 @@ def main() -> None:
     rows += [
         ("run(), whole cycle, an ellipsoidal head (issue 24)", lambda: run(aspherical)),
         ("  its gaps, every frame's", lambda: analysis.head_gaps(aspherical_req, articulation, frames)),
+    ]
+    ball = trimesh.creation.icosphere(subdivisions=5, radius=1.0)
+    vertices = ball.vertices * np.array(ellipsoid["semi_axes_mm"]) + articulation.head_center_mm
+    meshed = {"shape": "mesh", "vertices_mm": vertices.tolist(), "faces": ball.faces.tolist()}
+    mesh_headed = {**request, "geometry": {**request["geometry"], "head": meshed}}
+    mesh_req = parse(HipRequest, mesh_headed)
+    rows += [
+        (f"run(), whole cycle, a mesh head of {len(ball.faces):,} faces", lambda: run(mesh_headed)),
+        ("  its gaps, every frame's", lambda: analysis.head_gaps(mesh_req, articulation, frames)),
     ]
     layered = {**request, "cartilage": {**request.get("cartilage", {}), "foundation": "layer"}}
     layer_req = parse(HipRequest, layered)

@@ -292,8 +292,19 @@ class EllipsoidHead(ContractModel):
     semi_axes_mm: Annotated[list[Radius], Field(min_length=3, max_length=3)]
 
 
+class MeshHead(ContractModel):
+    """A head surface from CT or MRI: triangles in the geometry's own coordinates (those of
+    its head centre) at the neutral posture, wound anticlockwise seen from outside the
+    head (normals out), closed or open away from the socket; it turns with the femur's
+    posture about the head centre in each frame (``dea_engine.hip.head_mesh``)."""
+
+    shape: Literal["mesh"]
+    vertices_mm: Annotated[list[Point3], Field(min_length=4)]
+    faces: Annotated[list[list[Annotated[int, Field(ge=0)]]], Field(min_length=4)]
+
+
 #: The femoral head's own shape (the contract's ``geometry.head``; left out: the sphere).
-Head = Annotated[SphereHead | EllipsoidHead, Field(discriminator="shape")]
+Head = Annotated[SphereHead | EllipsoidHead | MeshHead, Field(discriminator="shape")]
 
 
 class SphericalCapGeometry(ContractModel):

@@ -96,13 +96,17 @@ def _cap(semi_axes, clearance=0.5, half_angle=70.0):
     }
 
 
+def _ready(req, articulation):
+    return head.prepared(req.geometry.head, articulation, req.cartilage.thickness_mm)
+
+
 def test_a_cap_s_gaps_are_the_closed_form_of_its_ellipsoid():
     """A cap of clearance c about +y over an ellipsoid (a, b, a): along a radial spring of
     direction d the head's surface lies at 1/|D⁻¹d| from the centre, so the gap is
     (R + c) − 1/|D⁻¹d|: at the pole R + c − b."""
     req = parse(HipRequest, _cap([25.0, 24.6, 25.0]))
     articulation = analysis.articulation_for(req)
-    gaps = head.frame_gaps(articulation, req.geometry.head, np.eye(3)[None], ("down",))[0]
+    gaps = head.frame_gaps(articulation, _ready(req, articulation), np.eye(3)[None], ("down",))[0]
     d = articulation.centroids_mm / np.linalg.norm(articulation.centroids_mm, axis=1, keepdims=True)
     closed_form = 25.0 + 0.5 - 1.0 / np.linalg.norm(d / np.array([25.0, 24.6, 25.0]), axis=1)
     np.testing.assert_allclose(gaps, closed_form, atol=1e-12)
@@ -113,11 +117,12 @@ def test_the_head_turns_with_the_posture():
     """(a, R, R) turned by R_z(90°) is (R, a, R) unturned: the short axis follows the femur."""
     req = parse(HipRequest, _cap([25.0, 24.6, 25.0]))
     articulation = analysis.articulation_for(req)
-    turned = head.frame_gaps(articulation, req.geometry.head, posture_rotations(np.array([[90.0, 0, 0]])), ("f",))
-    short_x = EllipsoidHead(shape="ellipsoid", semi_axes_mm=[24.6, 25.0, 25.0])
+    given = _ready(req, articulation)
+    turned = head.frame_gaps(articulation, given, posture_rotations(np.array([[90.0, 0, 0]])), ("f",))
+    short_x = head.prepared(EllipsoidHead(shape="ellipsoid", semi_axes_mm=[24.6, 25.0, 25.0]), articulation, 2.0)
     unturned = head.frame_gaps(articulation, short_x, np.eye(3)[None], ("f",))
     np.testing.assert_allclose(turned, unturned, atol=1e-12)
-    assert not np.allclose(turned, head.frame_gaps(articulation, req.geometry.head, np.eye(3)[None], ("f",)))
+    assert not np.allclose(turned, head.frame_gaps(articulation, given, np.eye(3)[None], ("f",)))
 
 
 def test_a_cycle_recomputes_the_gaps_each_frame_and_balances_the_load():
@@ -189,10 +194,10 @@ def test_the_one_pass_check_never_passes_a_head_that_reaches_through(semi_axes):
     articulation = analysis.articulation_for(req)
     postures = np.stack(np.meshgrid([-30, 0, 60], [-20, 0, 20], [-30, 0, 30]), -1).reshape(-1, 3).astype(float)
     try:
-        head.frame_gaps(articulation, req.geometry.head, posture_rotations(postures), tuple(map(str, postures)))
+        head.frame_gaps(articulation, _ready(req, articulation), posture_rotations(postures), tuple(map(str, postures)))
         reaches = False
     except InputError:
         reaches = True
-    safe = head.cannot_reach_through(articulation, req.geometry.head)
+    safe = head.cannot_reach_through(articulation, _ready(req, articulation))
     assert not (safe and reaches)
     assert safe == (max(semi_axes) <= 25.5)  # the cap's socket: 25 mm + 0.5 mm of clearance

@@ -149,18 +149,16 @@ def head_gaps(
     """(k, n) each frame's gaps to the request's own head (``hip.head``), or None for the
     sphere; ``InputError`` at ``geometry.head`` for a head that cannot be. ``check_only``:
     the checks alone, every frame's gaps made only where the head may reach through the
-    socket in some posture (``head.cannot_reach_through``)."""
-    shape = req.geometry.head
-    if head.is_sphere(shape):
+    socket in some posture (``head.cannot_reach_through``) or is a mesh."""
+    shape = head.prepared(req.geometry.head, articulation, req.cartilage.thickness_mm)
+    if shape is None:
         return None
-    assert shape is not None and shape.shape == "ellipsoid"
-    head.check_semi_axes(shape, articulation.radius_mm, req.cartilage.thickness_mm, "geometry.head")
     if req.cross_check is not None:
         raise InputError.at(
             "cross_check",
             "the finite-element twin is made for a spherical head so far; send the request without cross_check",
         )
-    if check_only and head.cannot_reach_through(articulation, shape):
+    if check_only and shape.one_pass_check and head.cannot_reach_through(articulation, shape):
         return None
     if frames.posture_deg is None:  # explicit cases: the neutral posture
         rotations = np.tile(np.eye(3), (len(frames.labels), 1, 1))

@@ -20,17 +20,23 @@ loads turn with), the surface |D⁻¹ Qᵀ x| = 1. Along c + t n that is the qua
 once. With equal semi-axes it is the sphere again, to rounding
 (``tests/test_head.py``).
 
-A head that reaches through the socket before any load (a negative gap) is refused,
-with the depth, the place and the frame. Units: mm.
+A mesh head (CT, MRI) has no closed form: its distances are ray–triangle intersections
+(``head_mesh``). A head that reaches through the socket before any load (a negative
+gap) is refused, with the depth, the place and the frame, and so is one with no surface
+where a spring meets the sphere. Units: mm.
 """
 
 from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import InputError
-from ..schemas import EllipsoidHead, Head
+from ..schemas import EllipsoidHead, Head, MeshHead
+from . import head_mesh
 from .geometry import REGIONS, Articulation, gaps_along
 
 FloatArray = NDArray[np.float64]
@@ -89,13 +95,69 @@ def ellipsoid_distances(
     return np.where(hits, np.where(np.abs(near) <= np.abs(far), near, far), np.inf)
 
 
-def cannot_reach_through(articulation: Articulation, head: EllipsoidHead) -> bool:
+@dataclass(frozen=True)
+class PreparedHead:
+    """A head that is not the sphere, checked and ready: ``distances(points (n, 3),
+    directions (n, 3), rotations (k, 3, 3))`` -> (k, n) the signed distance along each
+    spring to the head turned by each rotation (the nearer root; inf: no surface there),
+    the largest distance of its surface from the centre (mm), and whether the door's
+    one-pass check (``cannot_reach_through``) is all it needs: true for a closed form
+    that meets every spring; a mesh may be open, folded or out of reach of the walk,
+    and only every frame's gaps show it."""
+
+    distances: Callable[[FloatArray, FloatArray, FloatArray], FloatArray]
+    outer_radius_mm: float
+    one_pass_check: bool
+
+
+def prepared(
+    head: Head | None, articulation: Articulation, thickness_mm: float, path: str = "geometry.head"
+) -> PreparedHead | None:
+    """The request's head checked and made ready (None for the sphere); ``InputError`` at
+    ``path`` for an ellipsoid beyond the cartilage (``check_semi_axes``) or a mesh that
+    cannot be a head (``head_mesh.head_surface``)."""
+    if is_sphere(head):
+        return None
+    if isinstance(head, EllipsoidHead):
+        check_semi_axes(head, articulation.radius_mm, thickness_mm, path)
+        axes = np.asarray(head.semi_axes_mm, dtype=np.float64)
+        return PreparedHead(lambda p, d, r: ellipsoid_distances(p, d, axes, r), float(axes.max()), True)
+    assert isinstance(head, MeshHead)
+    surface = head_mesh.head_surface(head, articulation.head_center_mm, path)
+    radius = articulation.radius_mm
+
+    def distances(points: FloatArray, directions: FloatArray, rotations: FloatArray) -> FloatArray:
+        try:
+            return head_mesh.mesh_distances(surface, points, directions, rotations, radius)
+        except head_mesh.UndecidedRays as rays:
+            if rays.off_edge > rays.undecided / 2:
+                why = (
+                    f"{rays.off_edge} of {rays.total} springs' rays ran off its edge: "
+                    "the head mesh is open where the socket needs it"
+                )
+            else:
+                why = (
+                    f"the springs cannot follow this surface ({rays.undecided} of {rays.total} rays met it where it "
+                    "folds or is not seen from the head centre): a head mesh must be star-shaped about the head "
+                    "centre where the socket meets it"
+                )
+            raise InputError.at(path, why) from None
+
+    return PreparedHead(
+        distances,
+        surface.outer_radius_mm,
+        False,
+    )
+
+
+def cannot_reach_through(articulation: Articulation, head: PreparedHead) -> bool:
     """True when no posture can put the head through the socket: the head lies inside the
-    ball of its largest semi-axis A, whatever its turn, so along each spring it is no
-    nearer than that ball, and if the ball leaves every gap open, so does the head. One
-    pass over the springs, instead of every frame's (``frame_gaps``)."""
+    ball of its largest radius A (an ellipsoid's largest semi-axis, a mesh's furthest
+    vertex), whatever its turn, so along each spring it is no nearer than that ball, and
+    if the ball leaves every gap open, so does the head. One pass over the springs,
+    instead of every frame's (``frame_gaps``)."""
     points, directions = articulation.centroids_mm, articulation.normals
-    ball = gaps_along(points, directions, max(head.semi_axes_mm))
+    ball = gaps_along(points, directions, head.outer_radius_mm)
     with np.errstate(invalid="ignore"):
         bound = articulation.gaps_mm + (ball - gaps_along(points, directions, articulation.radius_mm))
     return bool(np.all(np.isnan(bound) | (bound >= -TOUCHING_MM)))
@@ -103,7 +165,7 @@ def cannot_reach_through(articulation: Articulation, head: EllipsoidHead) -> boo
 
 def frame_gaps(
     articulation: Articulation,
-    head: Head | None,
+    head: PreparedHead | None,
     rotations: FloatArray,
     labels: tuple[str, ...],
     path: str = "geometry.head",
@@ -111,27 +173,38 @@ def frame_gaps(
     """(k, n) each frame's spring gaps (mm) to the head turned by that frame's posture
     rotation (``rotations`` (k, 3, 3)), or None for the sphere (the articulation's own
     gaps then hold in every frame). ``InputError`` at ``path`` where the head reaches
-    through the socket before any load."""
-    if is_sphere(head):
+    through the socket before any load, or has no surface where a spring meets the
+    sphere (a mesh open where the socket needs it)."""
+    if head is None:
         return None
-    assert isinstance(head, EllipsoidHead)
     points, directions = articulation.centroids_mm, articulation.normals
     sphere = gaps_along(points, directions, articulation.radius_mm)
     block = max(1, BLOCK_VALUES // max(len(points), 1))
     gaps = np.empty((len(rotations), len(points)))
     for first in range(0, len(rotations), block):
         part = slice(first, first + block)
-        shaped = ellipsoid_distances(points, directions, np.asarray(head.semi_axes_mm), rotations[part])
+        shaped = head.distances(points, directions, rotations[part])
         with np.errstate(invalid="ignore"):  # inf - inf where a spring misses both heads
             gaps[part] = np.where(np.isfinite(articulation.gaps_mm), articulation.gaps_mm + (shaped - sphere), np.inf)
     gaps[np.isnan(gaps)] = np.inf
-    if np.any(gaps < -TOUCHING_MM):
-        k, i = np.unravel_index(int(np.argmin(gaps)), gaps.shape)
-        where = np.round(articulation.centroids_mm[i], 2).tolist()
+    missing = np.isinf(gaps) & np.isfinite(articulation.gaps_mm) & np.isfinite(sphere)
+    if np.any(missing):
+        k, i = np.unravel_index(int(np.argmax(missing)), gaps.shape)
         raise InputError.at(
             path,
-            f"the head reaches {-gaps[k, i]:.3g} mm through the socket before any load, at the spring at {where} mm "
-            f"from the head centre ({REGIONS[articulation.regions[i]]}) in frame '{labels[k]}': a smaller semi-axis "
-            "there, or a socket with clearance",
+            f"the head has no surface along the spring at {_place(articulation, i)} in frame '{labels[k]}' "
+            "(a head mesh open where the socket needs it)",
+        )
+    if np.any(gaps < -TOUCHING_MM):
+        k, i = np.unravel_index(int(np.argmin(gaps)), gaps.shape)
+        raise InputError.at(
+            path,
+            f"the head reaches {-gaps[k, i]:.3g} mm through the socket before any load, at the spring at "
+            f"{_place(articulation, i)} in frame '{labels[k]}': a smaller head there, or a socket with clearance",
         )
     return np.maximum(gaps, 0.0)
+
+
+def _place(articulation: Articulation, i: int) -> str:
+    where = np.round(articulation.centroids_mm[i], 2).tolist()
+    return f"{where} mm from the head centre ({REGIONS[articulation.regions[i]]})"
