@@ -113,7 +113,13 @@ class HipCase(ResultModel):
     center_of_pressure_mm: list[float] | None
     head_displacement_mm: list[float] | None
     force_balance_error_n: float | None
+    edge_force_percent: float | None = Field(
+        None, description="the share of the contact force on the elements that touch the rim, x 100"
+    )
     pressure_mpa: list[float] | None
+    warnings: list[str] = Field(
+        default_factory=list, description="e.g. edge loading: the peak element touches the rim"
+    )
 
 
 class HipSummary(ResultModel):
@@ -132,6 +138,11 @@ class HipSummary(ResultModel):
     peak_overload_mpa_s: float | None = Field(None, description="with metrics.threshold_mpa, over a cycle")
     overload_area_mm2: float | None = Field(None, description="elements ever above metrics.threshold_mpa")
     threshold_mpa: float | None = None
+    edge_force_percent: float | None = Field(None, description="at the peak case")
+    warnings: list[str] = Field(
+        default_factory=list,
+        description="the peak case's warnings, frames with their peak at the rim, frames without an equilibrium",
+    )
 
 
 class FeRefinement(ResultModel):

@@ -71,6 +71,14 @@ def rim_edges(articulation: Articulation) -> NDArray[np.intp]:
     return boundary[loop == np.argmax(mean_polar)]
 
 
+def rim_elements(articulation: Articulation) -> NDArray[np.bool_]:
+    """(n,) True for the elements that touch the rim (a vertex on it): where contact at
+    the socket's edge is carried, and where a peak depends on the mesh (edge loading)."""
+    touching = np.zeros(len(articulation.vertices_mm), dtype=bool)
+    touching[rim_edges(articulation).ravel()] = True
+    return touching[articulation.faces].any(axis=1)
+
+
 def plane_index(
     points: FloatArray, edges: NDArray[np.intp], pole: FloatArray, m: FloatArray, r: FloatArray, t: FloatArray
 ) -> float | None:

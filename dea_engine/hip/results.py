@@ -15,7 +15,7 @@ from numpy.typing import NDArray
 from ..schemas import Correction
 from ..solver import Solution
 from .geometry import REGIONS, Articulation
-from .indices import coverage_indices
+from .indices import coverage_indices, rim_elements
 from .loads import Frames
 
 FloatArray = NDArray[np.float64]
@@ -100,6 +100,7 @@ CONVERGED_FIELDS = (
     "center_of_pressure_mm",
     "head_displacement_mm",
     "force_balance_error_n",
+    "edge_force_percent",
     "pressure_mpa",
 )
 #: The summary's fields taken from its peak case.
@@ -111,6 +112,7 @@ PEAK_CASE_FIELDS = (
     "contact_force_percent_bw",
     "mean_pressure_mpa",
     "contact_area_mm2",
+    "edge_force_percent",
 )
 
 
@@ -118,16 +120,21 @@ def _frame_fields(articulation: Articulation, frames: Frames, pressure: FloatArr
     """Each frame's converged fields (``CONVERGED_FIELDS``), as (k, ...) arrays and lists.
     One pass over the (k, n) pressures gives each frame's total Σ p ΔS (N), its first
     moment Σ p ΔS x (N·mm; over the total, the centre of pressure) and the springs'
-    force on the head Σ p ΔS n (N): the pressures against ΔS (1, x, n)."""
+    force on the head Σ p ΔS n (N) and the part of the total the rim's elements carry:
+    the pressures against ΔS (1, x, n, on the rim)."""
     n = len(articulation.areas_mm2)
     areas = articulation.areas_mm2
-    sums = pressure @ (areas[:, None] * np.column_stack([np.ones(n), articulation.centroids_mm, articulation.normals]))
-    total, moment, carried = sums[:, 0], sums[:, 1:4], sums[:, 4:7]
+    rim = rim_elements(articulation)
+    sums = pressure @ (
+        areas[:, None] * np.column_stack([np.ones(n), articulation.centroids_mm, articulation.normals, rim])
+    )
+    total, moment, carried, on_rim = sums[:, 0], sums[:, 1:4], sums[:, 4:7], sums[:, 7]
     contact_area = (pressure > 0.0) @ areas
     peak_index = np.argmax(pressure, axis=1)
     with np.errstate(invalid="ignore", divide="ignore"):
         mean = np.where(contact_area > 0, total / contact_area, 0.0)
         centre_of_pressure = moment / total[:, None]
+        edge_force = np.where(total > 0, 100.0 * on_rim / total, 0.0)
     return {
         "peak_pressure_mpa": pressure[np.arange(len(pressure)), peak_index],
         "peak_location_mm": articulation.centroids_mm[peak_index].tolist(),
@@ -138,8 +145,18 @@ def _frame_fields(articulation: Articulation, frames: Frames, pressure: FloatArr
         "center_of_pressure_mm": centre_of_pressure.tolist(),
         "head_displacement_mm": [s.displacement.tolist() if s.status == "converged" else None for s in solutions],
         "force_balance_error_n": np.linalg.norm(frames.forces_n + carried, axis=1),
+        "edge_force_percent": edge_force,
         "pressure_mpa": pressure.tolist(),
+        "peak_on_rim": rim[peak_index] & (total > 0),
     }
+
+
+def edge_warning(edge_force_percent: float) -> str:
+    """A case's warning when its peak element touches the rim."""
+    return (
+        f"edge loading: the peak element touches the rim, where the peak depends on the mesh "
+        f"({edge_force_percent:.1f} % of the contact force is on the rim's elements)"
+    )
 
 
 def _cases(frames: Frames, solutions: list[Solution], converged: NDArray[np.bool_], fields: dict) -> list[dict]:
@@ -164,8 +181,10 @@ def _cases(frames: Frames, solutions: list[Solution], converged: NDArray[np.bool
             )
         if converged[k]:
             entry |= {name: _plain(fields[name][k]) for name in CONVERGED_FIELDS}
+            entry["warnings"] = [edge_warning(entry["edge_force_percent"])] if fields["peak_on_rim"][k] else []
         else:
             entry |= dict.fromkeys(CONVERGED_FIELDS)
+            entry["warnings"] = []
         cases.append(entry)
     return cases
 
@@ -176,7 +195,9 @@ def _plain(value):
 
 
 def _summary(cases: list[dict], converged: NDArray[np.bool_], peak: FloatArray) -> dict:
-    """The cycle's peak case's fields, and the counts."""
+    """The cycle's peak case's fields, the counts, and warnings: the peak case's own, how
+    many frames' peaks are at the rim, and frames without an equilibrium (the summary is
+    over the others: a peak from them alone may be far from the cycle's)."""
     first = ("peak_pressure_mpa", "peak_case", "peak_region", "cycle_percent", "contact_area_percent")
     summary: dict = dict.fromkeys((*first, "contact_force_percent_bw"))
     summary["cases_converged"] = int(converged.sum())
@@ -186,6 +207,16 @@ def _summary(cases: list[dict], converged: NDArray[np.bool_], peak: FloatArray) 
         best = int(np.flatnonzero(converged)[np.argmax(peak[converged])])
         summary |= {k: cases[best][k] for k in PEAK_CASE_FIELDS}
         summary["peak_case"] = cases[best]["label"]
+    warnings = [] if not converged.any() else list(cases[best]["warnings"])
+    at_rim = sum(bool(c["warnings"]) for c in cases)
+    if at_rim:
+        warnings.append(f"{at_rim} of {len(cases)} cases have their peak element on the rim (edge loading)")
+    if not converged.all():
+        warnings.append(
+            f"{len(cases) - int(converged.sum())} of {len(cases)} cases found no equilibrium: the summary is over "
+            "the others, and its peak may not be the activity's"
+        )
+    summary["warnings"] = warnings
     return summary
 
 
