@@ -117,9 +117,7 @@ class HipCase(ResultModel):
         None, description="the share of the contact force on the elements that touch the rim, x 100"
     )
     pressure_mpa: list[float] | None
-    warnings: list[str] = Field(
-        default_factory=list, description="e.g. edge loading: the peak element touches the rim"
-    )
+    warnings: list[str] = Field(default_factory=list, description="e.g. edge loading: the peak element touches the rim")
 
 
 class HipSummary(ResultModel):
