@@ -46,6 +46,16 @@ class CoverageIndices(ResultModel):
     inclination_deg: float | None = Field(description="opening axis against inferior (Murray, anatomic)")
     anteversion_deg: float | None = Field(description="atan2(n_x, n_z) of the opening axis n (Murray, anatomic)")
     head_coverage_percent: float = Field(description="articular area / 2 pi R^2 x 100")
+    extrusion_index_percent: float | None = Field(
+        None, description="AP projection: head width lateral to the rim's most lateral point / 2R x 100"
+    )
+    tonnis_angle_deg: float | None = Field(
+        None, description="the sourcil's medial-to-lateral line against horizontal; null without geometry.sourcil_mm"
+    )
+    sourcil_roundness_index_percent: float | None = Field(
+        None, description="Kitamura et al.'s SRI, (A/B) x 100 - 50; 0 for a spherical sourcil; null without one"
+    )
+    head_sphericity_mm: float = Field(0.0, description="the head surface's largest distance from its fitted sphere")
 
 
 class HipGeometryResult(ResultModel):

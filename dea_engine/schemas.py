@@ -369,6 +369,10 @@ class RadiographGeometry(ContractModel):
     posterior_edge_px: Annotated[list[Point2], Field(min_length=1)] | None = None
     fossa_outline_mm: Annotated[list[Point2], Field(min_length=3)] | None = None
     fossa_outline_px: Annotated[list[Point2], Field(min_length=3)] | None = None
+    sourcil_mm: Annotated[list[Point2], Field(min_length=3)] | None = Field(
+        None, description="the sourcil from its medial to its lateral end: the socket lies on its circle's sphere"
+    )
+    sourcil_px: Annotated[list[Point2], Field(min_length=3)] | None = None
     correction: Correction | None = None
     head: Head | None = None
 
@@ -377,13 +381,13 @@ class RadiographGeometry(ContractModel):
         head = self.femoral_head
         px = [
             name
-            for name in ("lateral_edge_px", "anterior_edge_px", "posterior_edge_px", "fossa_outline_px")
+            for name in ("lateral_edge_px", "anterior_edge_px", "posterior_edge_px", "fossa_outline_px", "sourcil_px")
             if getattr(self, name) is not None
         ]
         px += [f"femoral_head.{n}" for n in ("contour_px", "center_px") if getattr(head, n) is not None]
         mm = [
             name
-            for name in ("lateral_edge_mm", "anterior_edge_mm", "posterior_edge_mm", "fossa_outline_mm")
+            for name in ("lateral_edge_mm", "anterior_edge_mm", "posterior_edge_mm", "fossa_outline_mm", "sourcil_mm")
             if getattr(self, name) is not None
         ]
         mm += [f"femoral_head.{n}" for n in ("contour_mm", "center_mm") if getattr(head, n) is not None]
@@ -541,6 +545,7 @@ SUMMARY_METRICS = (
     "mean_exposure_mpa_s",
     "peak_overload_mpa_s",
     "overload_area_mm2",
+    "edge_force_percent",
 )
 INDEX_NAMES = (
     "lateral_ce_deg",
@@ -551,6 +556,10 @@ INDEX_NAMES = (
     "inclination_deg",
     "anteversion_deg",
     "head_coverage_percent",
+    "extrusion_index_percent",
+    "tonnis_angle_deg",
+    "sourcil_roundness_index_percent",
+    "head_sphericity_mm",
 )
 SummaryMetric = Literal[SUMMARY_METRICS]  # type: ignore[valid-type]
 BoundMetric = Literal[SUMMARY_METRICS + INDEX_NAMES]  # type: ignore[valid-type]

@@ -33,7 +33,9 @@ ROOT = Path(__file__).resolve().parents[1]
 TYPICAL = json.loads((ROOT / "examples" / "typical_hip_radiograph.json").read_text())
 R = 25.0
 ALPHA, BETA = 80.0, 40.0
-PLANE_AND_AXIS_INDICES = tuple(n for n in INDEX_NAMES if n != "head_coverage_percent")
+#: The indices measured on the rim's planes and its opening axis (the others: the head
+#: coverage, and issue 24's, which tests/test_two_surface_indices.py and test_sourcil.py hold).
+PLANE_AND_AXIS_INDICES = INDEX_NAMES[:7]
 
 
 def _peak_only(request: dict) -> dict:
@@ -194,6 +196,9 @@ def test_cap_indices_match_their_closed_forms(alpha, beta):
         # The rim is the meshed one: chords between nodes about 0.7 mm apart on a 25 mm head.
         assert measured[name] == pytest.approx(expected[name], abs=0.15), name
     assert measured["head_coverage_percent"] == pytest.approx(100 * (1 - np.cos(np.radians(alpha))), rel=2e-3)
+    # the axis leans medially in the frontal plane: the lateral-most point is at the CE angle
+    extrusion = 50 * (1 - np.sin(np.radians(min(alpha - beta, 90.0))))
+    assert measured["extrusion_index_percent"] == pytest.approx(extrusion, abs=0.05)
 
 
 def test_a_mesh_rim_is_its_boundary_and_its_hole_is_not():

@@ -15,7 +15,7 @@ lateral), with R_a(t) the right-handed rotation by t about axis a, the socket's 
   one grows by exactly ``anteversion_deg``.
 
 Everything that belongs to the socket turns: mesh vertices, spring points, spring
-directions, the pole, and with them the fossa (it is a hole in the mesh). The gaps do
+directions, the pole, the sourcil, and with them the fossa (it is a hole in the mesh). The gaps do
 not change (a rotation about the centre keeps every distance to the head sphere), nor
 do the region labels: they are the socket's own anatomy, labelled before it is turned,
 as the fragment of a periacetabular osteotomy keeps its cartilage. The head and the
@@ -79,4 +79,5 @@ def corrected(articulation: Articulation, correction: Correction | None) -> Arti
         centroids_mm=turn(articulation.centroids_mm),
         normals=turn(articulation.normals),
         pole=rotation @ articulation.pole,
+        sourcil_mm=None if articulation.sourcil_mm is None else turn(articulation.sourcil_mm),
     )

@@ -40,6 +40,7 @@ it the ``posterior_horn``.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -50,6 +51,7 @@ from scipy.optimize import least_squares
 
 from ..errors import FieldProblem, InputError
 from ..schemas import MeshGeometry, RadiographGeometry, SphericalCapGeometry
+from . import sourcil
 from .meshing import frame_from_axis, great_circle_resample, lattice_count, mesh_region, stereographic
 
 FloatArray = NDArray[np.float64]
@@ -95,6 +97,10 @@ class Articulation:
     regions : (n,) int index into REGIONS
     pole : (3,) the socket's deepest direction
     ce_angle_deg, fit_rms_mm : from a radiograph (None otherwise)
+    sourcil_mm : (k, 3) the sourcil's points relative to the head centre, from a
+        radiograph's ``sourcil_mm`` (None otherwise); the socket then lies on its sphere
+    head_sphericity_mm : the request's own head's largest distance from its fitted
+        sphere (``head.sphericity_mm``; 0 for the sphere)
     """
 
     side: str
@@ -111,6 +117,8 @@ class Articulation:
     ce_angle_deg: float | None
     fit_rms_mm: float | None
     warnings: tuple[str, ...]
+    sourcil_mm: FloatArray | None = None
+    head_sphericity_mm: float = 0.0
 
     @property
     def articular_area_mm2(self) -> float:
@@ -213,18 +221,23 @@ def _circle(axis: FloatArray, half_angle_deg: float, spacing_rad: float) -> Floa
 # ---------------------------------------------------------------- radiograph
 
 
-def fit_circle(points: FloatArray, path: str) -> tuple[FloatArray, float, float]:
+def fit_circle(
+    points: FloatArray, path: str, minimum: int = MIN_CONTOUR_POINTS, what: str = "contour"
+) -> tuple[FloatArray, float, float]:
     """Least-squares circle through (k, 2) points: centre (2,), radius, RMS residual (mm).
+    ``minimum`` points at least; ``what`` they are, for the errors.
 
     An algebraic (Kåsa) fit starts a geometric least-squares fit (scipy) of the
     distances to the circle."""
-    if len(points) < MIN_CONTOUR_POINTS:
-        raise InputError.at(path, f"{len(points)} points; a circle fit needs at least {MIN_CONTOUR_POINTS}")
+    if len(points) < minimum:
+        raise InputError.at(path, f"{len(points)} points; a circle fit needs at least {minimum}")
     unique = np.unique(points, axis=0)
     centred = unique - unique.mean(axis=0)
     singular = np.linalg.svd(centred, compute_uv=False)
     if len(unique) < 3 or singular[-1] <= COLLINEAR_RATIO * singular[0]:
-        raise InputError.at(path, "the contour points are collinear (or repeat one another): no circle fits them")
+        raise InputError.at(
+            path, f"the {what} points are collinear (or repeat one another): they are not an arc, no circle fits them"
+        )
     a = np.c_[2 * points, np.ones(len(points))]
     b = np.sum(points**2, axis=1)
     (cx, cy, c), *_ = np.linalg.lstsq(a, b, rcond=None)
@@ -360,7 +373,41 @@ def radiograph_articulation(
     pole = _unit(np.sum(mesh.centroids_mm * mesh.areas_mm2[:, None], axis=0)) if len(mesh.faces) else DOME
     gaps = np.zeros(len(mesh.faces))
     centre3 = np.array([0.0, centre[1], centre[0]])
-    return _finish(geometry.side, centre3, radius, mesh, gaps, pole, ce_angle, rms, warnings, path)
+    articulation = _finish(geometry.side, centre3, radius, mesh, gaps, pole, ce_angle, rms, warnings, path)
+    points, name = _radiograph_field(geometry, "sourcil")
+    if points is None:
+        return articulation
+    where = f"{path}.{name}"
+    sourcil.check_order(points, where)
+    circle = fit_circle(points, where, minimum=3, what="sourcil")
+    return on_the_sourcil(articulation, sourcil.fitted(points, circle, centre, radius, where), where)
+
+
+def on_the_sourcil(articulation: Articulation, fitted: sourcil.Sourcil, path: str) -> Articulation:
+    """The radiograph's articulation with its socket on the sourcil's sphere
+    (``hip.sourcil``): the same elements, regions and pole, their springs carried out
+    to the socket's sphere with the gaps to the head's; ``InputError`` at ``path`` where
+    that sphere cuts into the head."""
+    vertices, points, directions, areas = sourcil.socket_springs(
+        articulation.vertices_mm, articulation.centroids_mm, articulation.areas_mm2, articulation.radius_mm, fitted
+    )
+    gaps = gaps_along(points, directions, articulation.radius_mm)
+    sourcil.check_gaps(gaps, points, path)
+    offset = float(np.linalg.norm(fitted.center_mm))
+    note = (
+        f"the socket lies on the sourcil's sphere (radius {fitted.radius_mm:.2f} mm, its centre {offset:.2f} mm from "
+        f"the head's; fit RMS {fitted.fit_rms_mm:.2f} mm): gaps {gaps.min():.2f}-{gaps.max():.2f} mm before loading"
+    )
+    return dataclasses.replace(
+        articulation,
+        vertices_mm=vertices,
+        centroids_mm=points,
+        normals=directions,
+        areas_mm2=areas,
+        gaps_mm=gaps,
+        warnings=(*articulation.warnings, note),
+        sourcil_mm=fitted.points_mm,
+    )
 
 
 # ---------------------------------------------------------------- CT / MRI mesh

@@ -32,6 +32,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+import trimesh
 from numpy.typing import NDArray
 
 from ..errors import InputError
@@ -208,3 +209,29 @@ def frame_gaps(
 def _place(articulation: Articulation, i: int) -> str:
     where = np.round(articulation.centroids_mm[i], 2).tolist()
     return f"{where} mm from the head centre ({REGIONS[articulation.regions[i]]})"
+
+
+def surface_points(head: Head, articulation: Articulation) -> FloatArray:
+    """(m, 3) points on a head that is not the sphere, relative to its centre, at the
+    neutral posture: an ellipsoid's over 2,562 near-uniform directions (an icosphere's
+    vertices, u / |D⁻¹u|), a mesh's vertices."""
+    if isinstance(head, EllipsoidHead):
+        directions = trimesh.creation.icosphere(subdivisions=4).vertices
+        return directions / np.linalg.norm(directions / np.asarray(head.semi_axes_mm), axis=1, keepdims=True)
+    assert isinstance(head, MeshHead)
+    return np.asarray(head.vertices_mm, dtype=np.float64) - articulation.head_center_mm
+
+
+def sphericity_mm(head: Head | None, articulation: Articulation) -> float:
+    """``head_sphericity_mm`` (CONTRACT.md): the largest distance of the head's surface
+    points (``surface_points``) from their least-squares sphere (the algebraic fit
+    |x|² = 2 c·x + k, centre c and radius √(k + |c|²) free); 0 for the sphere."""
+    if is_sphere(head):
+        return 0.0
+    assert head is not None
+    points = surface_points(head, articulation)
+    design = np.column_stack([2.0 * points, np.ones(len(points))])
+    (cx, cy, cz, k), *_ = np.linalg.lstsq(design, np.einsum("ij,ij->i", points, points), rcond=None)
+    centre = np.array([cx, cy, cz])
+    radius = np.sqrt(k + centre @ centre)
+    return float(np.max(np.abs(np.linalg.norm(points - centre, axis=1) - radius)))

@@ -29,6 +29,16 @@ atan2(n_x, n_z) (Murray's anatomic definitions); it is null when n points straig
 down, where it has no direction. ``head_coverage_percent`` is the articular area
 (fossa excluded) over the hemisphere's 2πR², in per cent.
 
+``extrusion_index_percent`` is, on the AP projection, the width of head lateral to the
+socket's most lateral point over the head's width 2R, × 100: 50 (1 − max d_z) over the
+unit directions d of the articular surface's vertices (0 where it covers the head's
+lateral pole). On a cap of lateral CE angle θ ≤ 90° it is 50 (1 − sin θ). Reference values on corrected AP
+radiographs: 17–27 % (Tannast et al. 2015, CORR 473:1234).
+
+From a radiograph's sourcil (``hip.sourcil``): ``tonnis_angle_deg`` and
+``sourcil_roundness_index_percent`` (null without a sourcil). ``head_sphericity_mm``:
+the head's own shape's largest distance from its fitted sphere (``hip.head``).
+
 An index whose plane the rim does not cross is null, and a warning says so.
 """
 
@@ -40,6 +50,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
 from ..mesh_edges import boundary_edges
+from . import sourcil
 from .geometry import Articulation
 
 FloatArray = NDArray[np.float64]
@@ -138,4 +149,16 @@ def coverage_indices(articulation: Articulation) -> tuple[dict[str, float | None
     indices["head_coverage_percent"] = float(
         100.0 * articulation.articular_area_mm2 / (2.0 * np.pi * articulation.radius_mm**2)
     )
+    indices["extrusion_index_percent"] = None if len(edges) < 3 else extrusion_index_percent(points)
+    drawn = articulation.sourcil_mm
+    indices["tonnis_angle_deg"] = None if drawn is None else sourcil.tonnis_angle_deg(drawn)
+    indices["sourcil_roundness_index_percent"] = None if drawn is None else sourcil.roundness_index_percent(drawn)
+    indices["head_sphericity_mm"] = articulation.head_sphericity_mm
     return indices, warnings
+
+
+def extrusion_index_percent(points: FloatArray) -> float:
+    """50 (1 − max d_z) over the surface's vertices' unit directions d (the module
+    docstring): (v, 3) points relative to the head centre."""
+    lateral = float(np.max(points[:, 2] / np.linalg.norm(points, axis=1)))
+    return max(0.0, 50.0 * (1.0 - lateral))
