@@ -170,12 +170,36 @@ def test_the_poke_through_names_its_depth_place_and_frame():
     assert "in frame 'normal_walking" in message
 
 
-def test_the_finite_element_twin_is_refused_for_a_head_that_is_not_a_sphere():
-    request = _cap([25.0, 24.6, 25.0])
-    request["cross_check"] = {"method": "fe"}
-    with pytest.raises(InputError) as caught:
-        validate(request)
-    assert caught.value.problems[0].field == "cross_check"
+@pytest.mark.slow
+def test_the_finite_element_twin_sees_the_ellipsoidal_head():
+    """The FE twin presses the same ellipsoid (each child of a DEA element takes that
+    element's gap to the turned head) and agrees with the DEA ``layer`` foundation on it.
+    Measured: peak -0.08 %, contact area +5.4 % (on the sphere +1.3 % and +0.9 %); the
+    ellipsoid's peak (3.23 MPa) is twice the sphere's (1.68), so a twin that pressed the
+    sphere instead would be off by half."""
+    request = {
+        "analysis": "hip_contact",
+        "geometry": {
+            "kind": "spherical_cap",
+            "radius_mm": 25.0,
+            "half_angle_deg": 70.0,
+            "head": {"shape": "ellipsoid", "semi_axes_mm": [24.7, 24.85, 24.6]},
+        },
+        "mesh": {"element_area_mm2": 2.0},
+        "cartilage": {"model": "linear", "foundation": "layer"},
+        "loads": {"cases": [{"label": "load", "force_n": [200.0, 1800.0, -300.0]}]},
+        "cross_check": {"method": "fe"},
+    }
+    result = run(request)
+    twin = result["cross_check"]
+    assert twin["status"] == "converged"
+    assert abs(twin["peak_difference_percent"]) < 2.0, twin["peak_difference_percent"]
+    assert abs(twin["area_difference_percent"]) < 10.0, twin["area_difference_percent"]
+    assert twin["force_balance_error_n"] < 1e-3 * 1830
+    sphere = copy.deepcopy(request)
+    del sphere["geometry"]["head"]
+    del sphere["cross_check"]
+    assert result["cases"][0]["peak_pressure_mpa"] > 1.5 * run(sphere)["cases"][0]["peak_pressure_mpa"]
 
 
 def test_a_sphere_head_is_the_default_bit_for_bit():

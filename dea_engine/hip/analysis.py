@@ -158,11 +158,6 @@ def head_gaps(
     shape = head.prepared(req.geometry.head, articulation, req.cartilage.thickness_mm)
     if shape is None:
         return None
-    if req.cross_check is not None:
-        raise InputError.at(
-            "cross_check",
-            "the finite-element twin is made for a spherical head so far; send the request without cross_check",
-        )
     if check_only and shape.one_pass_check and head.cannot_reach_through(articulation, shape):
         return None
     if frames.posture_deg is None:  # explicit cases: the neutral posture
@@ -249,7 +244,13 @@ def solve_request(req: HipRequest, articulation: Articulation, progress=None) ->
         k = cross_check.chosen_case(req, frames.labels, peaks)
         level_progress = None if progress is None else (lambda level: progress(len(solutions) + level, total))
         result["cross_check"] = cross_check.fe_twin(
-            req, articulation, frames.labels[k], frames.forces_n[k], solutions[k], level_progress
+            req,
+            articulation,
+            frames.labels[k],
+            frames.forces_n[k],
+            solutions[k],
+            level_progress,
+            None if gaps is None else gaps[k],
         )
     return result
 

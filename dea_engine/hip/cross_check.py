@@ -156,10 +156,13 @@ def solve_level(
     splits: int,
     layers: int,
     start_mpa: FloatArray | None,
+    frame_gaps_mm: FloatArray | None = None,
 ) -> dict:
     """One refinement level: the layer extruded, assembled and pressed. Its contact
     solution, its pressure per DEA element (the children's area-weighted mean, MPa), its
-    contact area on the DEA's element areas (mm²), its unknowns and tetrahedra."""
+    contact area on the DEA's element areas (mm²), its unknowns and tetrahedra.
+    ``frame_gaps_mm`` (n,): the case's own gaps to a head that is not the sphere (turned
+    with its posture, ``hip.head``), each child taking its element's."""
     from ..fe.contact import solve_contact
     from ..fe.elastic import assemble
     from ..fe.extrusion import extrude
@@ -174,11 +177,13 @@ def solve_level(
         splits,
     )
     parent = layer.parent
+    element_gaps = articulation.gaps_mm if frame_gaps_mm is None else frame_gaps_mm
     if request.geometry.kind != "mesh":
-        gaps = articulation.gaps_mm[parent]
-    else:  # a refined CT triangle's own gap, along its element's normal
+        gaps = element_gaps[parent]
+    else:  # a refined CT triangle's own gap, along its element's normal, and the head's own shape there
         centroids = layer.points_mm[layer.front].mean(axis=1)
         gaps = gaps_along(centroids, articulation.normals[parent], articulation.radius_mm)
+        gaps = gaps + (element_gaps - articulation.gaps_mm)[parent]
     model = assemble(layer, youngs, poisson)
     contact = solve_contact(model, gaps, force_n, winkler, None if start_mpa is None else start_mpa[parent])
     n = len(articulation.areas_mm2)
@@ -229,10 +234,12 @@ def fe_twin(
     force_n: FloatArray,
     solution: Solution,
     progress=None,
+    frame_gaps_mm: FloatArray | None = None,
 ) -> dict:
     """The contract's ``cross_check`` block for one case. ``progress(level)`` after each
     refinement level. A level that does not converge ends the check with its status and
-    message; the DEA's result is not touched."""
+    message; the DEA's result is not touched. ``frame_gaps_mm`` (n,): the case's gaps to
+    the request's own head, when it is not the sphere."""
     from ..fe.elastic import solver_name
 
     started = time.perf_counter()
@@ -244,7 +251,8 @@ def fe_twin(
     levels: list[dict] = []
     start = dea_pressure
     for number, splits in enumerate(LEVELS):
-        levels.append(solve_level(request, articulation, (youngs, poisson, winkler), force_n, splits, layers, start))
+        constants = (youngs, poisson, winkler)
+        levels.append(solve_level(request, articulation, constants, force_n, splits, layers, start, frame_gaps_mm))
         start = levels[-1]["pressure"]  # the next level starts from this one's pressures
         if progress is not None:
             progress(number + 1)
