@@ -303,8 +303,16 @@ class MeshHead(ContractModel):
     faces: Annotated[list[list[Annotated[int, Field(ge=0)]]], Field(min_length=4)]
 
 
+class OutlineHead(ContractModel):
+    """A radiograph's head from its own digitised outline (``femoral_head.contour``)
+    rather than the outline's fitted circle: the 3D surface made from it is
+    ``dea_engine.hip.head_outline``'s (docs/two_surfaces.md)."""
+
+    shape: Literal["outline"]
+
+
 #: The femoral head's own shape (the contract's ``geometry.head``; left out: the sphere).
-Head = Annotated[SphereHead | EllipsoidHead | MeshHead, Field(discriminator="shape")]
+Head = Annotated[SphereHead | EllipsoidHead | MeshHead | OutlineHead, Field(discriminator="shape")]
 
 
 class SphericalCapGeometry(ContractModel):

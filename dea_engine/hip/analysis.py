@@ -64,7 +64,9 @@ def articulation_of(geometry: HipGeometry, area: float) -> Articulation:
     articulation = corrected(uncorrected_articulation(geometry, area), geometry.correction)
     if head.is_sphere(geometry.head):
         return articulation
-    return dataclasses.replace(articulation, head_sphericity_mm=head.sphericity_mm(geometry.head, articulation))
+    return dataclasses.replace(
+        articulation, head_sphericity_mm=head.sphericity_mm(geometry.head, articulation, geometry)
+    )
 
 
 def uncorrected_articulation(geometry: HipGeometry, area: float) -> Articulation:
@@ -155,7 +157,7 @@ def head_gaps(
     sphere; ``InputError`` at ``geometry.head`` for a head that cannot be. ``check_only``:
     the checks alone, every frame's gaps made only where the head may reach through the
     socket in some posture (``head.cannot_reach_through``) or is a mesh."""
-    shape = head.prepared(req.geometry.head, articulation, req.cartilage.thickness_mm)
+    shape = head.prepared(req.geometry.head, articulation, req.cartilage.thickness_mm, geometry=req.geometry)
     if shape is None:
         return None
     if check_only and shape.one_pass_check and head.cannot_reach_through(articulation, shape):

@@ -36,9 +36,9 @@ import trimesh
 from numpy.typing import NDArray
 
 from ..errors import InputError
-from ..schemas import EllipsoidHead, Head, MeshHead
-from . import head_mesh
-from .geometry import REGIONS, Articulation, gaps_along
+from ..schemas import EllipsoidHead, Head, HipGeometry, MeshHead, OutlineHead, RadiographGeometry
+from . import head_mesh, head_outline
+from .geometry import REGIONS, Articulation, fit_circle, gaps_along
 
 FloatArray = NDArray[np.float64]
 
@@ -112,13 +112,25 @@ class PreparedHead:
 
 
 def prepared(
-    head: Head | None, articulation: Articulation, thickness_mm: float, path: str = "geometry.head"
+    head: Head | None,
+    articulation: Articulation,
+    thickness_mm: float,
+    path: str = "geometry.head",
+    geometry: HipGeometry | None = None,
 ) -> PreparedHead | None:
     """The request's head checked and made ready (None for the sphere); ``InputError`` at
-    ``path`` for an ellipsoid beyond the cartilage (``check_semi_axes``) or a mesh that
-    cannot be a head (``head_mesh.head_surface``)."""
+    ``path`` for an ellipsoid beyond the cartilage (``check_semi_axes``), a mesh that
+    cannot be a head (``head_mesh.head_surface``) or an outline that cannot
+    (``outline_of``; it needs the radiograph ``geometry``)."""
     if is_sphere(head):
         return None
+    if isinstance(head, OutlineHead):
+        shape = outline_of(geometry, articulation, thickness_mm, path)
+        return PreparedHead(
+            lambda p, d, r: head_outline.outline_distances(shape, p, d, r),
+            shape.radius_mm + max(shape.max_deviation_mm, 0.0),
+            True,
+        )
     if isinstance(head, EllipsoidHead):
         check_semi_axes(head, articulation.radius_mm, thickness_mm, path)
         axes = np.asarray(head.semi_axes_mm, dtype=np.float64)
@@ -149,6 +161,36 @@ def prepared(
         surface.outer_radius_mm,
         False,
     )
+
+
+def outline_of(
+    geometry: HipGeometry | None, articulation: Articulation, thickness_mm: float, path: str
+) -> head_outline.OutlineHead:
+    """The outline head of a radiograph's digitised head contour (``head_outline``);
+    ``InputError`` at ``path`` without one, or where the outline strays from its circle
+    by more than the cartilage is thick."""
+    contour = None
+    if isinstance(geometry, RadiographGeometry):
+        spacing = geometry.pixel_spacing_mm or 1.0
+        given = geometry.femoral_head.contour_mm or geometry.femoral_head.contour_px
+        scale = 1.0 if geometry.femoral_head.contour_mm is not None else spacing
+        contour = None if given is None else np.asarray(given, dtype=np.float64) * scale
+    if contour is None:
+        raise InputError.at(
+            f"{path}.shape",
+            "'outline' is a radiograph's head made from its digitised femoral_head.contour_mm (or _px): "
+            "this geometry has none",
+        )
+    centre, radius, _ = fit_circle(contour, "geometry.femoral_head.contour")
+    shape = head_outline.outline_head(contour, centre, radius, path)
+    deviation = np.abs(np.hypot(*(contour - centre).T) - radius).max()
+    if deviation > thickness_mm:
+        raise InputError.at(
+            path,
+            f"the outline strays {deviation:.3g} mm from its fitted circle, more than the cartilage's "
+            f"{thickness_mm:g} mm",
+        )
+    return shape
 
 
 def cannot_reach_through(articulation: Articulation, head: PreparedHead) -> bool:
@@ -211,25 +253,28 @@ def _place(articulation: Articulation, i: int) -> str:
     return f"{where} mm from the head centre ({REGIONS[articulation.regions[i]]})"
 
 
-def surface_points(head: Head, articulation: Articulation) -> FloatArray:
+def surface_points(head: Head, articulation: Articulation, geometry: HipGeometry | None = None) -> FloatArray:
     """(m, 3) points on a head that is not the sphere, relative to its centre, at the
-    neutral posture: an ellipsoid's over 2,562 near-uniform directions (an icosphere's
-    vertices, u / |D⁻¹u|), a mesh's vertices."""
+    neutral posture: an ellipsoid's or an outline head's over 2,562 near-uniform
+    directions (an icosphere's vertices: u / |D⁻¹u|, (R + δ(u)) u), a mesh's vertices."""
+    directions = trimesh.creation.icosphere(subdivisions=4).vertices
     if isinstance(head, EllipsoidHead):
-        directions = trimesh.creation.icosphere(subdivisions=4).vertices
         return directions / np.linalg.norm(directions / np.asarray(head.semi_axes_mm), axis=1, keepdims=True)
+    if isinstance(head, OutlineHead):
+        shape = outline_of(geometry, articulation, np.inf, "geometry.head")
+        return (shape.radius_mm + shape.deviation(directions))[:, None] * directions
     assert isinstance(head, MeshHead)
     return np.asarray(head.vertices_mm, dtype=np.float64) - articulation.head_center_mm
 
 
-def sphericity_mm(head: Head | None, articulation: Articulation) -> float:
+def sphericity_mm(head: Head | None, articulation: Articulation, geometry: HipGeometry | None = None) -> float:
     """``head_sphericity_mm`` (CONTRACT.md): the largest distance of the head's surface
     points (``surface_points``) from their least-squares sphere (the algebraic fit
     |x|² = 2 c·x + k, centre c and radius √(k + |c|²) free); 0 for the sphere."""
     if is_sphere(head):
         return 0.0
     assert head is not None
-    points = surface_points(head, articulation)
+    points = surface_points(head, articulation, geometry)
     design = np.column_stack([2.0 * points, np.ones(len(points))])
     (cx, cy, cz, k), *_ = np.linalg.lstsq(design, np.einsum("ij,ij->i", points, points), rcond=None)
     centre = np.array([cx, cy, cz])
