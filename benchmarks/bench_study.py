@@ -6,6 +6,9 @@ Prints medians over ``--repeat`` runs, and peak RSS:
 
 * ``validate()`` (every variant built and checked, the one geometry meshed);
 * ``run()`` on the plan, and with ``objective.refine`` (24 more solves at most);
+* the same plan with the aspherical example's ellipsoidal head (and its sourcil socket),
+  every variant's every frame with gaps of its own;
+* ``examples/aspherical_pao_plan.json``: 22 variants at the cycle's peak on the ``layer``;
 * through the service: POST /v1/jobs, poll every 20 ms until it has succeeded, GET the
   result (gzip, as a front-end asks for it).
 
@@ -78,10 +81,17 @@ def main() -> None:
         f"PAO plan: {described['variants']} variants x {frames // described['variants']} frames = {frames} frames, "
         f"{described['elements']} elements; best {result['best']['values']}"
     )
+    aspherical_hip = json.loads((ROOT / "examples" / "aspherical_dysplastic_hip.json").read_text())
+    aspherical = copy.deepcopy(plan)
+    for name in ("head", "sourcil_mm"):
+        aspherical["base"]["geometry"][name] = aspherical_hip["geometry"][name]
+    layer_plan = json.loads((ROOT / "examples" / "aspherical_pao_plan.json").read_text())
     rows = [
         ("validate(): every variant checked, one meshing", lambda: validate(plan)),
         ("run(): the grid", lambda: run(plan)),
         ("run(): the grid and the refinement", lambda: run(refined)),
+        ("run(): the grid, an ellipsoidal head (issue 24)", lambda: run(aspherical)),
+        ("run(): aspherical_pao_plan.json (layer, peak)", lambda: run(layer_plan)),
     ]
     for name, fn in rows:
         print(f"{name:<52} {median_time(fn, args.repeat):7.3f} s")

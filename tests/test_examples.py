@@ -1,6 +1,8 @@
 """The shipped examples: their files match their generators, and their numbers hold."""
 
+import copy
 import importlib.util
+import itertools
 import json
 from pathlib import Path
 
@@ -100,3 +102,51 @@ def test_the_pao_plan_finds_a_correction_that_unloads_the_dysplastic_hip(dysplas
     assert best["indices"]["anterior_coverage_deg"] <= 65
     assert study["summary"]["best_value"] < 0.5 * study["summary"]["baseline_value"]
     assert study["best_result"]["summary"]["contact_area_mm2"] > 2 * study["baseline"]["summary"]["contact_area_mm2"]
+
+
+@pytest.fixture(scope="module")
+def aspherical():
+    import sys
+
+    sys.path.insert(0, str(EXAMPLES))  # it builds on dysplastic_hip_radiograph.py, beside it
+    try:
+        return _module("aspherical_dysplastic_hip")
+    finally:
+        sys.path.remove(str(EXAMPLES))
+
+
+def test_aspherical_hip_and_plan_json_are_what_the_script_writes(aspherical):
+    request = aspherical.aspherical_hip_request()
+    assert json.loads(aspherical.REQUEST_FILE.read_text()) == json.loads(json.dumps(request))
+    assert json.loads(aspherical.PLAN_FILE.read_text()) == json.loads(json.dumps(aspherical.aspherical_pao_plan()))
+
+
+def test_the_aspherical_hip_is_what_it_was_built_to(aspherical):
+    """The dysplastic hip's rim, a head 0.4 mm from its sphere, a Tönnis angle of 14°
+    (the sourcil from 40° medial to the lateral edge), and its cycle on the layer balances."""
+    result = run(json.loads(aspherical.REQUEST_FILE.read_text()))
+    indices = result["geometry"]["indices"]
+    assert indices["lateral_ce_deg"] == pytest.approx(12.0, abs=0.5)
+    assert indices["head_sphericity_mm"] == pytest.approx(0.4, abs=0.01)
+    assert indices["tonnis_angle_deg"] == pytest.approx(14.0, abs=0.1)
+    assert result["summary"]["cases_converged"] == 101
+    for case in result["cases"]:
+        assert case["force_balance_error_n"] <= 1e-6 * np.linalg.norm(case["force_n"])
+
+
+def test_the_aspherical_plan_s_optimum_is_the_model_s_not_a_bound_s(aspherical):
+    """docs/two_surfaces.md: the peak falls to lateral 30°, anterior 10° (CE 43.6°) and
+    rises past it (measured 2.17 MPa there, 2.50 at CE 63°); the one bound (CE ≤ 65°)
+    never binds. The same plan on the sphere falls all the way (plateaus)."""
+    plan = json.loads(aspherical.PLAN_FILE.read_text())
+    study = run(copy.deepcopy(plan))
+    best = study["variants"][study["best"]["variant"]]
+    assert all(v["feasible"] for v in study["variants"])
+    lateral = [v["values"][0] for v in study["variants"]]
+    assert 0 < best["values"][0] < max(lateral)  # inside the grid, not at its end
+    last = max(study["variants"], key=lambda v: v["indices"]["lateral_ce_deg"])
+    assert last["summary"]["peak_pressure_mpa"] > 1.1 * best["summary"]["peak_pressure_mpa"]
+    del plan["base"]["geometry"]["head"]
+    sphere = run(plan)
+    peaks = [v["summary"]["peak_pressure_mpa"] for v in sphere["variants"] if v["values"][1] == 0]
+    assert all(b <= a * (1 + 1e-3) for a, b in itertools.pairwise(peaks))  # never rises by more than 0.1 %

@@ -95,3 +95,18 @@ def test_the_new_indices_and_the_edge_force_bound_a_study():
     for variant in result["variants"]:
         meets = variant["indices"]["extrusion_index_percent"] <= 20 and variant["summary"]["edge_force_percent"] <= 5
         assert variant["feasible"] == meets, variant
+
+
+def test_a_study_reports_the_head_s_sphericity_in_every_variant():
+    """The study meshes each geometry once (its cache), and the head's sphericity comes with it."""
+    plan = {
+        "analysis": "hip_study",
+        "base": _cap(0.0, 60.0, {"shape": "ellipsoid", "semi_axes_mm": [25.0, 24.6, 25.0]}),
+        "vary": [{"path": "geometry.correction.lateral_deg", "values": [0, 10]}],
+        "objective": {"minimise": "peak_pressure_mpa"},
+    }
+    plan["base"]["geometry"]["radial_clearance_mm"] = 0.1
+    study = run(plan)
+    for variant in study["variants"]:
+        assert variant["indices"]["head_sphericity_mm"] > 0.15
+    assert study["baseline"]["geometry"]["indices"]["head_sphericity_mm"] > 0.15

@@ -70,13 +70,20 @@ def articulation_of(geometry: HipGeometry, area: float) -> Articulation:
 
 
 def uncorrected_articulation(geometry: HipGeometry, area: float) -> Articulation:
-    """The articular surface as described, before any correction turns it."""
+    """The articular surface as described, before any correction turns it, with its
+    head's sphericity (``head.sphericity_mm``; a correction turns the socket only)."""
     if isinstance(geometry, MeshGeometry):
-        return mesh_articulation(geometry)
-    if isinstance(geometry, SphericalCapGeometry):
-        return cap_articulation(geometry, area)
-    assert isinstance(geometry, RadiographGeometry)
-    return radiograph_articulation(geometry, area)
+        articulation = mesh_articulation(geometry)
+    elif isinstance(geometry, SphericalCapGeometry):
+        articulation = cap_articulation(geometry, area)
+    else:
+        assert isinstance(geometry, RadiographGeometry)
+        articulation = radiograph_articulation(geometry, area)
+    if head.is_sphere(geometry.head):
+        return articulation
+    return dataclasses.replace(
+        articulation, head_sphericity_mm=head.sphericity_mm(geometry.head, articulation, geometry)
+    )
 
 
 def frames_for(request: HipRequest) -> Frames:

@@ -143,14 +143,20 @@ def _edge_neighbours(faces: IntArray, path: str) -> IntArray:
 def direction_cells(directions: FloatArray, cells: int = DIRECTION_CELLS) -> tuple[IntArray, IntArray, IntArray]:
     """(cube face, row, column) of each direction (m, 3; any length but 0) on the cube of
     ``cells`` a side."""
-    axis = np.argmax(np.abs(directions), axis=1)
+    x, y, z = directions.T
+    size_x, size_y, size_z = np.abs(x), np.abs(y), np.abs(z)
+    on_x = (size_x >= size_y) & (size_x >= size_z)
+    on_y = ~on_x & (size_y >= size_z)
+    axis = np.where(on_x, 0, np.where(on_y, 1, 2))
     # each direction's coordinates from its major axis on: (major, next, next but one)
-    turned_about = np.take_along_axis(directions, (axis[:, None] + np.arange(3)) % 3, axis=1)
-    major = turned_about[:, 0]
+    major = np.where(on_x, x, np.where(on_y, y, z))
+    after = np.where(on_x, y, np.where(on_y, z, x))
+    last = np.where(on_x, z, np.where(on_y, x, y))
     cube = 2 * axis + (major < 0)
     scale = 0.5 * cells / np.abs(major)
-    i = np.clip(((turned_about[:, 1] * scale) + 0.5 * cells).astype(np.intp), 0, cells - 1)
-    j = np.clip(((turned_about[:, 2] * scale) + 0.5 * cells).astype(np.intp), 0, cells - 1)
+    half = 0.5 * cells
+    i = np.clip((after * scale + half).astype(np.intp), 0, cells - 1)
+    j = np.clip((last * scale + half).astype(np.intp), 0, cells - 1)
     return cube, i, j
 
 
