@@ -229,3 +229,37 @@ def test_a_head_mesh_over_the_face_limit_is_refused(monkeypatch):
         validate(_bad(lambda shape, _: None))  # 1,280 faces
     assert caught.value.problems[0].field == "geometry.head.faces"
     assert "at most 1000 are allowed" in caught.value.problems[0].message
+
+
+@pytest.mark.slow
+def test_the_finite_element_twin_presses_a_mesh_head():
+    """A cap against an ellipsoidal mesh head (an icosphere scaled, 20,480 faces): the FE
+    twin takes each element's gap to the mesh, so it presses the ellipsoid and not the
+    sphere (whose FE peak, 1.66 MPa, is half). Measured: DEA ``layer`` 3.26 MPa (the
+    closed-form ellipsoid's 3.23), FE 3.58 MPa unrefined and 3.96 refined (the closed-form
+    ellipsoid's 3.25 and 3.23): the facets' 0-0.007 mm of gap roughness from element to
+    element raises the FE's peak by 10-22 %, as 0.007 mm of random gap noise on the
+    closed-form ellipsoid does (3.61 and 4.06), where the DEA layer moves 1 %. The FE
+    resolves roughness the DEA's kernel smooths: a mesh head for a cross-check wants its
+    faces much finer than the DEA's elements."""
+    sphere = trimesh.creation.icosphere(subdivisions=5, radius=1.0)
+    vertices = sphere.vertices * np.array([24.7, 24.85, 24.6])
+    request = {
+        "analysis": "hip_contact",
+        "geometry": {
+            "kind": "spherical_cap",
+            "radius_mm": 25.0,
+            "half_angle_deg": 70.0,
+            "head": {"shape": "mesh", "vertices_mm": vertices.tolist(), "faces": sphere.faces.tolist()},
+        },
+        "mesh": {"element_area_mm2": 2.0},
+        "cartilage": {"model": "linear", "foundation": "layer"},
+        "loads": {"cases": [{"label": "load", "force_n": [200.0, 1800.0, -300.0]}]},
+        "cross_check": {"method": "fe"},
+    }
+    result = run(request)
+    twin = result["cross_check"]
+    assert twin["status"] == "converged"
+    assert result["cases"][0]["peak_pressure_mpa"] == pytest.approx(3.23, rel=0.02)  # the ellipsoid's, to its faceting
+    unrefined, refined = twin["refinement"]["peak_pressure_mpa"]
+    assert 3.25 <= unrefined <= 1.15 * 3.25 and refined <= 1.3 * 3.23  # the ellipsoid's FE, roughened
