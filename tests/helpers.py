@@ -112,3 +112,20 @@ def is_second_order(errors: np.ndarray, steps_ratio: float = 2.0, minimum_order:
         return True
     orders = np.log(errors[:-1] / errors[1:]) / np.log(steps_ratio)
     return bool(np.all(orders > minimum_order))
+
+
+def refused_before_running(request: dict):
+    """The first problem both ``validate`` and ``run`` refuse ``request`` with (the same
+    one at both doors: bad input is refused before anything runs)."""
+    import pytest
+
+    from dea_engine import run, validate
+    from dea_engine.errors import InputError
+
+    problems = []
+    for call in (validate, run):
+        with pytest.raises(InputError) as caught:
+            call(request)
+        problems.append(caught.value.problems[0])
+    assert problems[0] == problems[1], problems
+    return problems[0]

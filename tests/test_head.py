@@ -16,13 +16,14 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from dea_engine import run, validate
+from dea_engine import run
 from dea_engine.errors import InputError
 from dea_engine.foundations.base import with_gaps
 from dea_engine.hip import analysis, head
 from dea_engine.hip.loads import posture_rotations
 from dea_engine.schemas import EllipsoidHead, HipRequest, parse
 from dea_engine.solver import SolverOptions, solve
+from tests.helpers import refused_before_running
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 TYPICAL = json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text())
@@ -152,12 +153,9 @@ def test_a_cycle_recomputes_the_gaps_each_frame_and_balances_the_load():
 def test_a_head_that_cannot_be_is_refused_naming_its_field(edit, field, words):
     request = _cap([25.0, 24.6, 25.0])
     request["geometry"]["head"] |= edit
-    for call in (run, validate):
-        with pytest.raises(InputError) as caught:
-            call(request)
-        problem = caught.value.problems[0]
-        assert problem.field == field, problem
-        assert words in problem.message
+    problem = refused_before_running(request)
+    assert problem.field == field, problem
+    assert words in problem.message, problem.message
 
 
 def test_the_poke_through_names_its_depth_place_and_frame():

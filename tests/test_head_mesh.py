@@ -20,6 +20,7 @@ from dea_engine.errors import InputError
 from dea_engine.hip import analysis, head, head_mesh
 from dea_engine.hip.loads import posture_rotations
 from dea_engine.schemas import EllipsoidHead, HipRequest, MeshHead, parse
+from tests.helpers import refused_before_running
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 TYPICAL = json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text())
@@ -201,12 +202,9 @@ def _zero_area(shape, _):
 )
 def test_a_mesh_that_cannot_be_a_head_is_refused_naming_its_field(edit, field, words):
     request = _bad(edit)
-    for call in (validate, run):
-        with pytest.raises(InputError) as caught:
-            call(request)
-        problem = caught.value.problems[0]
-        assert problem.field.startswith(field), problem
-        assert words in problem.message, problem.message
+    problem = refused_before_running(request)
+    assert problem.field.startswith(field), problem
+    assert words in problem.message, problem.message
 
 
 def test_an_open_head_is_fine_where_the_socket_does_not_need_it():

@@ -14,12 +14,12 @@ import pytest
 import trimesh
 from scipy.optimize import brentq
 
-from dea_engine import run, validate
-from dea_engine.errors import InputError
+from dea_engine import run
 from dea_engine.hip import analysis, head, head_outline
 from dea_engine.hip.geometry import fit_circle
 from dea_engine.hip.loads import posture_rotations
 from dea_engine.schemas import HipRequest, parse
+from tests.helpers import refused_before_running
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 TYPICAL = json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text())
@@ -147,12 +147,9 @@ def _centre_and_radius():
 )
 def test_an_outline_that_cannot_be_a_head_is_refused_naming_its_field(request_of, field, words):
     request = request_of()
-    for call in (validate, run):
-        with pytest.raises(InputError) as caught:
-            call(request)
-        problem = caught.value.problems[0]
-        assert problem.field == field, problem
-        assert words in problem.message, problem.message
+    problem = refused_before_running(request)
+    assert problem.field == field, problem
+    assert words in problem.message, problem.message
 
 
 def test_the_outline_head_turns_with_the_posture():

@@ -13,10 +13,10 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from dea_engine import run, validate
-from dea_engine.errors import InputError
+from dea_engine import run
 from dea_engine.hip import analysis, sourcil
 from dea_engine.schemas import HipRequest, parse
+from tests.helpers import refused_before_running
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 TYPICAL = json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text())
@@ -150,9 +150,6 @@ def _zigzag(points):  # 2 mm up and down about the arc, ends kept
 )
 def test_a_sourcil_that_cannot_be_is_refused_naming_its_field(points, field, words):
     request = _with_sourcil(points)
-    for call in (validate, run):
-        with pytest.raises(InputError) as caught:
-            call(request)
-        problem = caught.value.problems[0]
-        assert problem.field.startswith(field), problem
-        assert words in problem.message, problem.message
+    problem = refused_before_running(request)
+    assert problem.field.startswith(field), problem
+    assert words in problem.message, problem.message
