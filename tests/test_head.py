@@ -223,3 +223,42 @@ def test_the_one_pass_check_never_passes_a_head_that_reaches_through(semi_axes):
     safe = head.cannot_reach_through(articulation, _ready(req, articulation))
     assert not (safe and reaches)
     assert safe == (max(semi_axes) <= 25.5)  # the cap's socket: 25 mm + 0.5 mm of clearance
+
+
+@pytest.mark.slow
+def test_the_finite_element_twin_of_a_ct_socket_sees_the_ellipsoidal_head():
+    """A CT-style socket (``kind: mesh``: an icosphere's faces within 70° of superior, 25.5
+    mm, over a 25 mm head) with and without an ellipsoidal head (25.0, 25.45, 24.8 mm):
+    the FE twin's refined triangles take their own gaps to the sphere plus their
+    element's shift to the head. Measured: the head raises the DEA ``layer``'s peak
+    3.17 -> 4.15 MPa and the FE's 3.60 -> 4.73; the FE is 11.9 % above the DEA on the
+    sphere (the socket's 1.9 mm facets, resolved by the FE: tests/test_head_mesh.py says
+    why) and 12.2 % with the head, so the head adds 0.3 points of disagreement."""
+    import trimesh
+
+    ball = trimesh.creation.icosphere(subdivisions=4, radius=25.5)
+    up = ball.triangles_center[:, 1] / 25.5 > np.cos(np.radians(70.0))
+    socket = ball.submesh([np.flatnonzero(up)], append=True)  # only the vertices its faces use
+    request = {
+        "analysis": "hip_contact",
+        "geometry": {
+            "kind": "mesh",
+            "vertices_mm": socket.vertices.tolist(),
+            "faces": socket.faces.tolist(),
+            "head_center_mm": [0.0, 0.0, 0.0],
+            "head_radius_mm": 25.0,
+            "head": {"shape": "ellipsoid", "semi_axes_mm": [25.0, 25.45, 24.8]},
+        },
+        "cartilage": {"model": "linear", "foundation": "layer"},
+        "loads": {"cases": [{"label": "load", "force_n": [200.0, 1800.0, -300.0]}]},
+        "cross_check": {"method": "fe"},
+    }
+    sphere = copy.deepcopy(request)
+    del sphere["geometry"]["head"]
+    with_head, without = run(request), run(sphere)
+    assert with_head["cross_check"]["status"] == without["cross_check"]["status"] == "converged"
+    fe_rise = with_head["cross_check"]["peak_pressure_mpa"] / without["cross_check"]["peak_pressure_mpa"]
+    dea_rise = with_head["cases"][0]["peak_pressure_mpa"] / without["cases"][0]["peak_pressure_mpa"]
+    assert dea_rise > 1.2 and abs(fe_rise / dea_rise - 1) < 0.03, (fe_rise, dea_rise)
+    extra = with_head["cross_check"]["peak_difference_percent"] - without["cross_check"]["peak_difference_percent"]
+    assert abs(extra) < 2.0, extra

@@ -177,13 +177,15 @@ def solve_level(
         splits,
     )
     parent = layer.parent
-    element_gaps = articulation.gaps_mm if frame_gaps_mm is None else frame_gaps_mm
     if request.geometry.kind != "mesh":
-        gaps = element_gaps[parent]
-    else:  # a refined CT triangle's own gap, along its element's normal, and the head's own shape there
+        gaps = (articulation.gaps_mm if frame_gaps_mm is None else frame_gaps_mm)[parent]
+    else:  # a refined CT triangle's own gap, along its element's normal
         centroids = layer.points_mm[layer.front].mean(axis=1)
         gaps = gaps_along(centroids, articulation.normals[parent], articulation.radius_mm)
-        gaps = gaps + (element_gaps - articulation.gaps_mm)[parent]
+        if frame_gaps_mm is not None:  # and the head's own shape there (a face that misses the head: no shift)
+            with np.errstate(invalid="ignore"):
+                shift = np.where(np.isfinite(articulation.gaps_mm), frame_gaps_mm - articulation.gaps_mm, 0.0)
+            gaps = gaps + shift[parent]
     model = assemble(layer, youngs, poisson)
     contact = solve_contact(model, gaps, force_n, winkler, None if start_mpa is None else start_mpa[parent])
     n = len(articulation.areas_mm2)
