@@ -39,6 +39,7 @@ from numpy.typing import NDArray
 
 from ..errors import InputError
 from .geometry import gaps_along
+from .head_mesh import turned
 
 FloatArray = NDArray[np.float64]
 
@@ -102,9 +103,7 @@ def outline_distances(
     outline head turned by each rotation (k, 3, 3): Newton on f(t) (module docstring)
     from the sphere's root, the springs turned by Qᵀ (row vectors c Q)."""
     k = len(rotations)
-    stacked = rotations.transpose(1, 0, 2).reshape(3, 3 * k)
-    origins = (points @ stacked).reshape(-1, 3)
-    along = (directions @ stacked).reshape(-1, 3)
+    origins, along = turned(points, rotations), turned(directions, rotations)
     t = gaps_along(origins, along, head.radius_mm)
     t = np.where(np.isfinite(t), t, -np.einsum("ij,ij->i", origins, along))
 
