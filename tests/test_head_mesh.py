@@ -261,3 +261,19 @@ def test_the_finite_element_twin_presses_a_mesh_head():
     assert result["cases"][0]["peak_pressure_mpa"] == pytest.approx(3.23, rel=0.02)  # the ellipsoid's, to its faceting
     unrefined, refined = twin["refinement"]["peak_pressure_mpa"]
     assert 3.25 <= unrefined <= 1.15 * 3.25 and refined <= 1.3 * 3.23  # the ellipsoid's FE, roughened
+
+
+def test_the_every_face_test_counts_only_where_a_ray_goes_into_the_head():
+    """An open hemisphere (the top half of an icosphere, normals out): a ray from above
+    goes in through the surface at R; a ray from below passes the opening and meets only
+    the inside of the far side, where it would leave the head: no surface, inf."""
+    ball = trimesh.creation.icosphere(subdivisions=3, radius=25.0)
+    top = ball.faces[ball.triangles_center[:, 1] > 0]
+    surface = head_mesh.head_surface(
+        MeshHead(shape="mesh", vertices_mm=ball.vertices.tolist(), faces=top.tolist()), np.zeros(3)
+    )
+    origins = np.array([[0.0, 40.0, 0.0], [0.0, -40.0, 0.0]])
+    down, up = np.array([0.0, -1.0, 0.0]), np.array([0.0, 1.0, 0.0])
+    t = head_mesh.every_face_distances(surface, origins, np.stack([down, up]))
+    assert t[0] == pytest.approx(40.0 - 25.0, abs=1e-9)  # the icosphere's pole vertex lies on the sphere
+    assert t[1] == np.inf

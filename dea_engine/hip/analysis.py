@@ -60,13 +60,8 @@ def articulation_for(request: HipRequest) -> Articulation:
 
 def articulation_of(geometry: HipGeometry, area: float) -> Articulation:
     """The articular surface of a checked geometry, meshed at ``area`` mm² an element,
-    with its ``correction`` applied (``hip.correction``) and its head's sphericity."""
-    articulation = corrected(uncorrected_articulation(geometry, area), geometry.correction)
-    if head.is_sphere(geometry.head):
-        return articulation
-    return dataclasses.replace(
-        articulation, head_sphericity_mm=head.sphericity_mm(geometry.head, articulation, geometry)
-    )
+    with its ``correction`` applied (``hip.correction``)."""
+    return corrected(uncorrected_articulation(geometry, area), geometry.correction)
 
 
 def uncorrected_articulation(geometry: HipGeometry, area: float) -> Articulation:
