@@ -19,8 +19,9 @@ n = p × q / |p × q|) is asin |w·n| where w projects inside the arc ((n × p)�
 
 Range of motion. For each motion of ``MOTIONS`` (a start posture and a direction in
 posture space) the largest angle θ from the start before impingement: the first root
-of min over the rim of angle(R(θ) v) − α, bracketed on a 1° grid up to
-``ROM_LIMIT_DEG``, then finely, and interpolated (``motion_limits``). On a spherical cap of axis a
+of min over the rim of angle(R(θ) v) − α, bracketed on a ``COARSE_STEP_DEG`` grid up
+to ``ROM_LIMIT_DEG``, then narrowed by regula falsi to ``CONTACT_TOLERANCE_DEG``
+(``motion_limits``). On a spherical cap of axis a
 and half-angle β the rim is the circle at β from a, and the root is where
 angle(R(θ) v, a) − β = α (``tests/test_femur.py`` checks every motion against it).
 A socket that never reaches the neck within ``ROM_LIMIT_DEG`` gives null, and says so.
@@ -63,6 +64,9 @@ MOTIONS: dict[str, tuple[tuple[float, float, float], tuple[float, float, float]]
 ROM_LIMIT_DEG = 180.0
 #: The coarse grid's step (degrees) on which each motion's first impingement is bracketed.
 COARSE_STEP_DEG = 2.0
+#: How narrow (degrees) the bracket of each first contact is made, and the most steps.
+CONTACT_TOLERANCE_DEG = 1e-6
+CONTACT_STEPS = 60
 
 
 @dataclass(frozen=True)
@@ -227,13 +231,45 @@ def _motion_rotations(motions: list[str], angles_deg: FloatArray) -> FloatArray:
     )
 
 
+def _first_contact(
+    rim: Rim,
+    femur: FemurShape,
+    motions: list[str],
+    clear: tuple[FloatArray, FloatArray],
+    met: tuple[FloatArray, FloatArray],
+) -> tuple[FloatArray, NDArray[np.intp]]:
+    """(m,) the angle (deg) at which each motion's clearance reaches zero inside its
+    bracket: ``clear`` the (m,) angles and clearances at its low end (clearance > 0),
+    ``met`` at its high end (clearance ≤ 0); and (m,) the rim arc met
+    there. Regula falsi with the Illinois step (the end kept twice has its clearance
+    halved), all motions at once, until the brackets are ``CONTACT_TOLERANCE_DEG`` wide or
+    ``CONTACT_STEPS`` are taken: the clearance is continuous, so the bracket always holds
+    the crossing, and where it is smooth the steps converge superlinearly."""
+    (low, f_low), (high, f_high) = clear, met
+    kept = np.zeros(len(motions), dtype=np.int8)  # -1 the low end kept last step, +1 the high
+    for _ in range(CONTACT_STEPS):
+        if (high - low).max() <= CONTACT_TOLERANCE_DEG:
+            break
+        middle = high - f_high * (high - low) / (f_high - f_low)
+        middle = np.where((middle > low) & (middle < high), middle, 0.5 * (low + high))
+        f_middle = clearance_deg(rim, femur, _motion_rotations(motions, middle[:, None]).reshape(-1, 3, 3))
+        hit = f_middle <= 0.0
+        high, f_high = np.where(hit, middle, high), np.where(hit, f_middle, f_high)
+        low, f_low = np.where(hit, low, middle), np.where(hit, f_low, f_middle)
+        f_low = np.where(hit & (kept == -1), 0.5 * f_low, f_low)
+        f_high = np.where(~hit & (kept == 1), 0.5 * f_high, f_high)
+        kept = np.where(hit, -1, 1).astype(np.int8)
+    directions = _motion_rotations(motions, high[:, None]).reshape(-1, 3, 3) @ femur.neck_axis
+    _, arcs = rim_angles(rim, directions)
+    return high, arcs
+
+
 def motion_limits(rim: Rim, femur: FemurShape) -> dict[str, tuple[float | None, str | None]]:
     """Per motion of ``MOTIONS``, the largest angle (deg) before impingement and the rim
     region met; (None, None) when the rim is not met within ``ROM_LIMIT_DEG``. The first
-    crossing is bracketed on a ``COARSE_STEP_DEG`` grid, then on 101 points inside that
-    bracket, and interpolated linearly there (the clearance is smooth, so the error is
-    about h²/8 for a fine step h of 0.02°: under 1e-6°). A rim point that comes within
-    the neck's reach and leaves it again inside one coarse step would be missed."""
+    crossing is bracketed on a ``COARSE_STEP_DEG`` grid, then narrowed to
+    ``CONTACT_TOLERANCE_DEG`` (``_first_contact``). A rim point that comes within the
+    neck's reach and leaves it again inside one coarse step would be missed."""
     motions = list(MOTIONS)
     steps = np.arange(0.0, ROM_LIMIT_DEG + 0.5 * COARSE_STEP_DEG, COARSE_STEP_DEG)
     coarse = np.broadcast_to(steps, (len(motions), len(steps)))
@@ -241,18 +277,18 @@ def motion_limits(rim: Rim, femur: FemurShape) -> dict[str, tuple[float | None, 
     met = clearance <= 0.0
     first = np.argmax(met, axis=1)
     out: dict[str, tuple[float | None, str | None]] = {}
-    bracketed = [j for j in range(len(motions)) if met[j].any() and first[j] > 0]
-    fine = np.array([np.linspace(coarse[j, first[j] - 1], coarse[j, first[j]], 101) for j in bracketed]).reshape(
-        len(bracketed), 101
-    )
-    rotations = _motion_rotations([motions[j] for j in bracketed], fine)
-    directions = (rotations.reshape(-1, 3, 3) @ femur.neck_axis).reshape(*fine.shape, 3)
-    for row, j in enumerate(bracketed):
-        angles, arcs = rim_angles(rim, directions[row])
-        near = np.degrees(angles) - femur.alpha_deg
-        i = int(np.argmax(near <= 0.0))  # the bracket's end is met, so some sample is
-        a, b = fine[row, i - 1], fine[row, i]
-        out[motions[j]] = (float(a + (b - a) * near[i - 1] / (near[i - 1] - near[i])), REGIONS[rim.regions[arcs[i]]])
+    bracketed = np.array([j for j in range(len(motions)) if met[j].any() and first[j] > 0], dtype=np.intp)
+    if len(bracketed):
+        chosen, before, after = [motions[j] for j in bracketed], first[bracketed] - 1, first[bracketed]
+        angles, arcs = _first_contact(
+            rim,
+            femur,
+            chosen,
+            (coarse[bracketed, before], clearance[bracketed, before]),
+            (coarse[bracketed, after], clearance[bracketed, after]),
+        )
+        for motion, angle, arc in zip(chosen, angles, arcs, strict=True):
+            out[motion] = (float(angle), REGIONS[rim.regions[arc]])
     for j, motion in enumerate(motions):
         if not met[j].any():
             out[motion] = (None, None)
