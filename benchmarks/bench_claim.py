@@ -21,7 +21,7 @@ from bench_service import JOB
 
 from service.api.jobs import create
 from service.core.db import make_engine, session_factory, transaction
-from service.core.migrate import upgrade
+from service.core.migrate import drop_service_tables, upgrade
 from service.core.settings import Settings
 from service.queue import leases
 
@@ -36,10 +36,7 @@ def main() -> None:
     doc_writer.record(args.write_docs, __file__)
     url = args.database_url or f"sqlite:///{tempfile.mkdtemp()}/claim.sqlite3"
     if not url.startswith("sqlite"):
-        from sqlalchemy import create_engine, text
-
-        with create_engine(url).begin() as connection:
-            connection.execute(text("DROP TABLE IF EXISTS jobs, workers, api_keys, alembic_version CASCADE"))
+        drop_service_tables(url)
     settings = Settings(database_url=url)
     upgrade(settings)
     clients = ("a" * 32, "b" * 32, None)

@@ -30,7 +30,8 @@ from pathlib import Path
 
 import doc_writer
 import httpx
-from sqlalchemy import create_engine, text
+
+from service.core.migrate import drop_service_tables
 
 JOB = {
     "analysis": "hip_contact",
@@ -162,10 +163,7 @@ def main() -> None:
         bench(f"sqlite:///{folder}/bench.sqlite3", args.jobs, args.latency_jobs)
     if not args.skip_postgres:
         url = os.environ.get("DEA_BENCH_POSTGRES_URL", "postgresql+psycopg://postgres@127.0.0.1:5432/test")
-        engine = create_engine(url)
-        with engine.begin() as connection:
-            connection.execute(text("DROP TABLE IF EXISTS jobs, workers, api_keys, alembic_version CASCADE"))
-        engine.dispose()
+        drop_service_tables(url)
         bench(url, args.jobs, args.latency_jobs)
 
 

@@ -33,6 +33,7 @@ from bench_service import _children, _port
 from sqlalchemy import create_engine, func, select, text
 
 from dea_engine import run
+from service.core.migrate import drop_service_tables
 
 ROOT = Path(__file__).resolve().parents[1]
 #: How long after the stop a worker or compute process may still be exiting (see main).
@@ -156,8 +157,7 @@ def main() -> int:
             url = f"sqlite:///{folder}/chaos.sqlite3"
         else:
             url = POSTGRES_URL
-            with create_engine(url).begin() as connection:
-                connection.execute(text("DROP TABLE IF EXISTS jobs, workers, api_keys, alembic_version CASCADE"))
+            drop_service_tables(url)
         service = Service(url, folder, _port())
         service.start()
         _call("GET", f"{service.base}/healthz")

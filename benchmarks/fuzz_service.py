@@ -29,7 +29,8 @@ from pathlib import Path
 
 import doc_writer
 from bench_service import start_serve
-from sqlalchemy import create_engine, text
+
+from service.core.migrate import drop_service_tables
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = ROOT / "tests" / "service" / "schemathesis.toml"
@@ -40,10 +41,7 @@ CONFIGURATIONS = ("sqlite-keyed", "sqlite-keyless", "postgresql-keyed", "postgre
 def _database(kind: str, folder: str) -> str:
     if kind == "sqlite":
         return f"sqlite:///{folder}/fuzz.sqlite3"
-    engine = create_engine(POSTGRES_URL)
-    with engine.begin() as connection:
-        connection.execute(text("DROP TABLE IF EXISTS jobs, workers, api_keys, alembic_version CASCADE"))
-    engine.dispose()
+    drop_service_tables(POSTGRES_URL)
     return POSTGRES_URL
 
 

@@ -13,6 +13,8 @@ Modes (``DEA_AUTH_MODE``):
   was ever created. If a key is created while it runs, the service turns to ``keys``
   within a second and stays so: revoking every key never opens it again.
 
+A share link (``service.api.shares``) is sent the same way and reads its one job only.
+
 Each job belongs to the key that made it; another client gets 404 for it, not 403, so
 that nobody learns another client's job ids. Each key is limited to
 ``DEA_RATE_LIMIT_PER_MINUTE`` requests a minute in each API process, and each address
@@ -39,6 +41,7 @@ from sqlalchemy import select, update
 from sqlalchemy.exc import DBAPIError
 from sqlalchemy.orm import Session, sessionmaker
 
+from service.api import shares
 from service.core.models import KEY_SCOPES, ApiKey
 
 log = logging.getLogger("dea.auth")
@@ -95,10 +98,13 @@ def any_key_ever(session: Session) -> bool:
 
 @dataclass(frozen=True)
 class Caller:
-    """Who is calling: ``client_id`` the key's id (None in keyless mode) and its scope."""
+    """Who is calling: ``client_id`` the key's id (None in keyless mode) and its scope;
+    for a share link, ``grant`` (``shares.Grant``), the scope ``share`` and the id of the
+    key that shared the job, so that the routes read the job as its owner would."""
 
     client_id: str | None
     scope: str
+    grant: shares.Grant | None = None
 
 
 @dataclass(frozen=True)
@@ -136,6 +142,12 @@ class Authenticator:
                 log.warning("an API key was created: this service needs keys from now on (keyless mode is over)")
             self._keys = _Keys(active, ever or self._keys.ever)
             self._read_at = time.monotonic()
+
+    def share(self, token: str) -> shares.Grant | None:
+        """The grant of a share token, read now (blocking: call it from a thread), so that
+        a revocation holds from the next request on."""
+        with self.factory() as session:
+            return shares.resolve(session, token)
 
     @property
     def keyless(self) -> bool:
@@ -233,6 +245,9 @@ class Gate:
             if name == b"authorization":
                 authorization = value.decode("latin-1")
                 break
+        scheme, _, token = (authorization or "").partition(" ")
+        if scheme.lower() == "bearer" and shares.is_share_token(token.strip()):
+            return await self._shared(scope, token.strip(), address, need)
         try:
             caller = self.authenticator.caller(authorization)
         except Unauthorized:
@@ -244,3 +259,17 @@ class Gate:
             raise Forbidden(f"this key's scope is {caller.scope!r}; {scope['path']} needs a {need!r} key")
         self.per_key.check(caller.client_id)
         return caller
+
+    async def _shared(self, scope, token: str, address: str, need: str) -> Caller:
+        """A share link's caller (``service.api.shares``), in keyless mode too: it reads
+        its one job and nothing else."""
+        grant = await anyio.to_thread.run_sync(self.authenticator.share, token)
+        if grant is None:
+            self.failures.check(f"address:{address}")
+            raise Unauthorized("unknown, expired or revoked share link")
+        if need != "jobs" or not grant.allows(scope["method"], scope["path"]):
+            shares.log.warning("share %s refused: %s %s", grant.share_id, scope["method"], scope["path"])
+            raise Forbidden(f"a share link reads its own job only (GET /v1/jobs/{grant.job_id} and below)")
+        self.per_key.check(f"share:{grant.share_id}")
+        shares.log.info("share %s read %s %s", grant.share_id, scope["method"], scope["path"])
+        return Caller(grant.owner_client_id, "share", grant)

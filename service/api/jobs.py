@@ -14,6 +14,7 @@ from sqlalchemy.orm import Session
 
 from dea_engine import InputError, validate
 from service.api.schemas import Estimate, JobLinks, JobOut, Progress
+from service.api.shares import delete_shares
 from service.core.models import FINISHED, Job
 from service.core.settings import Settings
 from service.core.store import pack, unpack
@@ -270,6 +271,7 @@ def delete_job(session: Session, job_id: str, client_id: str | None = None) -> J
     job = get(session, job_id, client_id)
     ended = None if job.status in FINISHED else job_out(_cancelled(session, job))
     session.execute(delete(Job).where(Job.id == job_id))
+    delete_shares(session, job_id)
     return ended
 
 

@@ -152,3 +152,45 @@ class Readiness(BaseModel):
     auth: Literal["keys", "keyless"] = Field(
         description="keys: every /v1 request needs an API key; keyless: none is needed (loopback only)"
     )
+
+
+class ShareIn(BaseModel):
+    """A read-only link to this job (CONTRACT.md, "Sharing and views")."""
+
+    model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [{"expires_in_s": 604800}]})
+
+    expires_in_s: int = Field(
+        604800, ge=60, le=90 * 24 * 3600, description="the link's lifetime, seconds: a minute to 90 days (a week)"
+    )
+
+
+class ShareInfo(BaseModel):
+    """A share as listed: never its token (it is shown once, when made)."""
+
+    id: str
+    job_id: str
+    shared_by: str = Field(description="the name of the API key that made it")
+    created_at: str
+    expires_at: str
+    revoked_at: str | None
+    active: bool = Field(description="neither revoked nor expired")
+
+
+class ShareOut(ShareInfo):
+    """A new share: its token, shown this once, and the viewer's link with it."""
+
+    token: str = Field(description="a bearer token that may only read this job (GET)")
+    viewer_url: str = Field(description="the viewer on this job, the token in the fragment (never sent in a URL)")
+
+
+class ShareList(BaseModel):
+    items: list[ShareInfo]
+
+
+class ShareSelf(BaseModel):
+    """The share link a request carries: what it reads, who shared it and until when."""
+
+    id: str
+    job_id: str
+    shared_by: str
+    expires_at: str

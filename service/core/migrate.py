@@ -60,3 +60,19 @@ def _not_the_dialect_banner(record: logging.LogRecord) -> bool:
 
 
 logging.getLogger("alembic.runtime.migration").addFilter(_not_the_dialect_banner)
+
+
+def drop_service_tables(database_url: str) -> None:
+    """Drop every table of this service and Alembic's record of them, so that a database
+    starts empty (the tests' and benchmarks' PostgreSQL; never called by the service)."""
+    from sqlalchemy import create_engine, text
+
+    from service.core.models import Base
+
+    names = ", ".join([*(table.name for table in Base.metadata.sorted_tables), "alembic_version"])
+    engine = create_engine(database_url)
+    try:
+        with engine.begin() as connection:
+            connection.execute(text(f"DROP TABLE IF EXISTS {names} CASCADE"))
+    finally:
+        engine.dispose()

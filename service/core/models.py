@@ -93,3 +93,21 @@ class ApiKey(Base):
     revoked_at: Mapped[float | None] = mapped_column(Float, nullable=True)
     #: ``jobs`` (the /v1 API) or ``metrics`` (``GET /metrics`` only, for a scraper).
     scope: Mapped[str] = mapped_column(String(16), nullable=False, server_default="jobs")
+
+
+class JobShare(Base):
+    """A read-only link to one job (``POST /v1/jobs/{id}/shares``): its token is stored as
+    its SHA-256, like a key's. ``owner_client_id`` is the key that shared it (None in
+    keyless mode); ``shared_by`` that key's name, shown to whoever opens the link. Times
+    are UNIX seconds (UTC). A revoked or expired share stays as a row, for the audit."""
+
+    __tablename__ = "job_shares"
+
+    id: Mapped[str] = mapped_column(String(32), primary_key=True)
+    job_id: Mapped[str] = mapped_column(String(32), nullable=False, index=True)
+    token_sha256: Mapped[str] = mapped_column(String(64), nullable=False, unique=True)
+    owner_client_id: Mapped[str | None] = mapped_column(String(32), nullable=True)
+    shared_by: Mapped[str] = mapped_column(String(100), nullable=False)
+    created_at: Mapped[float] = mapped_column(Float, nullable=False)
+    expires_at: Mapped[float] = mapped_column(Float, nullable=False)
+    revoked_at: Mapped[float | None] = mapped_column(Float, nullable=True)

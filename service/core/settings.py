@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+import re
 from functools import lru_cache
 from pathlib import Path
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, field_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from service import migrations
@@ -172,6 +173,27 @@ class Settings(BaseSettings):
         default_factory=list,
         description="front-end origins allowed by CORS, as JSON: DEA_CORS_ORIGINS='[\"https://planner.example\"]'",
     )
+
+    frame_ancestors: list[str] = Field(
+        default_factory=list,
+        description="origins that may embed the viewer in a frame (its Content-Security-Policy's "
+        "frame-ancestors), as JSON: DEA_FRAME_ANCESTORS='[\"https://planner.example\"]'; empty (the default): "
+        "no page may frame it",
+    )
+
+    @field_validator("frame_ancestors")
+    @classmethod
+    def _origins_only(cls, origins: list[str]) -> list[str]:
+        """Each an origin (scheme, host, optional port) or ``'self'``: a path, a wildcard or
+        a quote would widen or break the policy."""
+        for origin in origins:
+            if origin != "'self'" and not ORIGIN.fullmatch(origin):
+                raise ValueError(f"{origin!r} is not an origin such as https://planner.example or 'self'")
+        return origins
+
+
+#: An origin as a frame-ancestors source: http(s), a host name or address, a port.
+ORIGIN = re.compile(r"https?://[A-Za-z0-9.-]+(:[0-9]{1,5})?")
 
 
 @lru_cache

@@ -14,7 +14,7 @@ import pytest
 from sqlalchemy import create_engine, text
 from sqlalchemy.engine import make_url
 
-from service.core.migrate import upgrade
+from service.core.migrate import drop_service_tables, upgrade
 from service.core.settings import Settings
 
 START_HINT = "start it with: pg_ctlcluster --skip-systemctl-redirect $(ls /etc/postgresql) main start"
@@ -51,14 +51,10 @@ os.environ["DEA_BENCH_POSTGRES_URL"] = POSTGRES_URL
 
 def reset_postgres(url: str) -> None:
     """Drop this service's tables (and Alembic's record) so that each test starts empty."""
-    engine = create_engine(url)
     try:
-        with engine.begin() as connection:
-            connection.execute(text("DROP TABLE IF EXISTS jobs, workers, api_keys, alembic_version CASCADE"))
+        drop_service_tables(url)
     except Exception as exc:
         pytest.fail(f"PostgreSQL is not reachable at {url} ({type(exc).__name__}: {exc}); {START_HINT}")
-    finally:
-        engine.dispose()
 
 
 def fresh_settings(kind: str, tmp_path, **overrides) -> Settings:

@@ -53,10 +53,10 @@ def server(request, tmp_path_factory):
     started.stop()
 
 
-def wait_for(base: str, job_id: str, timeout: float = 60.0) -> dict:
+def wait_for(base: str, job_id: str, timeout: float = 60.0, headers: dict | None = None) -> dict:
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
-        job = httpx.get(f"{base}/v1/jobs/{job_id}").json()
+        job = httpx.get(f"{base}/v1/jobs/{job_id}", headers=headers).json()
         if job["status"] in ("succeeded", "failed", "cancelled"):
             return job
         time.sleep(0.02)
