@@ -161,3 +161,17 @@ def test_a_live_share_reads_the_result_and_pictures_and_its_token_is_never_logge
     assert re.search(rf"share {share['id']} of job {job} made by planning-frontend", log), log[-2000:]
     assert len(re.findall(rf"share {share['id']} read GET /v1/jobs/{job}", log)) >= 3
     assert f"share {share['id']} refused: POST /v1/jobs" in log
+
+
+def test_frame_ancestors_must_be_origins():
+    """DEA_FRAME_ANCESTORS goes into the viewer's CSP: a wildcard, a path or a quote is
+    refused at start-up, naming the value; origins and 'self' are taken."""
+    import pytest
+    from pydantic import ValidationError
+
+    from service.core.settings import Settings
+
+    assert Settings(frame_ancestors=["https://planner.example", "http://127.0.0.1:8080", "'self'"]).frame_ancestors
+    for bad in ("*", "https://planner.example/app", "https://a.example; script-src *", "planner.example"):
+        with pytest.raises(ValidationError, match="is not an origin"):
+            Settings(frame_ancestors=[bad])

@@ -278,3 +278,115 @@ def test_the_api_pages_carry_a_csp_that_forbids_framing_and_still_render(browser
         if path == "/docs":
             assert watched.page.locator(".opblock").count() >= 10  # the operations were drawn
         watched.check()
+
+
+class _Page:
+    """A page of another origin (its own loopback port) that frames the viewer: what a
+    planning front-end that embeds it serves."""
+
+    def __init__(self, html: str = ""):
+        import http.server
+        import threading
+
+        self.html = html  # what it serves, set before each visit
+        holder = self
+
+        class Handler(http.server.BaseHTTPRequestHandler):
+            def do_GET(self):
+                body = holder.html.encode()
+                self.send_response(200)
+                self.send_header("Content-Type", "text/html")
+                self.send_header("Content-Length", str(len(body)))
+                self.end_headers()
+                self.wfile.write(body)
+
+            def log_message(self, *_):
+                pass
+
+        self.server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), Handler)
+        self.origin = f"http://127.0.0.1:{self.server.server_address[1]}"
+        threading.Thread(target=self.server.serve_forever, daemon=True).start()
+
+    def close(self) -> None:
+        self.server.shutdown()
+        self.server.server_close()
+
+
+def _framing(viewer_url: str) -> str:
+    return f'<!doctype html><title>planner</title><iframe id="v" src="{viewer_url}" width="1300" height="900"></iframe>'
+
+
+def test_a_share_link_opens_with_no_prompt_and_embeds_where_the_setting_allows(browser, tmp_path):
+    """Issue 26: a keyed service; the planning key shares a job; the link opens the viewer
+    with no prompt, draws, says who shared it and until when, keeps the token out of every
+    URL and out of storage; once revoked it says so, and asks for no key. A front-end at
+    the origin named in DEA_FRAME_ANCESTORS frames it and it draws there."""
+    from tests.service.test_shares import create_key_in
+
+    url = f"sqlite:///{tmp_path / 'shared.sqlite3'}"
+    key = create_key_in(url, "planning-frontend")
+    page_holder = _Page()  # its origin first: the setting names it
+    server = LiveServer.start(tmp_path, url, auth_mode="keys", frame_ancestors=json.dumps([page_holder.origin]))
+    try:
+        owner = {"Authorization": f"Bearer {key}"}
+        job = httpx.post(f"{server.base}/v1/jobs", json=HIP, headers=owner).json()["id"]
+        wait_for(server.base, job, headers=owner)
+        share = httpx.post(f"{server.base}/v1/jobs/{job}/shares", json={"expires_in_s": 3600}, headers=owner).json()
+        token = share["token"]
+        watched = Watched(browser, server.base)
+        watched.open(share["viewer_url"].removeprefix(server.base))
+        page = watched.page
+        assert page.locator("#key-form").count() == 0
+        banner = page.locator("#shared").inner_text()
+        assert "planning-frontend" in banner and share["expires_at"][:16].replace("T", " ") in banner, banner
+        picture = _pixels(page.locator(".stage").first.screenshot())
+        assert (np.abs(picture - 255).sum(axis=-1) > 30).mean() > 0.15, "the shared job's canvas is (nearly) blank"
+        assert page.locator(".back").first.is_hidden()  # no "← jobs": a share reads one job
+        assert page.evaluate("() => sessionStorage.length + localStorage.length") == 0
+        api = [(u, h) for u, h in watched.requests if "/v1/" in u]
+        assert api and all(h.get("authorization") == f"Bearer {token}" for _, h in api)
+        assert all(token not in u for u, _ in watched.requests), "the token went into a URL"
+        watched.check()
+        # Framed by the allowed origin: the viewer draws inside the front-end's page.
+        page_holder.html = _framing(share["viewer_url"])
+        assert page_holder.origin != server.base
+        framed = Watched(browser, server.base)
+        framed.page.goto(page_holder.origin)
+        inner = framed.page.frame_locator("#v")
+        inner.locator('body[data-ready="1"]').wait_for(timeout=30_000)
+        assert "planning-frontend" in inner.locator("#shared").inner_text()
+        drawn = _pixels(inner.locator(".stage").first.screenshot())
+        assert (np.abs(drawn - 255).sum(axis=-1) > 30).mean() > 0.15, "the framed viewer is (nearly) blank"
+        framed.requests = [(u, h) for u, h in framed.requests if not u.startswith(page_holder.origin)]
+        framed.check()
+        # Revoked: the link says so and asks for no key.
+        assert httpx.delete(f"{server.base}/v1/jobs/{job}/shares/{share['id']}", headers=owner).status_code == 204
+        revoked = Watched(browser, server.base)
+        revoked.open(share["viewer_url"].removeprefix(server.base))
+        assert "expired or was revoked" in revoked.page.locator("#error").inner_text()
+        assert revoked.page.locator("#key-form").count() == 0
+        revoked.errors = [e for e in revoked.errors if "401" not in e]  # the refused request, as the console says
+        revoked.check()
+    finally:
+        page_holder.close()
+        server.stop()
+
+
+def test_the_viewer_refuses_to_be_framed_by_default(browser, keyless):
+    """Without DEA_FRAME_ANCESTORS no other origin may frame the viewer: Chromium blocks
+    the frame by the page's frame-ancestors 'none' and says so."""
+    server, hip, _ = keyless
+    assert "frame-ancestors 'none'" in httpx.get(f"{server.base}/viewer/").headers["content-security-policy"]
+    share = httpx.post(f"{server.base}/v1/jobs/{hip}/shares", json={}).json()  # keyless: this machine shares
+    assert share["shared_by"] == "this machine (keyless mode)"
+    holder = _Page(_framing(share["viewer_url"]))
+    try:
+        framed = Watched(browser, server.base)
+        framed.page.goto(holder.origin)
+        framed.page.wait_for_timeout(2000)
+        assert any("frame-ancestors" in e for e in framed.errors), framed.errors
+        viewer_frames = [f for f in framed.page.frames if "/viewer/" in f.url]
+        assert all(f.evaluate("() => document.body?.dataset.ready ?? null") is None for f in viewer_frames)
+        framed.context.close()
+    finally:
+        holder.close()

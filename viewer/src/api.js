@@ -1,9 +1,16 @@
 // The service's API as the viewer calls it: same origin, a key (when the service wants
-// one) from sessionStorage only, sent as a Bearer header and never put in a URL.
+// one) from sessionStorage only, sent as a Bearer header and never put in a URL. A share
+// link (/viewer/?job=ID#share=TOKEN) brings its token in the fragment, which no request
+// carries: it is kept in memory only, sent the same way, and never asks for a key.
 
 const KEY = "dea-api-key";
 
 export class NeedsKey extends Error {}
+
+// A share link's refusal: expired, revoked, or not this job's; no key would help.
+export class ShareRefused extends Error {}
+
+export const shareToken = new URLSearchParams(window.location.hash.slice(1)).get("share");
 
 export function storedKey() {
   return sessionStorage.getItem(KEY);
@@ -19,12 +26,22 @@ export function forgetKey() {
 
 async function call(path, kind = "json") {
   const headers = {};
-  const key = storedKey();
+  const key = shareToken || storedKey();
   if (key) headers.Authorization = `Bearer ${key}`;
   const response = await fetch(path, { headers, cache: "no-store" });
+  if (shareToken && (response.status === 401 || response.status === 403)) {
+    throw new ShareRefused(
+      response.status === 401
+        ? "this share link has expired or was revoked: ask whoever shared it for a new one"
+        : "this share link reads another job",
+    );
+  }
   if (response.status === 401 || response.status === 403) {
     forgetKey();
-    throw new NeedsKey(response.status === 401 ? "this service needs an API key" : "this key may not read jobs");
+    let reason = "this service needs an API key";
+    if (response.status === 403) reason = "this key may not read jobs";
+    else if (key) reason = "the key was refused (unknown or revoked)";
+    throw new NeedsKey(reason);
   }
   if (!response.ok) {
     let detail = `${response.status} ${response.statusText}`;
@@ -43,6 +60,7 @@ export const api = {
   ready: () => fetch("/readyz", { cache: "no-store" }).then((r) => r.json()),
   jobs: (limit = 50) => call(`/v1/jobs?limit=${limit}`),
   job: (id) => call(`/v1/jobs/${encodeURIComponent(id)}`),
+  share: () => call("/v1/share"),
   result: (id) => call(`/v1/jobs/${encodeURIComponent(id)}/result`),
   frames: (id, variant) =>
     call(`/v1/jobs/${encodeURIComponent(id)}/result.frames${variant ? `?variant=${variant}` : ""}`, "binary").then(

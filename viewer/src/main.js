@@ -1,5 +1,5 @@
 // The viewer: /viewer/ lists the client's jobs, /viewer/?job=ID shows one job or study.
-import { NeedsKey, api, storeKey, storedKey } from "./api.js";
+import { NeedsKey, api, shareToken, storeKey, storedKey } from "./api.js";
 import { drawColourBar, drawDifferenceBar } from "./colours.js";
 import { CyclePlot } from "./plot.js";
 import { HeadView, SurfaceView } from "./surface.js";
@@ -267,12 +267,29 @@ export function headPanel(frames, title, vmax) {
   } };
 }
 
+// A share link's banner: read-only, who shared it, until when (UTC); the header's link to
+// the job list (which a share cannot read) points at the shared job instead.
+async function showShare(id) {
+  const share = await api.share();
+  const until = share.expires_at.replace("T", " ").slice(0, 16);
+  document.querySelector("header a")?.setAttribute("href", `?job=${encodeURIComponent(id)}`);
+  document.body.classList.add("shared-mode"); // no "← jobs": a share reads one job
+  return element("p", { id: "shared", class: "shared", text: `Shared read-only by ${share.shared_by}, until ${until} UTC.` });
+}
+
 async function main() {
-  const ready = await api.ready().catch(() => ({ auth: "keys" }));
-  if (ready.auth === "keys" && !storedKey()) await askForKey("this service needs an API key");
   const id = new URLSearchParams(window.location.search).get("job");
   try {
-    await withKey(() => (id ? showJob(id) : showList()));
+    if (shareToken) {
+      if (!id) throw new Error("a share link names its job: /viewer/?job=ID#share=TOKEN");
+      const banner = await showShare(id);
+      await showJob(id);
+      app.prepend(banner);
+    } else {
+      const ready = await api.ready().catch(() => ({ auth: "keys" }));
+      if (ready.auth === "keys" && !storedKey()) await askForKey("this service needs an API key");
+      await withKey(() => (id ? showJob(id) : showList()));
+    }
   } catch (error) {
     app.replaceChildren(element("p", { class: "error", id: "error", text: String(error.message || error) }));
   }
