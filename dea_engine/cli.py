@@ -95,6 +95,11 @@ def build_parser() -> tuple[argparse.ArgumentParser, argparse._SubParsersAction]
         action="store_true",
         help="print a short summary (to stdout, or to stderr when the result goes to stdout)",
     )
+    solve.add_argument(
+        "--view",
+        choices=["summary"],
+        help="write this view of the result instead (summary: without its per-element arrays)",
+    )
     solve.add_argument("--png", metavar="DIR", help="hip: write pressure maps (and the cycle plot) as PNGs")
     solve.add_argument("--png-all", action="store_true", help="hip: a pressure map for every frame of a cycle")
     solve.add_argument("--glb", metavar="FILE", help="hip: write the acetabulum with pressure colours as GLB")
@@ -146,7 +151,12 @@ def run_command(args: argparse.Namespace) -> int:
     except InputError as exc:
         return bad_input(exc)
     # The result first: a picture that cannot be drawn (a --case no case has) loses nothing.
-    _write(result, args.output, sys.stdout)
+    if args.view:
+        from .outputs.views import view
+
+        _write(view(result, args.view), args.output, sys.stdout)
+    else:
+        _write(result, args.output, sys.stdout)
     stream = sys.stderr if args.output in (None, "-") else sys.stdout
     if args.summary:
         print("\n".join(summary_lines(result)), file=stream)

@@ -111,8 +111,8 @@ class PostureResult(ResultModel):
     rotation: float
 
 
-class HipCase(ResultModel):
-    """One load case (frame). ``pressure_mpa`` has one value per ``mesh.faces``."""
+class HipCaseFigures(ResultModel):
+    """One load case (frame), its figures: a case of the summary view (``view=summary``)."""
 
     label: str
     status: Status
@@ -134,11 +134,16 @@ class HipCase(ResultModel):
     edge_force_percent: float | None = Field(
         None, description="the share of the contact force on the elements that touch the rim, x 100"
     )
-    pressure_mpa: list[float] | None
     warnings: list[str] = Field(default_factory=list, description="e.g. edge loading: the peak element touches the rim")
     impinges: bool = Field(
         False, description="this frame's posture brings the femoral neck within the alpha angle of the rim"
     )
+
+
+class HipCase(HipCaseFigures):
+    """One load case (frame). ``pressure_mpa`` has one value per ``mesh.faces``."""
+
+    pressure_mpa: list[float] | None
 
 
 class HipSummary(ResultModel):
@@ -181,8 +186,8 @@ class FeRefinement(ResultModel):
     )
 
 
-class CrossCheckResult(ResultModel):
-    """The finite-element twin of the DEA model on one case (``cross_check`` in the request)."""
+class CrossCheckFigures(ResultModel):
+    """The finite-element twin's figures (a summary view's ``cross_check``)."""
 
     method: Literal["fe"]
     case: str
@@ -194,7 +199,6 @@ class CrossCheckResult(ResultModel):
     contact_area_percent: float | None
     peak_difference_percent: float | None = Field(description="100 (DEA − FE) / FE; null if either failed")
     area_difference_percent: float | None = Field(description="100 (DEA − FE) / FE")
-    pressure_mpa: list[float] | None = Field(description="FE contact pressure per element of mesh.faces")
     dofs: int = Field(description="degrees of freedom of the last level")
     seconds: float
     refinement: FeRefinement
@@ -207,6 +211,12 @@ class CrossCheckResult(ResultModel):
     tetrahedra: int
     linear_solver: Literal["pardiso", "superlu"]
     warnings: list[str]
+
+
+class CrossCheckResult(CrossCheckFigures):
+    """The finite-element twin of the DEA model on one case (``cross_check`` in the request)."""
+
+    pressure_mpa: list[float] | None = Field(description="FE contact pressure per element of mesh.faces")
 
 
 class ImpingementRegions(ResultModel):
@@ -259,9 +269,8 @@ class FemoralHeadResult(ResultModel):
     exposure_mpa_s: list[float] | None = Field(description="per face, over a cycle of converged frames")
 
 
-class LesionResult(ResultModel):
-    """A necrotic lesion on the femoral head (``femur.lesion``), after any osteotomy
-    (``hip.lesion``)."""
+class LesionFigures(ResultModel):
+    """A necrotic lesion's figures (a summary view's ``lesion``)."""
 
     area_mm2: float
     jic_type: Literal["A", "B", "C1", "C2"] = Field(
@@ -272,6 +281,12 @@ class LesionResult(ResultModel):
     intact_ratio_percent: float | None = Field(
         description="at the peak case: the head's contact area outside the lesion / its contact area x 100"
     )
+
+
+class LesionResult(LesionFigures):
+    """A necrotic lesion on the femoral head (``femur.lesion``), after any osteotomy
+    (``hip.lesion``)."""
+
     faces: list[int] = Field(description="the femoral_head faces mostly inside the lesion")
 
 
@@ -413,3 +428,66 @@ Result = Annotated[HipResult | HipStudyResult | RbsmResult, Field(discriminator=
 
 class ContractResult(RootModel[Result]):
     """A result of any analysis (``analysis`` tells which)."""
+
+
+# ---------------------------------------------------------------- views (``view=summary``)
+
+
+class HipSummaryView(ResultModel):
+    """A hip_contact result without its per-element arrays (``outputs.views``)."""
+
+    analysis: Literal["hip_contact"]
+    engine_version: str
+    geometry: HipGeometryResult
+    loads: HipLoadsResult
+    cases: list[HipCaseFigures]
+    summary: HipSummary
+    cross_check: CrossCheckFigures | None = None
+    range_of_motion: RangeOfMotion | None = None
+    lesion: LesionFigures | None = None
+
+
+class StudyMemberSummary(ResultModel):
+    """A study member's figures: its summary, indices, correction and range of motion."""
+
+    summary: HipSummary
+    indices: CoverageIndices
+    correction: CorrectionResult | None
+    range_of_motion: RangeOfMotion | None
+
+
+class HipStudySummaryView(ResultModel):
+    """A hip_study result with its baseline, best and refined reduced to their figures."""
+
+    analysis: Literal["hip_study"]
+    engine_version: str
+    axes: list[StudyAxis]
+    objective: Objective | None
+    variants: list[StudyVariant]
+    best: StudyBest | None
+    summary: StudySummary
+    refined: StudyRefined | None
+    baseline: StudyMemberSummary
+    best_result: StudyMemberSummary | None
+    refined_result: StudyMemberSummary | None
+
+
+class InterfaceName(ResultModel):
+    interface: str | None
+
+
+class RbsmCaseFigures(RbsmCase):
+    """An rbsm case with each interface named only (its springs' arrays left out)."""
+
+    springs: list[InterfaceName] | None  # type: ignore[assignment]
+
+
+class RbsmSummaryView(RbsmResult):
+    cases: list[RbsmCaseFigures]  # type: ignore[assignment]
+
+
+SummaryView = Annotated[HipSummaryView | HipStudySummaryView | RbsmSummaryView, Field(discriminator="analysis")]
+
+
+class ContractSummaryView(RootModel[SummaryView]):
+    """``GET /v1/jobs/{id}/result?view=summary``: a result without its per-element arrays."""

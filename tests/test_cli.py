@@ -49,6 +49,19 @@ def test_solve_stdin_to_stdout():
     assert json.loads(done.stdout)["analysis"] == "rbsm"
 
 
+def test_solve_writes_the_summary_view():
+    """``--view summary`` writes what ``GET .../result?view=summary`` serves (issue 26)."""
+    from dea_engine import run
+    from dea_engine.outputs.views import view
+
+    request = footing_2d(6)
+    done = dea("solve", "--view", "summary", stdin=json.dumps(request))
+    assert done.returncode == 0, done.stderr
+    written = json.loads(done.stdout)
+    assert written == json.loads(json.dumps(view(run(request), "summary")))
+    assert "normal_stress_mpa" not in done.stdout and written["cases"][0]["springs"]
+
+
 def test_validate():
     done = dea("validate", stdin=json.dumps(footing_2d(6)))
     assert done.returncode == 0

@@ -9,7 +9,8 @@ above), ``frames`` (every frame's pressure, compact, for a viewer) and ``vtp`` (
 PolyData). A result with nothing of that kind raises ``NothingToDraw`` (the service:
 409); a ``case`` the result does not have is an ``InputError`` at ``case``. The command
 line (``dea solve --png``) and the service's routes are thin callers of this module;
-``summaries`` holds the text summaries, ``files`` the command line's files.
+``summaries`` holds the text summaries, ``files`` the command line's files, and
+``view(result, "summary")`` (``views``) the result without its per-element arrays.
 
 The model is trimesh's ``exchange/export.py``: a table of formats, one entry point.
 """
@@ -19,6 +20,9 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from ..errors import InputError, NothingToDraw
+from .views import VIEWS, view
+
+__all__ = ["FORMATS", "MEDIA_TYPES", "VIEWS", "render", "subject", "view"]
 
 #: A study's complete hip results, by the name a caller gives them (``variant=``).
 STUDY_MEMBERS = {"baseline": "baseline", "best": "best_result", "refined": "refined_result"}

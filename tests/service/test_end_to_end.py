@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 from dea_engine import run
+from dea_engine.outputs.views import view
 from tests.service.conftest import POSTGRES_URL, assert_results_close, reset_postgres
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -159,6 +160,13 @@ def test_a_study_through_the_live_service(server):
     expected = json.loads(local_result(json.dumps(STUDY)))
     assert result["best"] == expected["best"] and result["refined"]["values"] == expected["refined"]["values"]
     assert_results_close(result["best_result"], expected["best_result"])
+    # The summary view (issue 26): the engine's view of the same result, a few tens of kB.
+    summary = httpx.get(f"{server}{job['links']['result']}", params={"view": "summary"})
+    assert summary.status_code == 200 and summary.headers["content-type"] == "application/json"
+    assert len(summary.content) < 100_000 < len(httpx.get(f"{server}{job['links']['result']}").content)
+    assert summary.json() == json.loads(json.dumps(view(result, "summary")))
+    wrong_view = httpx.get(f"{server}{job['links']['result']}", params={"view": "all"})
+    assert wrong_view.status_code == 422 and wrong_view.json()["errors"][0]["field"] == "view"
     pictures = {}
     for variant in (None, "baseline", "best", "refined"):
         query = {} if variant is None else {"variant": variant}

@@ -5,10 +5,11 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
+import orjson
 from fastapi import APIRouter, Query, Request, Response
 from fastapi.responses import StreamingResponse
 
-from dea_engine.result_schemas import ContractResult
+from dea_engine.result_schemas import ContractResult, ContractSummaryView
 from service.api import jobs
 from service.api.dependencies import ClientDep, Database, DatabaseDep, SettingsDep
 from service.api.errors import ERRORS
@@ -44,11 +45,34 @@ def _binary(media_type: str, description: str) -> dict:
 
 @router.get(
     "/result",
-    responses=ERRORS | {200: {"model": ContractResult, "description": "the contract result"}, 409: NOT_READY},
+    responses=ERRORS
+    | {
+        200: {
+            "model": ContractResult | ContractSummaryView,
+            "description": "the contract result; with view=summary, the result without its per-element arrays",
+        },
+        409: NOT_READY,
+    },
 )
-def get_result(job_id: str, request: Request, client_id: ClientDep, database: DatabaseDep) -> Response:
+def get_result(
+    job_id: str,
+    request: Request,
+    client_id: ClientDep,
+    database: DatabaseDep,
+    view: Annotated[
+        Literal["summary"] | None,
+        Query(
+            description="summary: the result without its per-element arrays (a study: its axes, variants, best, "
+            "refined, and the summaries and indices of its baseline, best and refined); a few tens of kB"
+        ),
+    ] = None,
+) -> Response:
     """The contract result, gzip-encoded when the client accepts it. Read from the
-    database and sent a piece at a time: it is never whole in the API's memory."""
+    database and sent a piece at a time: it is never whole in the API's memory. With
+    ``view=summary``, the result without its per-element arrays (``ContractSummaryView``),
+    made from the stored result while the request holds a heavy-work slot."""
+    if view is not None:
+        return _view(database, request, job_id, client_id, view)
     with database.reading() as s:
         jobs.succeeded(s, job_id, client_id)
         size = stored_size(s, job_id)
@@ -152,6 +176,18 @@ def get_result_vtp(
     for a study, its ``variant``'s (default: the best, else the baseline)."""
     disposition = {"Content-Disposition": f'attachment; filename="{job_id}.vtp"'}
     return _rendered(database, settings, job_id, client_id, "vtp", variant=variant, headers=disposition)
+
+
+def _view(database: Database, request: Request, job_id: str, client_id: str | None, name: str) -> Response:
+    """A view of the stored result (``dea_engine.outputs.views``): the whole result is
+    parsed to make it, so it takes its turn with the other heavy work."""
+    from dea_engine import outputs
+
+    with database.reading() as s:
+        blob = jobs.result_blob(s, job_id, client_id)
+    with request.app.state.heavy_gate.held(request.scope):
+        content = orjson.dumps(outputs.view(unpack(blob), name))
+    return Response(content, media_type="application/json")
 
 
 def _rendered(
