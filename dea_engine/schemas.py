@@ -687,14 +687,26 @@ class Bound(ContractModel):
         return self
 
 
+#: A refinement's budget in solves when the request does not give one.
+REFINE_EVALUATIONS = 24
+
+
 class Objective(ContractModel):
     """``minimise`` or ``maximise`` one summary metric, ``subject_to`` bounds. ``refine``:
-    after the grid, a bounded local search (scipy) from the best variant."""
+    after the grid, a bounded local search (scipy) from the best variant, of at most
+    ``refine_evaluations`` solves."""
 
     minimise: SummaryMetric | None = None
     maximise: SummaryMetric | None = None
     subject_to: Annotated[list[Bound], Field(max_length=20)] = []
     refine: bool = False
+    refine_evaluations: int = Field(
+        REFINE_EVALUATIONS,
+        ge=1,
+        le=200,
+        description="with refine: the local search's budget, in solves (each one hip_contact request); "
+        "the job's progress and its cost estimate count them",
+    )
 
     @model_validator(mode="after")
     def _one_goal(self) -> Objective:

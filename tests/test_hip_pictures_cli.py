@@ -191,6 +191,37 @@ def test_study_grid_marks_the_best_and_the_infeasible():
     assert error.value.problems[0].field == "variant"
 
 
+def test_before_and_after_on_one_colour_scale_and_the_refined_point_marked():
+    """Issue 26: ``scale_max_mpa`` puts two maps on one scale (their colour bars are then
+    the same pixels; on their own peaks they differ); the study grid marks the refined
+    point when the search improved, in the viewer's colours; the scale is refused where
+    there is no pressure map to scale."""
+    study = run(_study(refine=True))
+    assert study["refined"]["improved"]
+    top = max(study[m]["summary"]["peak_pressure_mpa"] for m in ("baseline", "best_result", "refined_result"))
+
+    def bar(png: bytes) -> np.ndarray:
+        image = _image(png)
+        return image[:, int(0.82 * image.shape[1]) :, :3]  # the colour bar and its ticks
+
+    own = [bar(outputs.render(study, "png", variant=v)) for v in ("baseline", "refined")]
+    shared = [bar(outputs.render(study, "png", variant=v, scale_max_mpa=top)) for v in ("baseline", "refined")]
+    assert not np.array_equal(*own) and np.array_equal(*shared)
+    # Below a map's peak the scale saturates, and its bar says so (an arrow: another bar).
+    assert not np.array_equal(shared[0], bar(outputs.render(study, "png", variant="baseline", scale_max_mpa=1.0)))
+    unrefined = json.loads(json.dumps(study))
+    unrefined["refined"]["improved"] = False
+    assert not np.array_equal(_image(pictures.study_png(study)), _image(pictures.study_png(unrefined)))
+    assert np.allclose(pictures.grid_colours()(0.0), matplotlib.colormaps["turbo"](0.05))
+    for options in ({}, {"variant": "best", "compare": "fe"}):
+        with pytest.raises(InputError) as refused:
+            outputs.render(study, "png", scale_max_mpa=2.0, **options)
+        assert refused.value.problems[0].field == "scale_max_mpa"
+    for bad in (0.0, -1.0, float("nan"), float("inf")):
+        with pytest.raises(InputError, match="positive number"):
+            outputs.render(study, "png", variant="best", scale_max_mpa=bad)
+
+
 def test_cli_solves_a_study_prints_its_table_and_draws_its_members(tmp_path):
     (tmp_path / "plan.json").write_text(json.dumps(_study(refine=True)))
     done = dea("solve", str(tmp_path / "plan.json"), "-o", str(tmp_path / "r.json"), "--summary",

@@ -13,7 +13,8 @@ import pytest
 
 from dea_engine import run, validate
 from dea_engine.errors import InputError
-from dea_engine.hip.study import REFINE_EVALUATIONS, set_path
+from dea_engine.hip.study import set_path
+from dea_engine.schemas import REFINE_EVALUATIONS
 
 ROOT = Path(__file__).resolve().parents[1]
 PLAN = json.loads((ROOT / "examples" / "pao_plan.json").read_text())
@@ -141,6 +142,29 @@ def test_refinement_searches_within_the_grid_bounds_and_reports_honestly():
         assert result["refined_result"] is None
     # On this plan it does improve (measured: 25/10 on the grid -> about 26/9).
     assert refined["improved"]
+
+
+def test_the_refinement_s_budget_is_a_request_field():
+    """Issue 26: ``objective.refine_evaluations`` (default 24) caps the search's solves;
+    the progress total counts them and the result says where it stopped."""
+    plan = copy.deepcopy(PLAN)
+    plan["base"]["loads"]["frames"] = "peak"
+    plan["objective"] |= {"refine": True, "refine_evaluations": 3}
+    seen = []
+    result = run(plan, progress=lambda done, total: seen.append((done, total)))
+    grid = len(result["variants"])
+    assert {t for _, t in seen} == {grid + 3} == {validate(plan)["cases"]}
+    assert result["refined"]["evaluations"] == 3
+    assert result["refined"]["search_message"] == "stopped at the cap of 3 solves (objective.refine_evaluations)"
+    assert result["objective"]["refine_evaluations"] == 3
+    default = copy.deepcopy(PLAN)
+    default["objective"]["refine"] = True
+    assert validate(default)["cases"] == len(result["variants"]) + REFINE_EVALUATIONS == grid + 24
+    for bad in (0, 201, 2.5):
+        plan["objective"]["refine_evaluations"] = bad
+        with pytest.raises(InputError) as refused:
+            validate(plan)
+        assert refused.value.problems[0].field == "objective.refine_evaluations", bad
 
 
 # ---------------------------------------------------------------- bad studies

@@ -15,9 +15,9 @@ Refinement. The BGS searches a continuum, not a grid. With ``refine``, the axes 
 or more values are searched by Nelder–Mead (scipy.optimize, derivative-free: the peak
 pressure is piecewise smooth in the correction, as the contact set changes), within the
 grid's bounds, from the best variant, its first simplex one grid step along each axis.
-An infeasible or unconverged point counts as +inf. It stops after ``REFINE_EVALUATIONS``
-solves at most, and its point replaces nothing: ``best`` stays the grid's, and
-``refined`` says what the search found and whether it improved on it.
+An infeasible or unconverged point counts as +inf. It stops after
+``objective.refine_evaluations`` solves at most (24 by default), and its point replaces
+nothing: ``best`` stays the grid's, and ``refined`` says what the search found and whether it improved on it.
 """
 
 from __future__ import annotations
@@ -43,8 +43,6 @@ from .analysis import frames_for
 from .correction import corrected
 from .geometry import Articulation
 
-#: Solves at most in a refinement.
-REFINE_EVALUATIONS = 24
 #: A study whose axes reach outside ``geometry.correction`` copies and parses its base per
 #: variant, and the API does so for every variant at submission: the copies' JSON size
 #: together at most. Measured: 60 MB of copies (238 variants of a 250 kB CT mesh) took
@@ -276,8 +274,9 @@ class Checked:
     def units(self) -> int:
         """Progress units: the variants, the base when it is not one, the refinement's
         solves at most."""
-        refine = self.study.objective is not None and self.study.objective.refine
-        return len(self.variants) + (0 if self.in_grid else 1) + (REFINE_EVALUATIONS if refine else 0)
+        objective = self.study.objective
+        refine = objective.refine_evaluations if objective is not None and objective.refine else 0
+        return len(self.variants) + (0 if self.in_grid else 1) + refine
 
 
 def checked_variants(request: dict, max_elements: int | None = None) -> Checked:
@@ -624,6 +623,7 @@ def refinement(study: HipStudyRequest, builder: Variants, best: tuple[dict, dict
     high = np.array([max(study.vary[i].values) for i in free])
     x0 = np.array([start[i] for i in free], dtype=np.float64)
     sign = 1.0 if objective.minimise else -1.0
+    budget = objective.refine_evaluations
     seen: dict[tuple[float, ...], tuple[float, dict | None, dict | None]] = {}
 
     def values_at(x) -> tuple[float, ...]:
@@ -636,7 +636,7 @@ def refinement(study: HipStudyRequest, builder: Variants, best: tuple[dict, dict
         values = values_at(x)
         key = tuple(round(v, 9) for v in values)
         if key not in seen:
-            if len(seen) > REFINE_EVALUATIONS:  # the start is in it
+            if len(seen) > budget:  # the start is in it
                 return np.inf
             try:
                 req = builder.build(values, "vary")
@@ -663,7 +663,7 @@ def refinement(study: HipStudyRequest, builder: Variants, best: tuple[dict, dict
         x0,
         method="Nelder-Mead",
         bounds=list(zip(low, high, strict=True)),
-        options={"initial_simplex": np.array(simplex), "maxfev": 4 * REFINE_EVALUATIONS, "xatol": 0.05, "fatol": 1e-4},
+        options={"initial_simplex": np.array(simplex), "maxfev": 4 * budget, "xatol": 0.05, "fatol": 1e-4},
     )
     best_key = min(seen, key=lambda k: seen[k][0])
     value, item, result = seen[best_key]
@@ -673,8 +673,8 @@ def refinement(study: HipStudyRequest, builder: Variants, best: tuple[dict, dict
         "improved": improved,
         "value": None if not np.isfinite(value) else sign * value,
         "evaluations": len(seen) - 1,
-        "search_message": f"stopped at the cap of {REFINE_EVALUATIONS} solves"
-        if len(seen) > REFINE_EVALUATIONS
+        "search_message": f"stopped at the cap of {budget} solves (objective.refine_evaluations)"
+        if len(seen) > budget
         else str(fit.message),
     }
     if item is not None:

@@ -46,15 +46,32 @@ def render(
     variant: str | None = None,
     compare: str | None = None,
     reference: str | None = None,
+    scale_max_mpa: float | None = None,
 ) -> bytes:
     """The ``fmt`` output of a contract result (bytes). ``case``: a case label (default:
     the peak); ``variant``: a study's ``baseline``, ``best`` or ``refined`` (default: the
     grid for ``png``, else the best, else the baseline); ``compare="fe"``: the DEA and its
-    finite-element twin; ``reference``: the patient's reference, printed on maps.
-    ``NothingToDraw`` when the result has nothing of that kind."""
+    finite-element twin; ``reference``: the patient's reference, printed on maps;
+    ``scale_max_mpa``: a pressure map's colour scale from 0 to this, not to its own peak,
+    so that two maps compare (``png`` of one case only). ``NothingToDraw`` when the
+    result has nothing of that kind."""
     if fmt not in MEDIA_TYPES:
         raise InputError.at("format", f"{fmt!r} is not one of {list(FORMATS)}")
+    if scale_max_mpa is not None:
+        grid = result.get("analysis") == "hip_study" and variant is None
+        if fmt != "png" or compare is not None or grid:
+            raise InputError.at(
+                "scale_max_mpa",
+                "fixes a pressure map's colour scale: result.png of a hip_contact result, or of a study's "
+                "variant, without compare",
+            )
+        if not 0.0 < scale_max_mpa < float("inf"):
+            raise InputError.at("scale_max_mpa", f"must be a positive number of MPa, not {scale_max_mpa}")
     drawn = subject(result, fmt, variant=variant, compare=compare)
+    if scale_max_mpa is not None:
+        from . import pictures
+
+        return pictures.pressure_map_png(drawn, case, vmax_mpa=scale_max_mpa, reference=reference)
     return _RENDERERS[fmt](drawn, case, compare, reference)
 
 

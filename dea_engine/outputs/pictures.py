@@ -21,6 +21,7 @@ import trimesh
 from matplotlib import colormaps, patheffects
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.collections import LineCollection
+from matplotlib.colors import ListedColormap
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
@@ -130,8 +131,10 @@ def pressure_map_png(
         fontsize=9,
         path_effects=[patheffects.withStroke(linewidth=2.5, foreground="white")],
     )
-    colourbar = figure.colorbar(mesh, ax=axes, shrink=0.85)
-    colourbar.set_label("contact pressure (MPa)")
+    # a scale fixed below the peak saturates: its bar says so with an arrow at the top
+    over = vmax_mpa is not None and float(pressure.max()) > vmax_mpa
+    colourbar = figure.colorbar(mesh, ax=axes, shrink=0.85, extend="max" if over else "neither")
+    colourbar.set_label("contact pressure (MPa)" + (f", scale fixed at {vmax_mpa:g}" if vmax_mpa is not None else ""))
     extent = float(np.abs(xy).max()) * 1.08
     axes.set_xlim(-extent, extent)
     axes.set_ylim(-extent, extent)
@@ -412,11 +415,13 @@ def study_png(result: dict) -> bytes:
     )
     figure = Figure(figsize=(6.8, 5.0), dpi=110)
     axes = figure.add_subplot()
+    refined = result.get("refined")
+    if refined is not None and not refined["improved"]:
+        refined = None  # it found nothing better than the grid's best: nothing to mark
     if grid.second is None:
-        _study_line(axes, grid, axes_in[0]["path"], metric)
+        _study_line(axes, grid, axes_in[0]["path"], metric, refined)
     else:
-        cmap = "viridis_r" if objective is None or objective["minimise"] else "viridis"
-        _study_map(figure, axes, grid, (axes_in[0]["path"], axes_in[1]["path"]), metric, cmap)
+        _study_map(figure, axes, grid, (axes_in[0]["path"], axes_in[1]["path"]), metric, refined)
     axes.set_title(_study_title(objective, metric, axes_in, held), fontsize=9, parse_math=False)
     figure.tight_layout()
     return _png(figure)
@@ -438,27 +443,42 @@ def _star(axes, x: float, y: float) -> None:
     axes.plot(x, y, marker="*", color="gold", markeredgecolor="black", markersize=18, label="best")
 
 
-def _study_line(axes, grid: _StudyGrid, path: str, metric: str) -> None:
-    """One axis: the metric along it, the infeasible crossed out, the best starred."""
+def _refined_mark(axes, x: float, y: float, value: float | None) -> None:
+    """The refinement's point (``refined``), off the grid: a diamond, its value beside it."""
+    label = "refined" + ("" if value is None else f" {value:.3g}")
+    axes.plot(x, y, marker="D", color="white", markeredgecolor="black", markersize=9, linestyle="none", label=label)
+
+
+def grid_colours() -> ListedColormap:
+    """The viewer's grid colours (``viewer/src/study.js``): turbo from 5 % to 95 %."""
+    return ListedColormap(colormaps[COLORMAP](np.linspace(0.05, 0.95, 256)))
+
+
+def _study_line(axes, grid: _StudyGrid, path: str, metric: str, refined: dict | None) -> None:
+    """One axis: the metric along it, the infeasible crossed out, the best starred, the
+    refined point (``refined``, when it improved) marked."""
     order = np.argsort(grid.first)
     axes.plot(grid.first[order], grid.value[order], color="tab:red", marker="o", label="variants")
     axes.plot(grid.first[~grid.feasible], grid.value[~grid.feasible], "kx", markersize=10, label=INFEASIBLE)
     if grid.best is not None:
         _star(axes, grid.first[grid.best], grid.value[grid.best])
+    if refined is not None:
+        _refined_mark(axes, refined["values"][0], refined["value"], refined["value"])
     axes.set_xlabel(path)
     axes.set_ylabel(metric)
     axes.grid(alpha=0.3)
     axes.legend(fontsize=8)
 
 
-def _study_map(figure, axes, grid: _StudyGrid, paths: tuple[str, str], metric: str, cmap: str) -> None:
-    """Two axes: the metric as a heat map with each cell's value written in it."""
+def _study_map(figure, axes, grid: _StudyGrid, paths: tuple[str, str], metric: str, refined: dict | None) -> None:
+    """Two axes: the metric as a heat map (the viewer's colours, ``grid_colours``) with
+    each cell's value written in it; the refined point marked where it improved."""
     first, second = grid.first, grid.second
     assert second is not None
     xs, ys = np.unique(first), np.unique(second)
     cells = np.full((len(ys), len(xs)), np.nan)
     cells[np.searchsorted(ys, second), np.searchsorted(xs, first)] = grid.value
-    image = axes.pcolormesh(_edges(xs), _edges(ys), cells, cmap=cmap, shading="flat")
+    image = axes.pcolormesh(_edges(xs), _edges(ys), cells, cmap=grid_colours(), shading="flat")
     figure.colorbar(image, ax=axes, shrink=0.85).set_label(metric)
     outline = [patheffects.withStroke(linewidth=3.5, foreground="black")]
     axes.plot(
@@ -486,9 +506,11 @@ def _study_map(figure, axes, grid: _StudyGrid, paths: tuple[str, str], metric: s
         )
     if grid.best is not None:
         _star(axes, first[grid.best], second[grid.best])
+    if refined is not None:
+        _refined_mark(axes, refined["values"][0], refined["values"][1], refined["value"])
     axes.set_xlabel(paths[0])
     axes.set_ylabel(paths[1])
-    axes.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, frameon=False)
+    axes.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3, frameon=False)
 
 
 def _study_title(objective: dict | None, metric: str, axes_in: list[dict], held: list[float]) -> str:

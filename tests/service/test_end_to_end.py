@@ -174,6 +174,13 @@ def test_a_study_through_the_live_service(server):
         assert png.status_code == 200 and png.content[:8] == b"\x89PNG\r\n\x1a\n", (variant, png.text[:200])
         pictures[variant] = png.content
     assert len(set(pictures.values())) == 4  # four different pictures
+    # One colour scale for before and after (issue 26); none on the grid, which maps no pressure.
+    png = f"{server}/v1/jobs/{job['id']}/result.png"
+    scaled = httpx.get(png, params={"variant": "baseline", "scale_max_mpa": 2.5})
+    assert scaled.status_code == 200 and scaled.content != pictures["baseline"]
+    for params in ({"scale_max_mpa": 2.5}, {"variant": "best", "scale_max_mpa": 0}):
+        refused = httpx.get(png, params=params)
+        assert refused.status_code == 422 and refused.json()["errors"][0]["field"] == "scale_max_mpa", params
     glb = httpx.get(f"{server}/v1/jobs/{job['id']}/result.glb", params={"variant": "baseline"})
     assert glb.status_code == 200 and glb.content[:4] == b"glTF"
     wrong = httpx.get(f"{server}/v1/jobs/{job['id']}/result.png", params={"variant": "worst"})

@@ -175,18 +175,32 @@ def test_a_cross_checked_job_shows_the_fe_beside_the_dea_on_one_scale(browser, k
     watched.check()
 
 
-def test_a_study_shows_its_grid_and_its_baseline_and_best_together(browser, keyless):
+def test_a_study_shows_its_grid_and_its_baseline_best_and_refined_together(browser, keyless):
     server, _, study = keyless
     result = httpx.get(f"{server.base}/v1/jobs/{study}/result").json()
+    refined = result["refined"]
+    assert refined["improved"] and result["refined_result"] is not None  # this plan's search improves
     watched = Watched(browser, server.base)
     watched.open(f"/viewer/?job={study}")
     page = watched.page
     assert page.locator("#variant").get_attribute("data-variant") == str(result["best"]["variant"])
-    assert page.locator(".stage").count() == 4  # baseline and best side by side, and their femoral heads
+    # baseline, best and refined side by side, and their femoral heads (issue 26: the refined is shown)
+    assert page.locator(".stage").count() == 6
     bars = [_pixels(b.screenshot()) for b in page.locator(".colour-bar").all()]
-    assert np.array_equal(bars[0], bars[1]), "baseline and best share one colour scale"
-    assert np.array_equal(bars[2], bars[3]), "their femoral heads share one colour scale"
-    assert page.locator(".femoral-head").count() == 2
+    assert np.array_equal(bars[0], bars[1]) and np.array_equal(bars[1], bars[2]), "the members share one scale"
+    assert np.array_equal(bars[3], bars[4]) and np.array_equal(bars[4], bars[5]), "so do their femoral heads"
+    assert page.locator(".femoral-head").count() == 3
+    figures = page.locator("#study-figures").inner_text()
+    assert f"refined {refined['value']:.4g}" in figures and f"{refined['evaluations']} solves" in figures, figures
+    # The refined point on the grid: between the cells its values fall between.
+    cells = page.evaluate("() => document.getElementById('grid').cells")
+    mark = page.evaluate("() => document.getElementById('grid').refined")
+    xs, ys = (result["axes"][i]["values"] for i in (0, 1))
+    by_values = {tuple(result["variants"][c["k"]]["values"][:2]): c for c in cells}
+    below = max(v for v in xs if v <= refined["values"][0])
+    above = min(v for v in xs if v >= refined["values"][0])
+    left, right = (by_values[(v, ys[0])] for v in (below, above))
+    assert left["x"] + left["w"] / 2 - 1e-6 <= mark["x"] <= right["x"] + right["w"] / 2 + 1e-6, (mark, left, right)
     # A click on another cell shows that variant's figures.
     grid = page.locator("#grid")
     cells = page.evaluate("() => document.getElementById('grid').cells")

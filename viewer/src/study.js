@@ -1,6 +1,6 @@
-// A study: the objective over the grid (feasible and infeasible, the best starred; a
-// click shows a variant's figures), and its baseline and best side by side on one colour
-// scale, animated together.
+// A study: the objective over the grid (feasible and infeasible, the best starred, the
+// refined point a diamond; a click shows a variant's figures), and its baseline, best and
+// refined side by side on one colour scale, animated together.
 import { api } from "./api.js";
 import { colourOf, drawColourBar } from "./colours.js";
 import { CyclePlot } from "./plot.js";
@@ -13,6 +13,16 @@ function metricOf(result) {
 function figure(variant, name) {
   const value = variant.summary[name] ?? variant.indices[name];
   return value === undefined ? null : value;
+}
+
+// Where a value falls among an axis's (increasing) values, in cells: 0 at the first, 1 at
+// the second, fractions between (the refined point lies between grid points).
+function fractionalIndex(values, value) {
+  if (values.length < 2) return 0;
+  for (let i = 0; i < values.length - 1; i += 1) {
+    if (value <= values[i + 1]) return i + (value - values[i]) / (values[i + 1] - values[i]);
+  }
+  return values.length - 1;
 }
 
 function drawGrid(canvas, result, selected) {
@@ -69,6 +79,25 @@ function drawGrid(canvas, result, selected) {
     }
     cells.push({ k, x, y, w: cw, h: ch });
   }
+  // The refinement's point, off the grid, where it improved on the best: a diamond.
+  canvas.refined = null;
+  const refined = result.refined;
+  if (refined && refined.improved) {
+    const rx = left + (fractionalIndex(xs, refined.values[0]) + 0.5) * cw;
+    const ry = top + (ys.length - 1 - (axes.length > 1 ? fractionalIndex(ys, refined.values[1]) : 0) + 0.5) * ch;
+    g.fillStyle = "#fff";
+    g.strokeStyle = "#000";
+    g.lineWidth = 2;
+    g.beginPath();
+    g.moveTo(rx, ry - 9);
+    g.lineTo(rx + 9, ry);
+    g.lineTo(rx, ry + 9);
+    g.lineTo(rx - 9, ry);
+    g.closePath();
+    g.fill();
+    g.stroke();
+    canvas.refined = { x: rx, y: ry };
+  }
   g.fillStyle = "#222";
   g.font = "12px sans-serif";
   xs.forEach((x, i) => g.fillText(String(x), left + i * cw + cw / 2 - 6, height - 30));
@@ -99,6 +128,17 @@ function drawGrid(canvas, result, selected) {
   }
   canvas.cells = cells;
   return cells;
+}
+
+// The refinement in words: where it went and what it found, or why it found nothing.
+function refinedText(result) {
+  const r = result.refined;
+  if (!r) return "";
+  const names = result.axes.map((a) => a.path.split(".").pop());
+  const at = names.map((n, i) => `${n} ${r.values[i].toFixed(1)}`).join(", ");
+  return r.improved
+    ? `, refined ${r.value.toPrecision(4)} at ${at} (${r.evaluations} solves: ${r.search_message})`
+    : `; the refinement found nothing better (${r.evaluations} solves)`;
 }
 
 export async function showStudy(app, job, ui) {
@@ -133,11 +173,13 @@ export async function showStudy(app, job, ui) {
     element("p", { class: "back" }, element("a", { href: "./", text: "← jobs" })),
     element("h1", { text: `Study ${job.id.slice(0, 12)}` }),
     element("p", {
-      text: `${summary.variants} variants, ${summary.feasible} feasible; ${metric}: baseline ${summary.baseline_value?.toPrecision(4) ?? "n/a"}, best ${summary.best_value?.toPrecision(4) ?? "n/a"}`,
+      id: "study-figures",
+      text: `${summary.variants} variants, ${summary.feasible} feasible; ${metric}: baseline ${summary.baseline_value?.toPrecision(4) ?? "n/a"}, best ${summary.best_value?.toPrecision(4) ?? "n/a"}${refinedText(result)}`,
     }),
   ];
   const members = [["baseline", "baseline"]];
   if (result.best_result) members.push(["best", "best"]);
+  if (result.refined_result) members.push(["refined", "refined"]);
   const frames = await Promise.all(members.map(([variant]) => api.frames(job.id, variant)));
   const vmax = Math.max(...frames.map((f) => f.header.pressure_max_mpa || 0), 1e-12);
   const panels = frames.map((f, i) => surfacePanel(f, members[i][1]));

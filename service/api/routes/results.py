@@ -99,11 +99,32 @@ def get_result_png(
         Literal["fe"] | None,
         Query(description="fe: the DEA and its finite-element twin side by side, and their difference"),
     ] = None,
+    scale_max_mpa: Annotated[
+        float | None,
+        Query(
+            gt=0,
+            le=1000,
+            description="the colour scale's top (MPa), so that maps compare (before and after on one scale); "
+            "a case's own peak by default. For a pressure map: a hip_contact result, or a study's variant",
+        ),
+    ] = None,
 ) -> Response:
     """A hip case's pressure map (the peak case unless ``case`` names one); a study's
     grid, or with ``variant`` the pressure map of its baseline, best or refined result;
-    with ``compare=fe``, a cross-checked result's DEA and FE maps on one scale."""
-    return _rendered(database, settings, job_id, client_id, "png", case=case, variant=variant, compare=compare)
+    with ``compare=fe``, a cross-checked result's DEA and FE maps on one scale. With
+    ``scale_max_mpa`` the map's colours run from 0 to that (an arrow on the colour bar
+    when the map's peak is above it)."""
+    return _rendered(
+        database,
+        settings,
+        job_id,
+        client_id,
+        "png",
+        case=case,
+        variant=variant,
+        compare=compare,
+        scale_max_mpa=scale_max_mpa,
+    )
 
 
 @router.get(
@@ -197,7 +218,7 @@ def _rendered(
     client_id: str | None,
     fmt: str,
     headers: dict[str, str] | None = None,
-    **options: str | None,
+    **options: str | float | None,
 ) -> Response:
     """The stored hip result's ``fmt`` output (``dea_engine.outputs.render``, which says
     what can be drawn: ``NothingToDraw`` is a 409), if what it draws is small enough to
