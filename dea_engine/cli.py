@@ -104,6 +104,7 @@ def build_parser() -> tuple[argparse.ArgumentParser, argparse._SubParsersAction]
     solve.add_argument("--png-all", action="store_true", help="hip: a pressure map for every frame of a cycle")
     solve.add_argument("--glb", metavar="FILE", help="hip: write the acetabulum with pressure colours as GLB")
     solve.add_argument("--case", metavar="LABEL", help="hip: the case to draw (default: the peak case)")
+    solve.add_argument("--pdf", metavar="FILE", help="hip: write the report for the patient's file (PDF)")
     solve.add_argument(
         "--vtk", metavar="FILE", help="hip: write the surface with every frame's pressure as VTK PolyData (.vtp)"
     )
@@ -137,7 +138,6 @@ def run_command(args: argparse.Namespace) -> int:
         print(json.dumps(describe_activities(), indent=1) if args.json else "\n".join(activities_lines()))
         return 0
     from .api import run, validate  # the engine loads with the command that needs it
-    from .outputs.files import write_pictures, write_vtk
     from .outputs.summaries import summary_lines
 
     try:
@@ -160,16 +160,8 @@ def run_command(args: argparse.Namespace) -> int:
     stream = sys.stderr if args.output in (None, "-") else sys.stdout
     if args.summary:
         print("\n".join(summary_lines(result)), file=stream)
-    written: list[str] = []
-    notes: list[str] = []
     try:
-        if args.png or args.glb or args.vtk:
-            if result["analysis"] not in ("hip_contact", "hip_study"):
-                raise InputError.at("", "--png, --glb and --vtk draw hip_contact and hip_study results only")
-            if args.png or args.glb:
-                written, notes = write_pictures(result, args.png, args.glb, args.case, args.png_all)
-            if args.vtk:
-                written.append(write_vtk(result, args.vtk))
+        written, notes = _write_files(args, result, request)
     except InputError as exc:
         return bad_input(exc)
     for name in written:
@@ -177,6 +169,25 @@ def run_command(args: argparse.Namespace) -> int:
     for note in notes:
         print(note, file=stream)
     return 0
+
+
+def _write_files(args: argparse.Namespace, result: dict, request: dict) -> tuple[list[str], list[str]]:
+    """The pictures, VTK file and report the command asked for: (files written, notes)."""
+    from .outputs.files import write_pictures, write_report, write_vtk
+
+    written: list[str] = []
+    notes: list[str] = []
+    if not (args.png or args.glb or args.vtk or args.pdf):
+        return written, notes
+    if result["analysis"] not in ("hip_contact", "hip_study"):
+        raise InputError.at("", "--png, --glb, --vtk and --pdf draw hip_contact and hip_study results only")
+    if args.png or args.glb:
+        written, notes = write_pictures(result, args.png, args.glb, args.case, args.png_all)
+    if args.vtk:
+        written.append(write_vtk(result, args.vtk))
+    if args.pdf:
+        written.append(write_report(result, request, args.pdf))
+    return written, notes
 
 
 def bad_input(exc: InputError) -> int:

@@ -90,7 +90,7 @@ def test_cli_solve_with_pictures(tmp_path):
         str(tmp_path / "hip.glb"),
     )
     assert done.returncode == 0, done.stderr
-    assert "lateral_roof" in done.stdout and "ASSUMED" in done.stdout
+    assert "(lateral roof)" in done.stdout and "lateral_roof" not in done.stdout and "ASSUMED" in done.stdout
     assert (tmp_path / "png" / "cycle.png").stat().st_size > 10_000
     assert len(list((tmp_path / "png").glob("pressure_*.png"))) == 1  # the peak frame of a cycle
     assert (tmp_path / "hip.glb").stat().st_size > 10_000

@@ -5,12 +5,13 @@ one door, ``render(result, fmt, ...)``, which also owns the rules of what can be
 a ``variant``; with ``compare="fe"`` the DEA beside its finite-element twin), ``glb``
 (the acetabulum with a case's pressure as vertex colours, the femoral head's map beside
 it), ``cycle.png`` (a cycle's plot), ``head.png`` (the femoral head's map seen from
-above), ``frames`` (every frame's pressure, compact, for a viewer) and ``vtp`` (VTK XML
-PolyData). A result with nothing of that kind raises ``NothingToDraw`` (the service:
-409); a ``case`` the result does not have is an ``InputError`` at ``case``. The command
-line (``dea solve --png``) and the service's routes are thin callers of this module;
-``summaries`` holds the text summaries, ``files`` the command line's files, and
-``view(result, "summary")`` (``views``) the result without its per-element arrays.
+above), ``frames`` (every frame's pressure, compact, for a viewer), ``vtp`` (VTK XML
+PolyData) and ``pdf`` (the report for the patient's file, ``report``). A result with
+nothing of that kind raises ``NothingToDraw`` (the service: 409); a ``case`` the result
+does not have is an ``InputError`` at ``case``. The command line (``dea solve --png``)
+and the service's routes are thin callers of this module; ``summaries`` holds the text
+summaries, ``files`` the command line's files, and ``view(result, "summary")``
+(``views``) the result without its per-element arrays.
 
 The model is trimesh's ``exchange/export.py``: a table of formats, one entry point.
 """
@@ -34,6 +35,7 @@ MEDIA_TYPES = {
     "glb": "model/gltf-binary",
     "frames": "application/octet-stream",
     "vtp": "application/vnd.vtk+xml",
+    "pdf": "application/pdf",
 }
 FORMATS = tuple(MEDIA_TYPES)
 
@@ -47,14 +49,16 @@ def render(
     compare: str | None = None,
     reference: str | None = None,
     scale_max_mpa: float | None = None,
+    request: dict | None = None,
 ) -> bytes:
     """The ``fmt`` output of a contract result (bytes). ``case``: a case label (default:
     the peak); ``variant``: a study's ``baseline``, ``best`` or ``refined`` (default: the
     grid for ``png``, else the best, else the baseline); ``compare="fe"``: the DEA and its
     finite-element twin; ``reference``: the patient's reference, printed on maps;
     ``scale_max_mpa``: a pressure map's colour scale from 0 to this, not to its own peak,
-    so that two maps compare (``png`` of one case only). ``NothingToDraw`` when the
-    result has nothing of that kind."""
+    so that two maps compare (``png`` of one case only); ``request``: the request the
+    result answers, for the report (``pdf``) to say what it assumed. ``NothingToDraw``
+    when the result has nothing of that kind."""
     if fmt not in MEDIA_TYPES:
         raise InputError.at("format", f"{fmt!r} is not one of {list(FORMATS)}")
     if scale_max_mpa is not None:
@@ -72,6 +76,14 @@ def render(
         from . import pictures
 
         return pictures.pressure_map_png(drawn, case, vmax_mpa=scale_max_mpa, reference=reference)
+    if fmt == "pdf":
+        if variant is not None or case is not None or compare is not None:
+            raise InputError.at(
+                "format", "the report (pdf) is of the whole result: it takes no case, variant or compare"
+            )
+        from .report import report_pdf
+
+        return report_pdf(drawn, request=request, reference=reference)
     return _RENDERERS[fmt](drawn, case, compare, reference)
 
 
@@ -85,6 +97,9 @@ def subject(result: dict, fmt: str, *, variant: str | None = None, compare: str 
     if result["analysis"] == "hip_study":
         if fmt == "png" and variant is None and compare is None:
             return result  # the grid: one marker a variant, no mesh
+        if fmt == "pdf" and variant is None:
+            _converged(result["baseline"])
+            return result  # the report: the plan whole
         result = study_member(result, variant or default_variant(result))
     if compare == "fe":
         if fmt != "png":
@@ -94,13 +109,17 @@ def subject(result: dict, fmt: str, *, variant: str | None = None, compare: str 
                 "compare=fe draws a result's finite-element cross-check; this one has none that converged "
                 '(a hip_contact request with "cross_check": {"method": "fe"} makes one)'
             )
-    elif fmt in ("png", "glb", "cycle.png", "head.png") and not any(
-        c["status"] == "converged" for c in result["cases"]
-    ):
-        raise NothingToDraw("no case of this result converged: there is no pressure map to draw")
+    elif fmt in ("png", "glb", "cycle.png", "head.png", "pdf"):
+        _converged(result)
     if fmt == "head.png" and (result.get("femoral_head") or {}).get("peak_pressure_mpa") is None:
         raise NothingToDraw("this result has no femoral head map (results of engine 0.1 before issue 25 have none)")
     return result
+
+
+def _converged(result: dict) -> None:
+    """``NothingToDraw`` unless some case of this hip result converged."""
+    if not any(c["status"] == "converged" for c in result["cases"]):
+        raise NothingToDraw("no case of this result converged: there is no pressure map to draw")
 
 
 def default_variant(study: dict) -> str:

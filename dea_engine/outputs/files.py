@@ -95,3 +95,10 @@ def write_vtk(result: dict, target: str) -> str:
     Path(target).parent.mkdir(parents=True, exist_ok=True)
     Path(target).write_bytes(render(result, "vtp"))
     return target
+
+
+def write_report(result: dict, request: dict, target: str) -> str:
+    """The report (PDF) of a hip result or study, for the patient's file."""
+    Path(target).parent.mkdir(parents=True, exist_ok=True)
+    Path(target).write_bytes(render(result, "pdf", request=request))
+    return target

@@ -29,6 +29,7 @@ from numpy.typing import NDArray
 
 from ..errors import InputError
 from ..hip.meshing import frame_from_axis
+from . import labels
 
 FloatArray = NDArray[np.float64]
 COLORMAP = "turbo"
@@ -95,6 +96,26 @@ def pressure_map_png(
     Elements out of contact are grey; the regions are named on the map, their borders
     in the legend; the title says the side, the activity (or case), the patient
     ``reference`` when given, and the contact."""
+    figure = Figure(figsize=(6.6, 6.0), dpi=110)
+    axes = figure.add_subplot()
+    draw_pressure_map(figure, axes, result, label, vmax_mpa, reference)
+    figure.tight_layout()
+    return _png(figure)
+
+
+def draw_pressure_map(
+    figure: Figure,
+    axes,
+    result: dict,
+    label: str | None = None,
+    vmax_mpa: float | None = None,
+    reference: str | None = None,
+    title: str | None = None,
+    colour_bar: bool = True,
+):
+    """One case's pressure map on ``axes`` with its colour bar (``pressure_map_png``);
+    ``title`` instead of ``map_title``'s; without ``colour_bar`` the caller draws one
+    for several maps (from the returned mappable)."""
     case = _case(result, label)
     vertices = np.asarray(result["mesh"]["vertices_mm"], dtype=np.float64)
     faces = np.asarray(result["mesh"]["faces"], dtype=np.intp)
@@ -103,8 +124,6 @@ def pressure_map_png(
     xy = project(vertices, result)
     if side == "left":
         xy[:, 0] *= -1  # the mirror image: anterior on the left, as the clinician sees it
-    figure = Figure(figsize=(6.6, 6.0), dpi=110)
-    axes = figure.add_subplot()
     colours = colormaps[COLORMAP].with_extremes(bad=NO_CONTACT)  # masked = out of contact
     mesh = axes.tripcolor(
         xy[:, 0],
@@ -124,17 +143,30 @@ def pressure_map_png(
         peak[0] *= -1
     axes.plot(*peak, marker="x", color="black", markersize=12, markeredgewidth=2.5)
     axes.annotate(
-        f"peak {case['peak_pressure_mpa']:.2f} MPa\n{case['peak_region'].replace('_', ' ')}",
+        f"peak {case['peak_pressure_mpa']:.2f} MPa\n{labels.label(case['peak_region'])}",
         peak,
         xytext=(8, 8) if peak[1] < 0 else (8, -26),  # toward the map's middle, clear of the title
         textcoords="offset points",
         fontsize=9,
         path_effects=[patheffects.withStroke(linewidth=2.5, foreground="white")],
     )
-    # a scale fixed below the peak saturates: its bar says so with an arrow at the top
-    over = vmax_mpa is not None and float(pressure.max()) > vmax_mpa
-    colourbar = figure.colorbar(mesh, ax=axes, shrink=0.85, extend="max" if over else "neither")
-    colourbar.set_label("contact pressure (MPa)" + (f", scale fixed at {vmax_mpa:g}" if vmax_mpa is not None else ""))
+    if colour_bar:
+        # a scale fixed below the peak saturates: its bar says so with an arrow at the top
+        over = vmax_mpa is not None and float(pressure.max()) > vmax_mpa
+        colourbar = figure.colorbar(mesh, ax=axes, shrink=0.85, extend="max" if over else "neither")
+        fixed = f", scale fixed at {vmax_mpa:.3g}" if vmax_mpa is not None else ""
+        colourbar.set_label("contact pressure (MPa)" + fixed)
+    _map_frame(axes, xy, side)
+    axes.set_title(
+        title if title is not None else map_title(result, case, reference),
+        fontsize=10,
+        parse_math=False,  # a label is the client's text, drawn as written ("$" is no mathtext)
+    )
+    return mesh
+
+
+def _map_frame(axes, xy: FloatArray, side: str) -> None:
+    """A map's square frame, its axes' directions named for the side, and its legend."""
     extent = float(np.abs(xy).max()) * 1.08
     axes.set_xlim(-extent, extent)
     axes.set_ylim(-extent, extent)
@@ -159,13 +191,6 @@ def pressure_map_png(
         frameon=False,
         fontsize=8,
     )  # fmt: skip
-    axes.set_title(
-        map_title(result, case, reference),
-        fontsize=10,
-        parse_math=False,  # a label is the client's text, drawn as written ("$" is no mathtext)
-    )
-    figure.tight_layout()
-    return _png(figure)
 
 
 def cross_check_png(result: dict, reference: str | None = None) -> bytes:
@@ -225,8 +250,7 @@ def cross_check_png(result: dict, reference: str | None = None) -> bytes:
 
 def map_title(result: dict, case: dict, reference: str | None = None) -> str:
     """ "right hip · normal walking 19% · patient REF" over "contact 67.5 % of 3626 mm²"."""
-    activity = result["loads"].get("activity")
-    what = case["label"] if activity is None else case["label"].replace(activity, activity.replace("_", " "), 1)
+    what = labels.case_label(case["label"]) if result["loads"].get("activity") else case["label"]
     head = f"{result['geometry']['side']} hip · {what}" + (f" · patient {reference}" if reference else "")
     return f"{head}\ncontact {case['contact_area_percent']:.1f} % of {result['geometry']['articular_area_mm2']:.0f} mm²"
 
@@ -240,7 +264,7 @@ def _name_regions(axes, xy: FloatArray, faces: NDArray[np.intp], result: dict) -
         mine = regions == name
         where = (areas[mine] @ centres[mine]) / areas[mine].sum()
         axes.annotate(
-            name.replace("_", " "),
+            labels.label(name),
             where,
             ha="center",
             va="center",
@@ -394,8 +418,17 @@ INFEASIBLE = "infeasible (outside a bound, or not converged)"
 def study_png(result: dict) -> bytes:
     """PNG of a study's objective (or, without one, the peak pressure) over its grid: a
     heat map over the first two axes, or a line over a single one. Infeasible variants
-    are crossed out, the best is starred. With more than two axes, the others are held
-    at the best variant's values (or their first ones)."""
+    are crossed out, the best is starred, the refined point (where it improved) is a
+    diamond. With more than two axes, the others are held at the best variant's values
+    (or their first ones)."""
+    figure = Figure(figsize=(6.8, 5.0), dpi=110)
+    draw_study(figure, figure.add_subplot(), result)
+    figure.tight_layout()
+    return _png(figure)
+
+
+def draw_study(figure: Figure, axes, result: dict) -> None:
+    """A study's grid on ``axes`` (``study_png``)."""
     objective = result["objective"]
     metric = (objective["minimise"] or objective["maximise"]) if objective else "peak_pressure_mpa"
     axes_in = result["axes"]
@@ -413,8 +446,6 @@ def study_png(result: dict) -> bytes:
         feasible=np.array([v["feasible"] for _, v in shown], dtype=bool),
         best=next((k for k, (index, _) in enumerate(shown) if best and index == best["variant"]), None),
     )
-    figure = Figure(figsize=(6.8, 5.0), dpi=110)
-    axes = figure.add_subplot()
     refined = result.get("refined")
     if refined is not None and not refined["improved"]:
         refined = None  # it found nothing better than the grid's best: nothing to mark
@@ -423,8 +454,6 @@ def study_png(result: dict) -> bytes:
     else:
         _study_map(figure, axes, grid, (axes_in[0]["path"], axes_in[1]["path"]), metric, refined)
     axes.set_title(_study_title(objective, metric, axes_in, held), fontsize=9, parse_math=False)
-    figure.tight_layout()
-    return _png(figure)
 
 
 @dataclass(frozen=True)
@@ -464,8 +493,8 @@ def _study_line(axes, grid: _StudyGrid, path: str, metric: str, refined: dict | 
         _star(axes, grid.first[grid.best], grid.value[grid.best])
     if refined is not None:
         _refined_mark(axes, refined["values"][0], refined["value"], refined["value"])
-    axes.set_xlabel(path)
-    axes.set_ylabel(metric)
+    axes.set_xlabel(labels.titled(path))
+    axes.set_ylabel(labels.titled(metric))
     axes.grid(alpha=0.3)
     axes.legend(fontsize=8)
 
@@ -479,7 +508,7 @@ def _study_map(figure, axes, grid: _StudyGrid, paths: tuple[str, str], metric: s
     cells = np.full((len(ys), len(xs)), np.nan)
     cells[np.searchsorted(ys, second), np.searchsorted(xs, first)] = grid.value
     image = axes.pcolormesh(_edges(xs), _edges(ys), cells, cmap=grid_colours(), shading="flat")
-    figure.colorbar(image, ax=axes, shrink=0.85).set_label(metric)
+    figure.colorbar(image, ax=axes, shrink=0.85).set_label(labels.titled(metric))
     outline = [patheffects.withStroke(linewidth=3.5, foreground="black")]
     axes.plot(
         first[~grid.feasible],
@@ -508,24 +537,34 @@ def _study_map(figure, axes, grid: _StudyGrid, paths: tuple[str, str], metric: s
         _star(axes, first[grid.best], second[grid.best])
     if refined is not None:
         _refined_mark(axes, refined["values"][0], refined["values"][1], refined["value"])
-    axes.set_xlabel(paths[0])
-    axes.set_ylabel(paths[1])
+    axes.set_xlabel(labels.titled(paths[0]))
+    axes.set_ylabel(labels.titled(paths[1]))
     axes.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3, frameon=False)
 
 
 def _study_title(objective: dict | None, metric: str, axes_in: list[dict], held: list[float]) -> str:
     """What is optimised subject to what, and the values the further axes are held at."""
     goal = ("minimise" if objective["minimise"] else "maximise") if objective else "no objective: shown"
-    bounds = [
-        (f"{b['min']:g} ≤ " if b["min"] is not None else "")
-        + b["metric"]
-        + (f" ≤ {b['max']:g}" if b["max"] is not None else "")
-        for b in (objective["subject_to"] if objective else [])
-    ]
-    title = f"{goal} {metric}" + (f" subject to {', '.join(bounds)}" if bounds else "")
+    bounds = bounds_text(objective) if objective else ""
+    title = f"{goal} {labels.label(metric)}" + (f" subject to {bounds}" if bounds else "")
     if len(axes_in) > 2:
-        title += "\n(" + ", ".join(f"{a['path']} = {held[i]:g}" for i, a in enumerate(axes_in) if i >= 2) + ")"
+        title += (
+            "\n("
+            + ", ".join(f"{labels.titled(a['path'])} = {held[i]:g}" for i, a in enumerate(axes_in) if i >= 2)
+            + ")"
+        )
     return title
+
+
+def bounds_text(objective: dict) -> str:
+    """ "25 ≤ lateral CE angle ≤ 40 °, ..." for an objective's bounds."""
+    return ", ".join(
+        (f"{b['min']:g} ≤ " if b["min"] is not None else "")
+        + labels.label(b["metric"])
+        + (f" ≤ {b['max']:g}" if b["max"] is not None else "")
+        + (f" {labels.unit(b['metric'])}" if labels.unit(b["metric"]) else "")
+        for b in objective["subject_to"]
+    )
 
 
 def _edges(centres: FloatArray) -> FloatArray:

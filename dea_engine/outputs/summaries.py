@@ -3,6 +3,8 @@ and of the activity presets (``dea activities``)."""
 
 from __future__ import annotations
 
+from . import labels
+
 
 def summary_lines(result: dict) -> list[str]:
     """A short human summary of a result."""
@@ -49,7 +51,7 @@ def hip_summary_lines(result: dict) -> list[str]:
             lines.append(f"case {case['label']!r}: {case['status']}: {case['message']}")
             continue
         lines.append(
-            f"case {case['label']!r}: peak {case['peak_pressure_mpa']:.3f} MPa ({case['peak_region']}), "
+            f"case {case['label']!r}: peak {case['peak_pressure_mpa']:.3f} MPa ({labels.label(case['peak_region'])}), "
             f"contact {case['contact_area_percent']:.1f} %, mean {case['mean_pressure_mpa']:.3f} MPa, "
             f"balance error {case['force_balance_error_n']:.2g} N, {case['iterations']} iterations"
         )
@@ -58,7 +60,8 @@ def hip_summary_lines(result: dict) -> list[str]:
         cycle = f" at {s['cycle_percent']:g} % of the cycle" if s["cycle_percent"] is not None else ""
         force = f", contact force {s['contact_force_percent_bw']:.0f} %BW" if s["contact_force_percent_bw"] else ""
         lines.append(
-            f"summary: peak {s['peak_pressure_mpa']:.3f} MPa ({s['peak_region']}) in {s['peak_case']!r}"
+            f"summary: peak {s['peak_pressure_mpa']:.3f} MPa ({labels.label(s['peak_region'])}) "
+            f"in {labels.case_label(s['peak_case'])!r}"
             f"{cycle}, contact area {s['contact_area_percent']:.1f} %{force}; "
             f"{s['cases_converged']} of {s['cases']} cases converged"
         )
@@ -129,15 +132,19 @@ def study_summary_lines(result: dict) -> list[str]:
     metric = (objective["minimise"] or objective["maximise"]) if objective else "peak_pressure_mpa"
     bounded = [b["metric"] for b in objective["subject_to"]] if objective else []
     columns = [metric, *(m for m in dict.fromkeys(bounded) if m != metric)]
-    names = [a["path"].rsplit(".", 1)[-1] for a in result["axes"]]
-    lines = ["  ".join(f"{n:>14}" for n in names) + "  " + "  ".join(f"{c:>22}" for c in columns) + "  feasible"]
+    names = [labels.titled(a["path"]) for a in result["axes"]]
+    widths = [max(14, len(n)) for n in names] + [max(22, len(labels.titled(c))) for c in columns]
+    header = [*names, *(labels.titled(c) for c in columns)]
+    lines = ["  ".join(f"{h:>{w}}" for h, w in zip(header, widths, strict=True)) + "  feasible"]
     best = result["best"]["variant"] if result["best"] else None
-    lines += [_variant_line(v, columns, k == best) for k, v in enumerate(result["variants"])]
+    lines += [_variant_line(v, columns, k == best, widths) for k, v in enumerate(result["variants"])]
     s = result["summary"]
     lines.append(f"{s['variants']} variants, {s['converged']} converged, {s['feasible']} feasible")
     if result["best"] is not None:
         values = ", ".join(f"{n} = {x:g}" for n, x in zip(names, result["best"]["values"], strict=True))
-        lines.append(f"best: {values}: {metric} {s['best_value']:.4g} (baseline {s['baseline_value']:.4g})")
+        lines.append(
+            f"best: {values}: {labels.titled(metric)} {s['best_value']:.4g} (baseline {s['baseline_value']:.4g})"
+        )
     elif objective is not None:
         lines.append("best: none (no variant is feasible)")
     if result["refined"] is not None:
@@ -145,16 +152,13 @@ def study_summary_lines(result: dict) -> list[str]:
     return lines
 
 
-def _variant_line(variant: dict, columns: list[str], best: bool) -> str:
-    """One row of the table: the values, each column's figure, feasible, best, status."""
-    figures = []
-    for column in columns:
-        figure = _figure(variant, column)
-        figures.append(f"{'n/a' if figure is None else format(figure, '.4g'):>22}")
+def _variant_line(variant: dict, columns: list[str], best: bool, widths: list[int]) -> str:
+    """One row of the table: the values, each column's figure, feasible, best, status;
+    each in its column's width (``widths``: the axes', then the columns')."""
+    figures = [_figure(variant, column) for column in columns]
+    cells = [format(x, "g") for x in variant["values"]] + ["n/a" if f is None else format(f, ".4g") for f in figures]
     return (
-        "  ".join(f"{x:>14g}" for x in variant["values"])
-        + "  "
-        + "  ".join(figures)
+        "  ".join(f"{cell:>{width}}" for cell, width in zip(cells, widths, strict=True))
         + f"  {'yes' if variant['feasible'] else 'no'}"
         + ("  <- best" if best else "")
         + ("" if variant["status"] == "converged" else f"  ({variant['status']})")
@@ -163,7 +167,7 @@ def _variant_line(variant: dict, columns: list[str], best: bool) -> str:
 
 def _refined_line(refined: dict, names: list[str], metric: str) -> str:
     values = ", ".join(f"{n} = {x:.3g}" for n, x in zip(names, refined["values"], strict=True))
-    found = f"{metric} {refined['value']:.4g}" if refined["value"] is not None else "nothing feasible"
+    found = f"{labels.titled(metric)} {refined['value']:.4g}" if refined["value"] is not None else "nothing feasible"
     verdict = "better than the grid's best" if refined["improved"] else "no better than the grid's best"
     return f"refined ({refined['evaluations']} solves): {values}: {found}, {verdict}"
 

@@ -35,7 +35,15 @@ from service.core.migrate import head_revision
 from service.core.settings import Settings, get_settings
 
 #: Paths whose work is heavy whatever their body (``HeavyWork``).
-HEAVY_SUFFIXES = ("/v1/geometry/preview", "/result.png", "/result.glb", "/result.frames", "/result.vtp")
+HEAVY_SUFFIXES = (
+    "/v1/geometry/preview",
+    "/result.png",
+    "/result.glb",
+    "/result.frames",
+    "/result.vtp",
+    "/result.pdf",
+    "/result.head.png",
+)
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:

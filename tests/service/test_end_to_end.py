@@ -17,6 +17,7 @@ import pytest
 from dea_engine import run
 from dea_engine.outputs.views import view
 from tests.service.conftest import POSTGRES_URL, assert_results_close, reset_postgres
+from tests.test_report import _text as _pdf_text
 
 ROOT = Path(__file__).resolve().parents[2]
 HIP = json.loads((ROOT / "examples" / "typical_hip_radiograph.json").read_text())
@@ -147,7 +148,7 @@ def test_the_viewers_frames_and_the_vtk_file_of_a_live_job(server):
     assert httpx.get(f"{server}/v1/jobs/{study['id']}/result.frames", params={"variant": "best"}).status_code == 409
 
 
-def test_a_study_through_the_live_service(server):
+def test_a_study_through_the_live_service(server, tmp_path):
     """A hip_study as a job: its progress counts variants from the start, its result is
     the engine's, and its pictures are the grid and, by ``variant``, its members' maps."""
     response = httpx.post(f"{server}/v1/jobs", json=STUDY)
@@ -174,6 +175,14 @@ def test_a_study_through_the_live_service(server):
         assert png.status_code == 200 and png.content[:8] == b"\x89PNG\r\n\x1a\n", (variant, png.text[:200])
         pictures[variant] = png.content
     assert len(set(pictures.values())) == 4  # four different pictures
+    # The report for the patient's file (issue 26): a PDF whose text names the plan.
+    report = httpx.get(f"{server}/v1/jobs/{job['id']}/result.pdf")
+    assert report.status_code == 200 and report.headers["content-type"] == "application/pdf"
+    assert report.content[:5] == b"%PDF-" and report.headers["content-disposition"].startswith("inline")
+    text = _pdf_text(report.content, tmp_path)
+    assert "Hip contact pressure: before and after" in text and "minimise peak pressure (MPa)" in text, text[:500]
+    assert "peak pressure (MPa) " + " ".join(f"{result[m]['summary']['peak_pressure_mpa']:.2f}" for m in (
+        "baseline", "best_result", "refined_result")) in text  # fmt: skip
     # One colour scale for before and after (issue 26); none on the grid, which maps no pressure.
     png = f"{server}/v1/jobs/{job['id']}/result.png"
     scaled = httpx.get(png, params={"variant": "baseline", "scale_max_mpa": 2.5})

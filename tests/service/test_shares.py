@@ -153,13 +153,15 @@ def test_a_live_share_reads_the_result_and_pictures_and_its_token_is_never_logge
         png = httpx.get(f"{server.base}/v1/jobs/{job}/result.png", headers=reader)
         assert png.status_code == 200 and png.content[:8] == b"\x89PNG\r\n\x1a\n"
         assert httpx.get(f"{server.base}/v1/jobs/{job}/result.frames", headers=reader).status_code == 200
+        report = httpx.get(f"{server.base}/v1/jobs/{job}/result.pdf", headers=reader)  # for the surgeon's file
+        assert report.status_code == 200 and report.content[:5] == b"%PDF-"
         assert httpx.post(f"{server.base}/v1/jobs", json=HIP, headers=reader).status_code == 403
     finally:
         server.stop()
     log = server.log_path.read_text()
     assert share["token"] not in log and share["token"][4:20] not in log
     assert re.search(rf"share {share['id']} of job {job} made by planning-frontend", log), log[-2000:]
-    assert len(re.findall(rf"share {share['id']} read GET /v1/jobs/{job}", log)) >= 3
+    assert len(re.findall(rf"share {share['id']} read GET /v1/jobs/{job}", log)) >= 4
     assert f"share {share['id']} refused: POST /v1/jobs" in log
 
 

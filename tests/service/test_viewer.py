@@ -93,11 +93,12 @@ def test_one_job_draws_its_cycle_on_the_joint(browser, keyless, tmp_path):
     watched.open(f"/viewer/?job={hip}")
     page = watched.page
     stage = page.locator(".stage").first
-    page.locator(".toggle input").first.uncheck()  # the head's wireframe off: the surface alone
+    toggle = page.locator(".toggle input").first
+    assert not toggle.is_checked()  # the head's wireframe is off by default (issue 26): the surface alone
     picture = _pixels(stage.screenshot())
     assert (np.abs(picture - 255).sum(axis=-1) > 30).mean() > 0.15, "the canvas is (nearly) blank"
     # The peak frame is shown first; at the peak marker the surface has the colour bar's top colour.
-    assert "normal_walking 19% (frame 20 of 101)" in page.locator("#frame-label").inner_text()
+    assert "normal walking 19% (frame 20 of 101)" in page.locator("#frame-label").inner_text()
     # Read from the framebuffer and the bar's canvas (what was drawn, not what HTML lies over it).
     at_peak = page.evaluate(
         "() => { const v = window.deaViewer.views[0]; const p = v.peakOnScreen(); return v.pixelAt(p.x, p.y); }"
@@ -112,7 +113,12 @@ def test_one_job_draws_its_cycle_on_the_joint(browser, keyless, tmp_path):
     labels = page.locator(".region-label").all_inner_texts()
     assert sorted(labels) == ["anterior horn", "lateral roof", "medial roof", "posterior horn"]
     facts = page.locator(".facts").inner_text()
-    assert "PAO-0042" in facts and "normal_walking" in facts and "750 N" in facts and "35.2°" in facts
+    assert "PAO-0042" in facts and "normal walking" in facts and "750 N" in facts and "35.2°" in facts
+    assert "_" not in facts.replace("PAO-0042", ""), facts  # names people read, no API names
+    # The cycle plot has ticks on both value axes and on the cycle (issue 26).
+    ticks = json.loads(page.locator("#cycle").get_attribute("data-ticks"))
+    assert ticks["bottom"] == [0, 20, 40, 60, 80, 100] and ticks["right"] == [0, 20, 40, 60, 80, 100]
+    assert len(ticks["left"]) >= 3 and ticks["left"][0] == 0
     # The slider moves the frame label, the plot's cursor and the picture.
     cursor = page.locator("#cycle").get_attribute("data-cursor-x")
     page.locator("#frame").fill("60")
@@ -163,8 +169,7 @@ def test_a_cross_checked_job_shows_the_fe_beside_the_dea_on_one_scale(browser, k
     assert page.evaluate("() => window.deaViewer.views.map((v) => v.vmax)")[:2] == pytest.approx([vmax, vmax], rel=1e-6)
     # At the FE's peak the FE panel shows the bar's top colour (its peak is the larger here).
     assert fe["peak_pressure_mpa"] > result["summary"]["peak_pressure_mpa"]
-    for toggle in page.locator(".toggle input").all():
-        toggle.uncheck()  # the heads' wireframes off: the surfaces alone
+    assert not any(t.is_checked() for t in page.locator(".toggle input").all())  # wireframes off: surfaces alone
     at_peak = page.evaluate(
         "() => { const v = window.deaViewer.views[1]; const p = v.peakOnScreen(); return v.pixelAt(p.x, p.y); }"
     )
@@ -211,13 +216,44 @@ def test_a_study_shows_its_grid_and_its_baseline_best_and_refined_together(brows
     watched.check()
 
 
+def test_a_three_axis_study_has_a_selector_for_its_third_axis(browser, keyless):
+    """Issue 26: a grid of three axes showed one fixed slice; a selector now picks the
+    third axis's value, and the grid's cells are then that slice's variants."""
+    server, _, _ = keyless
+    three = json.loads(json.dumps(STUDY))
+    three["objective"]["refine"] = False
+    three["vary"] = [*three["vary"], {"path": "geometry.correction.anteversion_deg", "values": [0, 10]}]
+    job = wait_for(server.base, httpx.post(f"{server.base}/v1/jobs", json=three).json()["id"], timeout=120.0)
+    result = httpx.get(f"{server.base}/v1/jobs/{job['id']}/result").json()
+    watched = Watched(browser, server.base)
+    watched.open(f"/viewer/?job={job['id']}")
+    page = watched.page
+    selector = page.locator("#slice-2")
+    held = result["best"]["values"][2]
+    assert selector.input_value() == f"{held:g}"
+    assert "anteversion correction (°)" in page.locator("#slicers").inner_text()
+
+    def slice_shown() -> set[float]:
+        cells = page.evaluate("() => document.getElementById('grid').cells")
+        return {result["variants"][c["k"]]["values"][2] for c in cells}
+
+    assert slice_shown() == {held} and len(page.evaluate("() => document.getElementById('grid').cells")) == 6
+    other = 10 if held == 0 else 0
+    selector.select_option(str(other))
+    assert slice_shown() == {other}
+    watched.check()
+
+
 def test_the_job_list_is_newest_first(browser, keyless):
     server, hip, study = keyless
     watched = Watched(browser, server.base)
     watched.open("/viewer/")
     rows = watched.page.locator("#jobs tr[data-job]")
     ids = [rows.nth(k).get_attribute("data-job") for k in range(rows.count())]
-    assert ids[:2] == [study, hip]
+    # newest first: the fixture made the hip, then the study (other tests may add later jobs)
+    assert ids.index(study) < ids.index(hip) < ids.index(server.twin)
+    created = {j["id"]: j["created_at"] for j in httpx.get(f"{server.base}/v1/jobs").json()["items"]}
+    assert [created[i] for i in ids] == sorted(created.values(), reverse=True)
     assert "succeeded" in watched.page.locator("#jobs").inner_text()
     watched.check()
 

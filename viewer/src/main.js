@@ -1,6 +1,7 @@
 // The viewer: /viewer/ lists the client's jobs, /viewer/?job=ID shows one job or study.
 import { NeedsKey, api, shareToken, storeKey, storedKey } from "./api.js";
 import { drawColourBar, drawDifferenceBar } from "./colours.js";
+import { caseLabel, label as labelOf } from "./labels.js";
 import { CyclePlot } from "./plot.js";
 import { HeadView, SurfaceView } from "./surface.js";
 import { showStudy } from "./study.js";
@@ -88,7 +89,7 @@ export function frameControls(header, onFrame) {
   let timer = null;
   const go = (k) => {
     slider.value = String(k);
-    label.textContent = `${header.labels[k]} (frame ${k + 1} of ${count})`;
+    label.textContent = `${caseLabel(header.labels[k])} (frame ${k + 1} of ${count})`;
     onFrame(k);
   };
   slider.addEventListener("input", () => go(Number(slider.value)));
@@ -112,10 +113,10 @@ function facts(header, patientRef) {
   const i = g.indices || {};
   const rows = [
     ["side", g.side],
-    ["activity", l.activity || "explicit cases"],
+    ["activity", l.activity ? labelOf(l.activity) : "explicit cases"],
     ["body weight", l.body_weight_n ? `${l.body_weight_n} N` : "n/a"],
     ["patient ref", patientRef || "none"],
-    ["peak pressure", `${fixed(s.peak_pressure_mpa)} MPa (${s.peak_region || "n/a"}, ${s.peak_case || "n/a"})`],
+    ["peak pressure", `${fixed(s.peak_pressure_mpa)} MPa (${s.peak_region ? labelOf(s.peak_region) : "n/a"}, ${s.peak_case ? caseLabel(s.peak_case) : "n/a"})`],
     ["mean pressure", `${fixed(s.mean_pressure_mpa)} MPa`],
     ["contact area", `${fixed(s.contact_area_mm2, 0)} mm² (${fixed(s.contact_area_percent, 1)} %)`],
     ["peak exposure", `${fixed(s.peak_exposure_mpa_s, 3)} MPa·s`],
@@ -141,7 +142,7 @@ function facts(header, patientRef) {
 export function surfacePanel(frames, title, mode = "pressure") {
   const stage = element("div", { class: "stage" });
   const bar = element("canvas", { class: "colour-bar", width: "110", height: "360" });
-  const head = element("input", { type: "checkbox", checked: "" });
+  const head = element("input", { type: "checkbox" }); // the head's wireframe: off by default
   const panel = element(
     "section",
     { class: "panel" },
@@ -177,7 +178,7 @@ async function showJob(id) {
   }
   const frames = await api.frames(id);
   const { header } = frames;
-  const surface = surfacePanel(frames, `${header.geometry.side} hip, ${header.loads.activity || "cases"}`);
+  const surface = surfacePanel(frames, `${header.geometry.side} hip, ${header.loads.activity ? labelOf(header.loads.activity) : "cases"}`);
   const plot = element("canvas", { id: "cycle", width: "640", height: "220" });
   let view = null;
   let cycle = null;

@@ -3,6 +3,7 @@
 // refined side by side on one colour scale, animated together.
 import { api } from "./api.js";
 import { colourOf, drawColourBar } from "./colours.js";
+import { label, titled } from "./labels.js";
 import { CyclePlot } from "./plot.js";
 
 function metricOf(result) {
@@ -25,7 +26,8 @@ function fractionalIndex(values, value) {
   return values.length - 1;
 }
 
-function drawGrid(canvas, result, selected) {
+// ``held``: the values of the axes beyond the first two that the grid shows a slice at.
+function drawGrid(canvas, result, selected, held) {
   const g = canvas.getContext("2d");
   const { width, height } = canvas;
   g.clearRect(0, 0, width, height);
@@ -33,7 +35,6 @@ function drawGrid(canvas, result, selected) {
   const axes = result.axes;
   const xs = axes[0].values;
   const ys = axes.length > 1 ? axes[1].values : [0];
-  const held = result.best ? result.best.values : axes.map((a) => a.values[0]);
   const shown = result.variants
     .map((v, k) => ({ v, k }))
     .filter(({ v }) => v.values.slice(2).every((x, i) => x === held[i + 2]));
@@ -101,14 +102,14 @@ function drawGrid(canvas, result, selected) {
   g.fillStyle = "#222";
   g.font = "12px sans-serif";
   xs.forEach((x, i) => g.fillText(String(x), left + i * cw + cw / 2 - 6, height - 30));
-  g.fillText(axes[0].path, left, height - 10);
+  g.fillText(titled(axes[0].path), left, height - 10);
   if (axes.length > 1) {
     ys.forEach((y, j) => g.fillText(String(y), 34, top + (ys.length - 1 - j) * ch + ch / 2));
     g.save();
     g.translate(12, top + (ys.length * ch) / 2);
     g.rotate(-Math.PI / 2);
     g.textAlign = "center";
-    g.fillText(axes[1].path, 0, 0);
+    g.fillText(titled(axes[1].path), 0, 0);
     g.restore();
   }
   // The colour legend: the metric from its lowest to its highest value on the grid.
@@ -121,10 +122,10 @@ function drawGrid(canvas, result, selected) {
   g.fillStyle = "#222";
   g.font = "11px sans-serif";
   g.fillText(lo.toPrecision(3), legend - 34, height - 13);
-  g.fillText(`${hi.toPrecision(3)} ${metric}`, legend + 104, height - 13);
+  g.fillText(`${hi.toPrecision(3)} ${titled(metric)}`, legend + 104, height - 13);
   if (axes.length > 2) {
-    const heldText = axes.slice(2).map((a, i) => `${a.path.split(".").pop()} = ${held[i + 2]}`).join(", ");
-    g.fillText(`other axes held at ${heldText}`, left, 12);
+    const heldText = axes.slice(2).map((a, i) => `${titled(a.path)} = ${held[i + 2]}`).join(", ");
+    g.fillText(`a slice at ${heldText}`, left, 12);
   }
   canvas.cells = cells;
   return cells;
@@ -134,7 +135,7 @@ function drawGrid(canvas, result, selected) {
 function refinedText(result) {
   const r = result.refined;
   if (!r) return "";
-  const names = result.axes.map((a) => a.path.split(".").pop());
+  const names = result.axes.map((a) => label(a.path));
   const at = names.map((n, i) => `${n} ${r.values[i].toFixed(1)}`).join(", ");
   return r.improved
     ? `, refined ${r.value.toPrecision(4)} at ${at} (${r.evaluations} solves: ${r.search_message})`
@@ -147,15 +148,29 @@ export async function showStudy(app, job, ui) {
   const metric = metricOf(result);
   const grid = element("canvas", { id: "grid", width: "700", height: "380" });
   const details = element("div", { id: "variant" });
+  // The slice of a grid of more than two axes: the best's values, changed by a selector each.
+  const held = result.best ? [...result.best.values] : result.axes.map((a) => a.values[0]);
+  let selected = result.best ? result.best.variant : 0;
+  const slicers = result.axes.slice(2).map((axis, i) => {
+    const choice = element("select", { id: `slice-${i + 2}`, "aria-label": titled(axis.path) });
+    for (const value of axis.values) choice.append(element("option", { value: String(value), text: String(value) }));
+    choice.value = String(held[i + 2]);
+    choice.addEventListener("change", () => {
+      held[i + 2] = Number(choice.value);
+      drawGrid(grid, result, selected, held);
+    });
+    return element("label", { class: "slice" }, `${titled(axis.path)}: `, choice);
+  });
   const select = (k) => {
+    selected = k;
     const v = result.variants[k];
-    drawGrid(grid, result, k);
-    const names = result.axes.map((a) => a.path.split(".").pop());
+    drawGrid(grid, result, k, held);
+    const names = result.axes.map((a) => label(a.path));
     details.replaceChildren(
       element("h3", { text: `variant ${k}: ${names.map((n, i) => `${n} = ${v.values[i]}`).join(", ")}` }),
       element("p", { text: `${v.status}, ${v.feasible ? "feasible" : `infeasible: ${v.violations.join("; ")}`}` }),
       element("p", {
-        text: `${metric} ${figure(v, metric)?.toPrecision(4) ?? "n/a"}; peak ${v.summary.peak_pressure_mpa?.toFixed(2) ?? "n/a"} MPa, `
+        text: `${titled(metric)} ${figure(v, metric)?.toPrecision(4) ?? "n/a"}; peak ${v.summary.peak_pressure_mpa?.toFixed(2) ?? "n/a"} MPa, `
           + `contact ${v.summary.contact_area_mm2?.toFixed(0) ?? "n/a"} mm², lateral CE ${v.indices.lateral_ce_deg?.toFixed(1) ?? "n/a"}°`,
       }),
     );
@@ -172,9 +187,10 @@ export async function showStudy(app, job, ui) {
   const head = [
     element("p", { class: "back" }, element("a", { href: "./", text: "← jobs" })),
     element("h1", { text: `Study ${job.id.slice(0, 12)}` }),
+    ...(slicers.length ? [element("p", { id: "slicers" }, ...slicers)] : []),
     element("p", {
       id: "study-figures",
-      text: `${summary.variants} variants, ${summary.feasible} feasible; ${metric}: baseline ${summary.baseline_value?.toPrecision(4) ?? "n/a"}, best ${summary.best_value?.toPrecision(4) ?? "n/a"}${refinedText(result)}`,
+      text: `${summary.variants} variants, ${summary.feasible} feasible; ${titled(metric)}: baseline ${summary.baseline_value?.toPrecision(4) ?? "n/a"}, best ${summary.best_value?.toPrecision(4) ?? "n/a"}${refinedText(result)}`,
     }),
   ];
   const members = [["baseline", "baseline"]];

@@ -4,6 +4,7 @@
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { colourOf, differenceColourOf } from "./colours.js";
+import { label } from "./labels.js";
 
 // What every 3D view shares: an unlit WebGL canvas whose pixels are the colour bar's
 // bytes, a white scene, a camera for a joint of this radius, orbit controls, resizing,
@@ -127,6 +128,7 @@ export class SurfaceView extends View {
   _head() {
     const sphere = new THREE.WireframeGeometry(new THREE.SphereGeometry(this.radius * 0.98, 18, 12));
     this.head = new THREE.LineSegments(sphere, new THREE.LineBasicMaterial({ color: 0xd2d2d2 }));
+    this.head.visible = false; // off by default: the surface alone; a toggle shows it
     this.scene.add(this.head);
   }
 
@@ -153,7 +155,7 @@ export class SurfaceView extends View {
       const direction = new THREE.Vector3(...sums[k]);
       const div = document.createElement("div");
       div.className = "region-label";
-      div.textContent = name.replace("_", " ");
+      div.textContent = label(name);
       this.container.appendChild(div);
       return { div, point: direction.lengthSq() > 0 ? direction.normalize().multiplyScalar(this.radius) : null };
     });

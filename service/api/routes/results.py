@@ -185,6 +185,21 @@ def get_result_frames(
 
 
 @router.get(
+    "/result.pdf",
+    response_class=Response,
+    responses=ERRORS | {200: _binary("application/pdf", "the report for the patient's file"), 409: NOT_DRAWN},
+)
+def get_result_pdf(job_id: str, client_id: ClientDep, database: DatabaseDep, settings: SettingsDep) -> Response:
+    """The job's report for the patient's file (A4 pages): the patient reference, side and
+    activity; the maps (a study's before, best and refined on one colour scale); the
+    figures and indices in a table; a study's objective and bounds; the range of motion;
+    the model's assumptions and its error against FE where a cross-check ran; the engine
+    version."""
+    disposition = {"Content-Disposition": f'inline; filename="{job_id}.pdf"'}
+    return _rendered(database, settings, job_id, client_id, "pdf", headers=disposition)
+
+
+@router.get(
     "/result.vtp",
     response_class=Response,
     responses=ERRORS | {200: _binary("application/vnd.vtk+xml", "VTK XML PolyData"), 409: NOT_DRAWN},
@@ -228,7 +243,9 @@ def _rendered(
 
     with database.reading() as s:
         blob = jobs.result_blob(s, job_id, client_id)
-        reference = jobs.get(s, job_id, client_id).patient_ref
+        job = jobs.get(s, job_id, client_id)
+        reference = job.patient_ref
+        request = unpack(job.request_gz) if fmt == "pdf" else None  # what the report says was assumed
     result = unpack(blob)
     drawn = outputs.subject(result, fmt, variant=options.get("variant"), compare=options.get("compare"))
     elements = len(drawn["mesh"]["faces"]) if "mesh" in drawn else 0
@@ -237,6 +254,8 @@ def _rendered(
             f"this result has {elements} elements; the service draws at most {settings.max_picture_elements} "
             "(DEA_MAX_PICTURE_ELEMENTS): fetch the result and draw it with `dea solve --png`"
         )
+    if request is not None:
+        options["request"] = request
     content = outputs.render(result, fmt, reference=reference, **options)
     return spooled(content, outputs.MEDIA_TYPES[fmt], headers)
 
