@@ -324,6 +324,9 @@ class StudyVariant(ResultModel):
     feasible: bool = Field(description="converged, with the objective's metric and every bound met")
     violations: list[str] = Field(description="why it is not feasible")
     message: str | None = Field(description="for a variant without an equilibrium in some case: which, and why")
+    warnings: list[str] = Field(
+        default_factory=list, description="the variant's geometry warnings (its summary carries the result's)"
+    )
 
 
 class StudyBest(ResultModel):

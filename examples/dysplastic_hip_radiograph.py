@@ -13,9 +13,12 @@ the shallow, anteriorly deficient socket of developmental dysplasia:
 
 ``pao_plan.json`` is a periacetabular osteotomy planned on it: a ``hip_study`` over
 lateral × anterior correction (0–30° by 5°, 0–15° by 5°), minimising the peak
-pressure of the normal-walking cycle under a lateral CE of 25–40° (the normal range)
-and an anterior coverage of at most 65° (more risks anterior over-coverage and
-impingement; the typical normal hip has 58.8°).
+pressure of the normal-walking cycle under a lateral CE of 25–40° (the normal range),
+an anterior coverage of at most 65° (more risks anterior over-coverage and
+impingement; the typical normal hip has 58.8°) and a posterior sector angle (PASA) of
+at least 90°: an anterior rotation takes posterior cover away, and Anda et al. (1991)
+read a PASA of 90° or less as posterior undercoverage (normal 105 ± 8°; Mechlenburg et
+al. 2019, Acta Radiol 60:895, measured 94 ± 7° in 170 asymptomatic hips).
 
 ``pao_rom_plan.json`` plans the same osteotomy with no coverage bound at all: over lateral
 × anterior correction (0–50° by 10°, 0–30° by 10°) it keeps only an impingement-free
@@ -68,6 +71,7 @@ def pao_plan() -> dict:
             "subject_to": [
                 {"metric": "lateral_ce_deg", "min": 25, "max": 40},
                 {"metric": "anterior_coverage_deg", "max": 65},
+                {"metric": "posterior_sector_deg", "min": 90},
             ],
         },
     }

@@ -140,7 +140,7 @@ def test_refinement_searches_within_the_grid_bounds_and_reports_honestly():
         assert refined["summary"] == alone["summary"]
     else:
         assert result["refined_result"] is None
-    # On this plan it does improve (measured: 25/10 on the grid -> about 26/9).
+    # On this plan it does improve (measured: 25/0 on the grid, 1.742 MPa -> 27.9/0, 1.661 MPa).
     assert refined["improved"]
 
 
@@ -382,3 +382,41 @@ def test_a_study_resumed_from_its_checkpoint_gives_the_result_of_a_run_from_the_
         _strip_version(fresh)
     )
     assert len(solves) - 1 >= 6
+
+
+def test_a_bound_on_an_index_no_axis_can_change_is_refused():
+    """Issue 26: a correction turns the socket about the head's centre, so the head's
+    coverage cannot change under it; a bound on it made every variant infeasible, silently.
+    Decided: refused at the door, the bound named (a bound on what the axes can change
+    passes)."""
+    plan = copy.deepcopy(PLAN)
+    plan["objective"]["subject_to"] = [
+        {"metric": "lateral_ce_deg", "min": 25},
+        {"metric": "head_coverage_percent", "min": 80},
+        {"metric": "head_sphericity_mm", "max": 0.5},
+    ]
+    problems = _refused(plan)
+    assert [p.field for p in problems] == ["objective.subject_to[1].metric", "objective.subject_to[2].metric"]
+    assert "no axis of this study can change head_coverage_percent" in problems[0].message
+    # Over the body weight alone, no coverage index or range of motion can change either.
+    plan = copy.deepcopy(PLAN)
+    plan["vary"] = [{"path": "loads.body_weight_n", "values": [600, 900]}]
+    plan["objective"]["subject_to"] = [
+        {"metric": "lateral_ce_deg", "min": 25},
+        {"metric": "flexion_deg", "min": 90},
+        {"metric": "peak_pressure_mpa", "max": 10},
+    ]
+    assert [p.field for p in _refused(plan)] == ["objective.subject_to[0].metric", "objective.subject_to[1].metric"]
+    # The femur's shape changes the range of motion: that bound passes.
+    plan["vary"] = [{"path": "femur.alpha_angle_deg", "values": [42, 60]}]
+    plan["objective"]["subject_to"] = [{"metric": "flexion_deg", "min": 90}]
+    assert validate(plan)["cases"] == 3  # the two variants and the base (which gives no alpha angle)
+
+
+def test_each_variant_keeps_its_warnings():
+    """Issue 26: the per-variant warnings were dropped from ``variants[]``."""
+    plan = peak_plan()
+    result = run(plan)
+    baseline = next(v for v in result["variants"] if v["values"] == [0, 0])
+    assert baseline["warnings"] == result["baseline"]["geometry"]["warnings"]
+    assert any("femur is assumed" in w for w in baseline["warnings"])

@@ -36,7 +36,7 @@ from scipy.optimize import minimize
 from .. import constants, cost
 from ..errors import FieldProblem, InputError
 from ..foundations import foundation_of
-from ..schemas import Correction, HipRequest, HipStudyRequest, Objective, parse
+from ..schemas import INDEX_NAMES, Correction, HipRequest, HipStudyRequest, Objective, parse
 from ..version import __version__
 from . import analysis, femur
 from .analysis import frames_for
@@ -200,9 +200,42 @@ def grid(study: HipStudyRequest) -> list[tuple[float, ...]]:
     return list(itertools.product(*(a.values for a in study.vary)))
 
 
+def index_changes(index: str, path: str) -> bool:
+    """Whether varying ``path`` (a study axis) can change the index ``index``: the head's
+    asphericity only with the head; the head's coverage and the sourcil's roundness not
+    with a correction (it turns the socket about the head's centre, which keeps both);
+    the range of motion with the socket or the femur (not its lesion); the coverage
+    indices with the socket's geometry."""
+    if index == "head_sphericity_mm":
+        return path.startswith("geometry.head")
+    if index == "sourcil_roundness_index_percent":
+        return path.startswith("geometry.sourcil_mm")
+    if index == "head_coverage_percent":
+        return path.startswith("geometry.") and not path.startswith("geometry.correction")
+    if index in femur.MOTIONS:
+        return path.startswith(("geometry.", "femur.")) and not path.startswith("femur.lesion")
+    return path.startswith("geometry.")
+
+
+def _unchangeable(study: HipStudyRequest, objective: Objective) -> list[FieldProblem]:
+    """The bounds on an index that no axis of the study can change (``index_changes``):
+    such a bound leaves every variant feasible, or none, and says nothing about which."""
+    paths = [axis.path for axis in study.vary]
+    return [
+        FieldProblem(
+            f"objective.subject_to[{k}].metric",
+            f"no axis of this study can change {bound.metric} (axes: {', '.join(paths)}): a bound on it "
+            "leaves every variant feasible, or none; bound it in the base request's own terms, or vary what "
+            "changes it",
+        )
+        for k, bound in enumerate(objective.subject_to)
+        if bound.metric in INDEX_NAMES and not any(index_changes(bound.metric, path) for path in paths)
+    ]
+
+
 def check_objective(study: HipStudyRequest) -> None:
-    """Refuse metrics the base request cannot have: exposure needs a cycle, overload a
-    threshold, a lesion's figures a lesion."""
+    """Refuse metrics the base request cannot have (exposure needs a cycle, overload a
+    threshold, a lesion's figures a lesion) and bounds on an index no axis can change."""
     objective = study.objective
     if objective is None:
         return
@@ -218,6 +251,7 @@ def check_objective(study: HipStudyRequest) -> None:
             problems.append(FieldProblem(path, f"{metric} needs base.metrics.threshold_mpa"))
         if metric in LESION_METRICS and (base.femur is None or base.femur.lesion is None):
             problems.append(FieldProblem(path, f"{metric} needs base.femur.lesion"))
+    problems += _unchangeable(study, objective)
     if problems:
         raise InputError(problems)
 
@@ -423,6 +457,7 @@ def entry(values, result: dict, objective: Objective | None) -> dict:
         "feasible": feasible,
         "violations": violations,
         "message": None if status == "converged" else violations[0],
+        "warnings": result["geometry"]["warnings"],
     }
 
 
