@@ -120,6 +120,7 @@ def _bodies_result(model: RbsmModel, u: FloatArray, forces: list[FloatArray]) ->
             "displacement_mm": dofs[:dim].tolist(),
             "rotation_rad": float(dofs[2]) if dim == 2 else dofs[3:].tolist(),
         }
+        entry["reaction_force_n"] = None  # a free body has none
         if model.body_columns[b] is None:
             reaction = np.zeros(dim)
             for face, f in zip(model.interfaces, forces, strict=True):

@@ -15,14 +15,14 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, RootModel
 
-from .schemas import Objective
+from .schemas import ACTIVITY_NAMES, Objective
 
 Status = Literal["converged", "not_converged", "unstable"]
 Region = Literal["lateral_roof", "anterior_horn", "medial_roof", "posterior_horn"]
 
 
 class ResultModel(BaseModel):
-    model_config = ConfigDict(extra="allow")
+    model_config = ConfigDict(extra="forbid", json_schema_serialization_defaults_required=True)
 
 
 # ---------------------------------------------------------------- hip_contact
@@ -77,7 +77,7 @@ class HipGeometryResult(ResultModel):
     pole: list[float] = Field(description="unit vector: the socket's deepest direction")
     region_areas_mm2: dict[str, float]
     correction: CorrectionResult | None = Field(None, description="the virtual osteotomy applied, if any")
-    indices: CoverageIndices | None = None
+    indices: CoverageIndices = Field(description="always present; an index the rim does not give is null")
     warnings: list[str]
 
 
@@ -98,7 +98,9 @@ class HipMesh(ResultModel):
 
 
 class HipLoadsResult(ResultModel):
-    activity: str | None
+    activity: Literal[ACTIVITY_NAMES] | None = Field(  # type: ignore[valid-type]
+        description="the activity the frames are of (null for explicit cases)"
+    )
     body_weight_n: float | None
     posture_assumed: bool = Field(description="true when the posture is the engine's assumed one, not the client's")
     cycle_duration_s: float | None = Field(None, description="one cycle of the activity (s)")

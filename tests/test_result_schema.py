@@ -83,8 +83,10 @@ def _undeclared(value, path: str = "") -> list[str]:
 def test_results_are_what_the_published_models_say(name):
     result = json.loads(json.dumps(run(REQUESTS[name])))
     typed = ContractResult.model_validate(result)
-    # Nothing the engine wrote is left out of the models, nor added by them.
-    assert typed.model_dump(mode="json", exclude_unset=True) == result
+    # Nothing the engine wrote is left out of the models (they are closed: an undeclared
+    # field is refused), and every field they declare is in the result: the published
+    # schema marks them all required (issue 26), so a client may rely on each.
+    assert typed.model_dump(mode="json") == result
     assert _undeclared(typed.root) == [], "fields the models do not declare"
     if name.startswith("study"):
         assert result["refined"]["improved"] in (True, False) and result["best"] is not None

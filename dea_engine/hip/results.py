@@ -180,10 +180,11 @@ def _cases(frames: Frames, solutions: list[Solution], converged: NDArray[np.bool
             if frames.body_weight_n is None
             else float(100.0 * magnitude[k] / frames.body_weight_n),
         }
-        if frames.posture_deg is not None:
-            entry["posture_deg"] = dict(
-                zip(("flexion", "adduction", "rotation"), frames.posture_deg[k].tolist(), strict=True)
-            )
+        entry["posture_deg"] = (  # null for explicit cases, which have no posture
+            None
+            if frames.posture_deg is None
+            else dict(zip(("flexion", "adduction", "rotation"), frames.posture_deg[k].tolist(), strict=True))
+        )
         if converged[k]:
             entry |= {name: _plain(fields[name][k]) for name in CONVERGED_FIELDS}
             entry["warnings"] = [edge_warning(entry["edge_force_percent"])] if fields["peak_on_rim"][k] else []
@@ -359,10 +360,11 @@ def hip_result(
         "summary": summary,
         "range_of_motion": motion,
         "femoral_head": femoral_head,
+        "cross_check": None,  # with the request's cross_check, ``analysis.solve_request`` puts the twin here
+        "lesion": lesion,
     }
     summary["lesion_peak_pressure_mpa"] = summary["lesion_exposure_mpa_s"] = summary["intact_ratio_percent"] = None
     if lesion is not None:
-        result["lesion"] = lesion
         result["geometry"]["warnings"] += lesion_warnings
         summary["lesion_peak_pressure_mpa"] = lesion["peak_pressure_mpa"]
         summary["lesion_exposure_mpa_s"] = lesion["exposure_mpa_s"]

@@ -24,21 +24,24 @@ from service.api.problems import documented, problem
 
 log = logging.getLogger("dea.api")
 
-#: Every route's documented errors (problem+json).
+#: Every route's documented errors (problem+json); ``BODY_ERRORS`` adds a body's own, for
+#: the routes that take one.
 ERRORS = {
-    400: documented("the body is not JSON"),
-    401: documented("an API key is needed, or it is not valid"),
-    403: documented("this API key's scope does not cover this path"),
+    401: documented("an API key (or share link) is needed, or it is not valid"),
+    403: documented("this API key's scope does not cover this path, or a share link reads another job"),
     404: documented("no such job (or not this client's)"),
-    408: documented("the request body did not come in within DEA_BODY_TIMEOUT_SECONDS"),
-    413: documented("the request body is over DEA_MAX_BODY_BYTES"),
-    415: documented("the body is not sent as application/json"),
     422: documented("bad input: each bad field named by its JSON path"),
     429: documented(
         "this key's rate limit, too many failed keys from this address, or too many answers being sent to this "
         "key or address (DEA_MAX_DOWNLOADS_PER_KEY, DEA_MAX_DOWNLOADS_PER_ADDRESS); see Retry-After"
     ),
     503: documented("the database did not answer, or the service is busy; see Retry-After"),
+}
+BODY_ERRORS = ERRORS | {
+    400: documented("the body is not JSON"),
+    408: documented("the request body did not come in within DEA_BODY_TIMEOUT_SECONDS"),
+    413: documented("the request body is over DEA_MAX_BODY_BYTES"),
+    415: documented("the body is not sent as application/json"),
 }
 
 

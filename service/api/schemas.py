@@ -9,7 +9,7 @@ from typing import Annotated, Literal
 from pydantic import BaseModel, ConfigDict, Field
 
 from dea_engine.result_schemas import CoverageIndices
-from dea_engine.schemas import HipGeometry, HipRequest, HipStudyRequest, MeshSettings, RbsmRequest
+from dea_engine.schemas import ACTIVITY_NAMES, HipGeometry, HipRequest, HipStudyRequest, MeshSettings, RbsmRequest
 
 ContractRequest = Annotated[RbsmRequest | HipRequest | HipStudyRequest, Field(discriminator="analysis")]
 
@@ -194,3 +194,41 @@ class ShareSelf(BaseModel):
     job_id: str
     shared_by: str
     expires_at: str
+
+
+class Posture(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    flexion_deg: float
+    adduction_deg: float
+    rotation_deg: float
+
+
+class PostureKeyframes(BaseModel):
+    """Each angle's keyframes: [cycle %, degrees] pairs, linearly interpolated."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    flexion_deg: list[tuple[float, float]]
+    adduction_deg: list[tuple[float, float]]
+    rotation_deg: list[tuple[float, float]]
+
+
+class Activity(BaseModel):
+    """An activity preset (``loads.activity``): what is measured and what assumed."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    name: Literal[ACTIVITY_NAMES]  # type: ignore[valid-type]
+    description: str
+    force_source: str = Field(description="the published data the forces are digitised from")
+    force_is: str
+    bergmann_code: str
+    peak_force_percent_bw: float
+    peak_cycle_percent: float
+    frames: int
+    posture_is: str
+    posture_at_peak_deg: Posture
+    posture_keyframes: PostureKeyframes = Field(description="the assumed typical posture over the cycle")
+    cycle_duration_s: float
+    cycle_duration_is: str

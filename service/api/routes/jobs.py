@@ -11,7 +11,7 @@ from sqlalchemy.exc import IntegrityError
 from dea_engine import InputError, meshing_estimate
 from service.api import jobs
 from service.api.dependencies import ClientDep, DatabaseDep, SettingsDep
-from service.api.errors import ERRORS
+from service.api.errors import BODY_ERRORS, ERRORS
 from service.api.problems import documented
 from service.api.schemas import (
     EXAMPLE_REQUEST,
@@ -30,7 +30,7 @@ router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
     "",
     status_code=202,
     response_model=JobOut,
-    responses=ERRORS | {409: documented("Idempotency-Key reused for another request")},
+    responses=BODY_ERRORS | {409: documented("Idempotency-Key reused for another request")},
     openapi_extra={"requestBody": {"content": {"application/json": {"example": EXAMPLE_REQUEST}}}},
 )
 def submit(

@@ -9,7 +9,7 @@ from fastapi import APIRouter, Request, Response
 
 from service.api import jobs, shares
 from service.api.dependencies import ClientDep, DatabaseDep
-from service.api.errors import ERRORS
+from service.api.errors import BODY_ERRORS, ERRORS
 from service.api.jobs import NotFound, iso
 from service.api.schemas import ShareIn, ShareInfo, ShareList, ShareOut, ShareSelf
 from service.core.models import JobShare
@@ -30,7 +30,7 @@ def share_info(share: JobShare, now: float | None = None) -> ShareInfo:
     )
 
 
-@router.post("/v1/jobs/{job_id}/shares", status_code=201, response_model=ShareOut, responses=ERRORS)
+@router.post("/v1/jobs/{job_id}/shares", status_code=201, response_model=ShareOut, responses=BODY_ERRORS)
 def create_share(job_id: str, body: ShareIn, http: Request, client_id: ClientDep, database: DatabaseDep) -> ShareOut:
     """A read-only link to this one job for someone without a key (a surgeon): its token
     reads the job, its result, pictures, frames and exports (GET), and nothing else,
