@@ -54,6 +54,16 @@ def run(
     return ANALYSES[name][0](request, progress)
 
 
+def study_variant(request: dict, index: int) -> dict:
+    """A hip_study request's variant ``index`` (grid order, as the result's ``variants``) as
+    a hip_contact request of its own: run it for that variant's complete result (its
+    frames, pictures, report), which the study's result keeps only for its baseline, best
+    and refined. ``InputError`` at ``variant`` for an index outside the grid."""
+    if _analysis(request) != "hip_study":
+        raise InputError.at("analysis", "variants are a hip_study's")
+    return study.variant_document(request, index)
+
+
 def validate(request: dict, max_elements: int | None = None, *, fe_memory_limit_mb: float | None = None) -> dict:
     """Check a request without solving it; returns a short description of what it holds
     (its ``elements`` or ``springs``, its ``cases``, and its ``estimate``: solver seconds

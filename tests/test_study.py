@@ -420,3 +420,22 @@ def test_each_variant_keeps_its_warnings():
     baseline = next(v for v in result["variants"] if v["values"] == [0, 0])
     assert baseline["warnings"] == result["baseline"]["geometry"]["warnings"]
     assert any("femur is assumed" in w for w in baseline["warnings"])
+
+
+def test_a_variant_as_a_request_of_its_own_solves_to_its_row():
+    """Issue 26: ``api.study_variant`` (``POST /v1/jobs/{id}/variants/{k}``) gives variant
+    k's hip_contact request; solved alone, it has that row's figures."""
+    from dea_engine.api import study_variant
+
+    plan = peak_plan()
+    result = run(plan)
+    for k in (0, 3, len(result["variants"]) - 1):
+        alone = run(study_variant(plan, k))
+        assert alone["summary"] == result["variants"][k]["summary"], k
+        assert alone["geometry"]["indices"] == result["variants"][k]["indices"], k
+    with pytest.raises(InputError) as outside:
+        study_variant(plan, len(result["variants"]))
+    assert outside.value.problems[0].field == "variant"
+    with pytest.raises(InputError) as not_a_study:
+        study_variant(plan["base"], 0)
+    assert not_a_study.value.problems[0].field == "analysis"

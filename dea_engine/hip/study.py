@@ -101,6 +101,23 @@ def variant_request(base: dict, study: HipStudyRequest, values: tuple[float, ...
     return req
 
 
+def variant_document(request: dict, index: int) -> dict:
+    """The hip_contact request (a JSON document, as a client would send it) of a study's
+    variant ``index`` (grid order, as ``variants[]``): the base with that variant's values
+    put at their paths. ``InputError`` for a bad study, or at ``variant`` for an index
+    outside the grid. The document solves to that variant's complete result."""
+    study = parse(HipStudyRequest, request)
+    assert isinstance(study, HipStudyRequest)
+    values = grid(study)
+    if not 0 <= index < len(values):
+        raise InputError.at("variant", f"the study has variants 0 to {len(values) - 1}, not {index}")
+    document = copy.deepcopy(request["base"])
+    for i, (axis, value) in enumerate(zip(study.vary, values[index], strict=True)):
+        set_path(document, axis.path, value, f"vary[{i}].path")
+    variant_request(request["base"], study, values[index], "variant")  # it parses: the grid checked it too
+    return document
+
+
 class Variants:
     """Builds a study's variants. When every axis is an angle of ``geometry.correction``
     (a plan), a variant is the parsed base with only its correction parsed anew and

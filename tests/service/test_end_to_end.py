@@ -161,6 +161,21 @@ def test_a_study_through_the_live_service(server, tmp_path):
     expected = json.loads(local_result(json.dumps(STUDY)))
     assert result["best"] == expected["best"] and result["refined"]["values"] == expected["refined"]["values"]
     assert_results_close(result["best_result"], expected["best_result"])
+    # Any member's frames on request (issue 26): the variant queued as a job of its own.
+    k = result["best"]["variant"]
+    made = httpx.post(f"{server}/v1/jobs/{job['id']}/variants/{k}")
+    assert made.status_code == 202 and made.headers["location"] == f"/v1/jobs/{made.json()['id']}"
+    assert httpx.post(f"{server}/v1/jobs/{job['id']}/variants/{k}").json()["id"] == made.json()["id"]  # the same
+    member = wait_for(server, made.json()["id"])
+    assert member["analysis"] == "hip_contact" and member["status"] == "succeeded", member["error"]
+    alone = httpx.get(f"{server}/v1/jobs/{member['id']}/result").json()
+    assert alone["summary"] == result["best_result"]["summary"] and alone["summary"] == result["variants"][k]["summary"]
+    frames = httpx.get(f"{server}/v1/jobs/{member['id']}/result.frames")
+    assert frames.status_code == 200 and frames.content[:4] == b"DEAF"
+    outside = httpx.post(f"{server}/v1/jobs/{job['id']}/variants/{len(result['variants'])}")
+    assert outside.status_code == 422 and outside.json()["errors"][0]["field"] == "variant", outside.text
+    not_a_study = httpx.post(f"{server}/v1/jobs/{member['id']}/variants/0")
+    assert not_a_study.status_code == 409 and "variants are a hip_study's" in not_a_study.json()["detail"]
     # The summary view (issue 26): the engine's view of the same result, a few tens of kB.
     summary = httpx.get(f"{server}{job['links']['result']}", params={"view": "summary"})
     assert summary.status_code == 200 and summary.headers["content-type"] == "application/json"

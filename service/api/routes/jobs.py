@@ -5,12 +5,14 @@ from __future__ import annotations
 from typing import Annotated
 
 from fastapi import APIRouter, Header, Query, Request, Response
+from fastapi import Path as PathParam
 from fastapi.responses import JSONResponse
 from sqlalchemy.exc import IntegrityError
 
 from dea_engine import InputError, meshing_estimate
+from dea_engine.api import study_variant
 from service.api import jobs
-from service.api.dependencies import ClientDep, DatabaseDep, SettingsDep
+from service.api.dependencies import ClientDep, Database, DatabaseDep, SettingsDep
 from service.api.errors import BODY_ERRORS, ERRORS
 from service.api.problems import documented
 from service.api.schemas import (
@@ -22,6 +24,8 @@ from service.api.schemas import (
     JobOut,
     JobStatus,
 )
+from service.core.settings import Settings
+from service.core.store import unpack
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
 
@@ -48,6 +52,21 @@ def submit(
     request whose check meshes more than DEA_HEAVY_CHECK_ELEMENTS waits for a heavy-work
     slot (503 with Retry-After if none comes free in time)."""
     request = body.model_dump(mode="json", exclude_unset=True)
+    return _queued(http, response, database, settings, request, idempotency_key, client_id, patient_ref)
+
+
+def _queued(
+    http: Request,
+    response: Response,
+    database: Database,
+    settings: Settings,
+    request: dict,
+    idempotency_key: str | None,
+    client_id: str | None,
+    patient_ref: str | None,
+) -> JobOut:
+    """Check a request (a large one while it holds a heavy-work slot), store it queued,
+    and answer with the job and its ``Location`` once committed."""
     if meshing_estimate(request) > settings.heavy_check_elements:
         # Its check meshes a large surface: it takes its turn with the other heavy work.
         with http.app.state.heavy_gate.held(http.scope):
@@ -66,6 +85,36 @@ def submit(
             job = jobs.repeated(s, request, idempotency_key, client_id)
     response.headers["Location"] = f"/v1/jobs/{job.id}"  # committed: the job is stored
     return jobs.job_out(job)
+
+
+@router.post(
+    "/{job_id}/variants/{variant}",
+    status_code=202,
+    response_model=JobOut,
+    responses=ERRORS | {409: documented("the job is not a hip_study")},
+)
+def solve_variant(
+    job_id: str,
+    variant: Annotated[int, PathParam(ge=0, le=100_000, description="the variant's index in the result's variants")],
+    http: Request,
+    response: Response,
+    client_id: ClientDep,
+    database: DatabaseDep,
+    settings: SettingsDep,
+) -> JobOut:
+    """Queue one variant of a study as a hip_contact job of its own (202, as ``POST
+    /v1/jobs``): its result has that member's frames, pictures and report, which the
+    study's result keeps for its baseline, best and refined only. The same variant asked
+    again is the same job (while it exists); the new job has the study's patient
+    reference."""
+    with database.reading() as s:
+        study = jobs.get(s, job_id, client_id)
+        if study.analysis != "hip_study":
+            raise jobs.Conflict(f"job {job_id} is a {study.analysis}: variants are a hip_study's")
+        request, patient_ref = unpack(study.request_gz), study.patient_ref
+    document = study_variant(request, variant)
+    key = f"dea-variant:{job_id}:{variant}"
+    return _queued(http, response, database, settings, document, key, client_id, patient_ref)
 
 
 @router.get("", response_model=JobList, responses=ERRORS)
