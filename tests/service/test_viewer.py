@@ -292,6 +292,10 @@ def test_keyed_mode_asks_for_a_key_and_keeps_it_out_of_urls(browser, tmp_path):
         page = watched.page
         page.goto(server.base + "/viewer/")
         page.wait_for_selector("#key-form")
+        page.fill("#key", "dea_not-a-key")  # a wrong key is said to be refused (issue 26), and asked again
+        page.click("#key-form button")
+        page.wait_for_selector("#key-form >> text=the key was refused")
+        watched.errors = [e for e in watched.errors if "401" not in e]  # the refused request, as the console says
         page.fill("#key", key)
         page.click("#key-form button")
         page.wait_for_selector("#jobs")
@@ -299,7 +303,7 @@ def test_keyed_mode_asks_for_a_key_and_keeps_it_out_of_urls(browser, tmp_path):
         assert page.evaluate("() => sessionStorage.getItem('dea-api-key')") == key
         assert page.evaluate("() => localStorage.length") == 0
         api = [(u, h) for u, h in watched.requests if "/v1/" in u]
-        assert api and all(h.get("authorization") == f"Bearer {key}" for _, h in api)
+        assert api and all(h.get("authorization") in (f"Bearer {key}", "Bearer dea_not-a-key") for _, h in api)
         assert all(key not in u for u, _ in watched.requests)
         watched.check()
     finally:
