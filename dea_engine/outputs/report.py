@@ -21,41 +21,12 @@ import numpy as np
 from matplotlib.backends.backend_pdf import PdfPages
 from matplotlib.figure import Figure
 
+from ..schemas import INDEX_NAMES, SUMMARY_METRICS
 from . import labels, pictures
 
 A4 = (8.27, 11.69)  # inches
-#: The table's rows: the summary's figures, then the geometry's indices (those present).
-FIGURE_ROWS = (
-    "peak_pressure_mpa",
-    "mean_pressure_mpa",
-    "contact_area_mm2",
-    "contact_area_percent",
-    "peak_exposure_mpa_s",
-    "mean_exposure_mpa_s",
-    "edge_force_percent",
-    "impinging_frames",
-    "lesion_peak_pressure_mpa",
-    "lesion_exposure_mpa_s",
-    "intact_ratio_percent",
-)
-INDEX_ROWS = (
-    "lateral_ce_deg",
-    "anterior_coverage_deg",
-    "posterior_coverage_deg",
-    "anterior_sector_deg",
-    "posterior_sector_deg",
-    "inclination_deg",
-    "anteversion_deg",
-    "extrusion_index_percent",
-    "tonnis_angle_deg",
-    "head_sphericity_mm",
-    "flexion_deg",
-    "extension_deg",
-    "abduction_deg",
-    "adduction_deg",
-    "internal_rotation_90_flexion_deg",
-    "external_rotation_deg",
-)
+#: The table's rows: the summary's figures, then the geometry's indices (those a member has).
+TABLE_ROWS = (*SUMMARY_METRICS, "impinging_frames", *INDEX_NAMES)
 WRAP = 100  # characters a line of running text
 
 
@@ -188,7 +159,7 @@ def _table_page(
 ) -> Figure:
     """The figures and indices, a column per member, and the study's objective."""
     figure = _page(reference, when, result, "Figures and indices")
-    rows = [name for name in FIGURE_ROWS + INDEX_ROWS if any(_value(member, name) != "n/a" for _, member in members)]
+    rows = [name for name in TABLE_ROWS if any(_value(member, name) != "n/a" for _, member in members)]
     cells = [[labels.titled(name), *(_value(member, name) for _, member in members)] for name in rows]
     axes = figure.add_axes((0.06, 0.2, 0.88, 0.68))
     axes.axis("off")
