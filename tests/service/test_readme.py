@@ -67,6 +67,7 @@ def test_the_readmes_curl_blocks_work_as_pasted(folder, live_server):
     assert summary.group(1).startswith(stated.group(1)) and summary.group(2) == stated.group(2)
     assert (folder / "out" / "map.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"  # under out/, never the root
     assert not (folder / "map.png").exists()
+    assert (folder / "out" / "report.pdf").read_bytes()[:5] == b"%PDF-"  # the report, as the README says
     preview = outputs[1].strip()
     assert f"It prints `{preview}`" in README  # what the README says it prints
     assert "Traceback" not in server.log()
