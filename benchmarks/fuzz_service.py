@@ -66,8 +66,13 @@ def fuzz(configuration: str, max_examples: int, seed: int, phases: str = PHASES)
             ).stdout.strip()
             headers = ["-H", f"Authorization: Bearer {key}"]
         auth = {"auth_mode": "keys"} if mode == "keyed" else {}
-        # The fuzzer sends far more than a client would: no rate limit gets in its way.
-        server, base = start_serve(url, folder, workers=2, rate_limit_per_minute="1000000", **auth)
+        # The fuzzer sends far more than a client would: no rate limit gets in its way, nor
+        # the limit on requests without a valid key from one address (its checks send two
+        # such requests an operation and phase: with the 22 operations of issue 26 they
+        # passed the default 30 a minute; test_security.py tests that limit).
+        server, base = start_serve(
+            url, folder, workers=2, rate_limit_per_minute="1000000", auth_failures_per_minute="1000000", **auth
+        )
         schemathesis = shutil.which("schemathesis") or str(Path(sys.executable).with_name("schemathesis"))
         started = time.monotonic()
         try:

@@ -174,6 +174,7 @@ def test_a_cross_checked_job_shows_the_fe_beside_the_dea_on_one_scale(browser, k
         "() => { const v = window.deaViewer.views[1]; const p = v.peakOnScreen(); return v.pixelAt(p.x, p.y); }"
     )
     assert np.abs(np.array(at_peak) - [122, 4, 3]).max() <= 2, at_peak
+    assert "finite elements, normal walking 19%" in page.locator(".twin").inner_text()  # names people read
     figures = page.locator("#twin-figures").inner_text()
     assert f"DEA − FE: peak {fe['peak_difference_percent']:.1f} %" in figures, figures
     assert f"{fe['dofs']} unknowns" in figures

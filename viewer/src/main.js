@@ -225,7 +225,7 @@ function twinPanels(frames, dea) {
     header: { ...header, labels: [twin.case], peak_location_mm: [location], pressure_max_mpa: max },
     arrays: { ...arrays, pressure_mpa: pressure },
   });
-  const fePanel = surfacePanel(single(fe, twin.peak_location_mm, vmax), `finite elements, ${twin.case}`);
+  const fePanel = surfacePanel(single(fe, twin.peak_location_mm, vmax), `finite elements, ${caseLabel(twin.case)}`);
   const differencePanel = surfacePanel(single(difference, null, span), "DEA − FE", "difference");
   const moved = twin.peak_change_percent === null ? "" : `; its last refinement moved its peak ${fixed(twin.peak_change_percent, 1, " %")}`;
   const figures = element("p", {
