@@ -87,12 +87,18 @@ def set_path(document: dict, path: str, value: float, where: str) -> None:
             raise InputError.at(where, f"{here}: {'.'.join(parts[:k])} is a number, not an object or a list")
 
 
-def variant_request(base: dict, study: HipStudyRequest, values: tuple[float, ...], where: str) -> HipRequest:
-    """The checked hip_contact request of one variant (``InputError`` naming the axis,
-    its path and the value): the base with the values put at their paths, parsed whole."""
+def _with_values(base: dict, study: HipStudyRequest, values: tuple[float, ...]) -> dict:
+    """A copy of the base document with a variant's values put at their axes' paths."""
     document = copy.deepcopy(base)
     for i, (axis, value) in enumerate(zip(study.vary, values, strict=True)):
         set_path(document, axis.path, value, f"vary[{i}].path")
+    return document
+
+
+def variant_request(base: dict, study: HipStudyRequest, values: tuple[float, ...], where: str) -> HipRequest:
+    """The checked hip_contact request of one variant (``InputError`` naming the axis,
+    its path and the value): the base with the values put at their paths, parsed whole."""
+    document = _with_values(base, study, values)
     try:
         req = parse(HipRequest, document)
     except InputError as error:
@@ -111,11 +117,8 @@ def variant_document(request: dict, index: int) -> dict:
     values = grid(study)
     if not 0 <= index < len(values):
         raise InputError.at("variant", f"the study has variants 0 to {len(values) - 1}, not {index}")
-    document = copy.deepcopy(request["base"])
-    for i, (axis, value) in enumerate(zip(study.vary, values[index], strict=True)):
-        set_path(document, axis.path, value, f"vary[{i}].path")
-    variant_request(request["base"], study, values[index], "variant")  # it parses: the grid checked it too
-    return document
+    variant_request(request["base"], study, values[index], "variant")  # refused, naming the axis, if it is bad
+    return _with_values(request["base"], study, values[index])
 
 
 class Variants:

@@ -15,17 +15,11 @@ import json
 import sys
 from pathlib import Path
 
-#: Activities (``loads.activity``): Bergmann et al. 2001's names, as the viewer shows them.
-ACTIVITIES = {
-    "slow_walking": "slow walking",
-    "normal_walking": "normal walking",
-    "fast_walking": "fast walking",
-    "upstairs": "going upstairs",
-    "downstairs": "going downstairs",
-    "standing_up": "standing up",
-    "sitting_down": "sitting down",
-    "knee_bend": "knee bend",
-}
+from ..hip.loads import ACTIVITIES as PRESETS
+
+#: Activities (``loads.activity``): each preset's description up to its first comma
+#: ("normal walking, 3.9 km/h" reads "normal walking").
+ACTIVITIES = {name: description.split(",")[0] for name, (_, description) in PRESETS.items()}
 REGIONS = {
     "lateral_roof": "lateral roof",
     "anterior_horn": "anterior horn",

@@ -6,8 +6,8 @@ export const TABLE = {
   "fast_walking": "fast walking",
   "upstairs": "going upstairs",
   "downstairs": "going downstairs",
-  "standing_up": "standing up",
-  "sitting_down": "sitting down",
+  "standing_up": "standing up from a 50 cm chair",
+  "sitting_down": "sitting down on a 50 cm chair",
   "knee_bend": "knee bend"
  },
  "regions": {
