@@ -8,7 +8,7 @@ from typing import Any
 from . import cost, rbsm
 from .errors import InputError
 from .hip import analysis as hip
-from .hip import study
+from .hip import cohort, study
 
 #: ``progress(done, total)`` is called as load cases (frames) are solved.
 Progress = Callable[[int, int], None]
@@ -17,6 +17,7 @@ ANALYSES: dict[str, tuple[Callable[..., dict], Callable[[dict], Any]]] = {
     "rbsm": (rbsm.run, rbsm.build_model),
     "hip_contact": (hip.run, hip.validate),
     "hip_study": (study.run, study.validate),
+    "hip_cohort": (cohort.run, cohort.parse_cohort),
 }
 
 
@@ -51,7 +52,45 @@ def run(
         return hip.run(request, progress, fe_memory_limit_mb)
     if name == "hip_study":
         return study.run(request, progress, resume, checkpoint)
+    if name == "hip_cohort":
+        check = _member_check(None, fe_memory_limit_mb)
+        return cohort.run(request, check, lambda member: run(member, fe_memory_limit_mb=fe_memory_limit_mb), progress)
     return ANALYSES[name][0](request, progress)
+
+
+def _member_check(max_elements: int | None, fe_memory_limit_mb: float | None) -> Callable[[dict], dict]:
+    """A cohort member's check: ``validate`` of its request, with the cohort's bounds."""
+
+    def check(member: dict) -> dict:
+        if _analysis(member) not in cohort.MEMBER_ANALYSES:
+            raise InputError.at("analysis", f"a cohort's member is one of {list(cohort.MEMBER_ANALYSES)}")
+        return validate(member, max_elements, fe_memory_limit_mb=fe_memory_limit_mb)
+
+    return check
+
+
+def cohort_outcome(result: dict) -> dict:
+    """What a cohort member's result gives its cohort (``hip.cohort.outcome``): its
+    status, message, summary and indices. A service computes it where the member was
+    solved and keeps it, so that the cohort's result never reads the members' results."""
+    return cohort.outcome(result)
+
+
+def cohort_failed(message: str) -> dict:
+    """A cohort member without a result, and why (``hip.cohort.failed``)."""
+    return cohort.failed(message)
+
+
+def cohort_result(request: dict, outcomes: list[dict]) -> dict:
+    """A hip_cohort's result from its members' outcomes (``cohort_outcome`` or
+    ``cohort_failed``, in the request's order): what a service assembles once every
+    member has been solved, on whichever worker."""
+    return cohort.cohort_result(request, outcomes)
+
+
+def cohort_members(request: dict) -> list[tuple[str, dict]]:
+    """A hip_cohort's (member id, request) pairs, in order: a service's units of work."""
+    return cohort.member_documents(request)
 
 
 def study_variant(request: dict, index: int) -> dict:
@@ -76,6 +115,8 @@ def validate(request: dict, max_elements: int | None = None, *, fe_memory_limit_
         return hip.validate(request, max_elements, fe_memory_limit_mb)
     if name == "hip_study":
         return study.validate(request, max_elements)
+    if name == "hip_cohort":
+        return cohort.validate(request, _member_check(max_elements, fe_memory_limit_mb))
     if max_elements is not None and (springs := rbsm.count_springs(request)) > max_elements:
         raise InputError.at("interfaces", f"{springs} springs; at most {max_elements} are allowed here")
     model = ANALYSES[name][1](request)
@@ -104,6 +145,10 @@ def meshing_estimate(request: dict) -> int:
             return hip.meshing_estimate(request)
         if name == "hip_study":
             return study.meshing_estimate(request)
+        if name == "hip_cohort":
+            members = request.get("members")
+            members = members if isinstance(members, list) else []
+            return sum(meshing_estimate(m["request"]) for m in members if isinstance(m, dict) and "request" in m)
         return rbsm.count_springs(request)
     except InputError:
         return 0

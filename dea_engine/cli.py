@@ -179,6 +179,10 @@ def _write_files(args: argparse.Namespace, result: dict, request: dict) -> tuple
     notes: list[str] = []
     if not (args.png or args.glb or args.vtk or args.pdf):
         return written, notes
+    if result["analysis"] == "hip_cohort":
+        if args.glb or args.vtk or args.pdf:
+            raise InputError.at("", "a cohort is drawn with --png (its statistics' distributions) only")
+        return write_pictures(result, args.png, None, None, False)
     if result["analysis"] not in ("hip_contact", "hip_study"):
         raise InputError.at("", "--png, --glb, --vtk and --pdf draw hip_contact and hip_study results only")
     if args.png or args.glb:

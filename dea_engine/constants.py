@@ -42,6 +42,9 @@ MAX_CASES = 1000
 #: Variants at most in one hip_study (the product of its axes' lengths).
 MAX_VARIANTS = 400
 
+#: Members at most in one hip_cohort (a service may admit fewer: DEA_MAX_COHORT_MEMBERS).
+MAX_COHORT_MEMBERS = 1000
+
 #: Frames at most in one hip_study, over all its variants (400 whole cycles are 40,400).
 MAX_STUDY_FRAMES = 50_000
 

@@ -375,6 +375,50 @@ class HipStudyResult(ResultModel):
     refined_result: HipResult | None = Field(description="when the refinement improved on the grid's best")
 
 
+# ---------------------------------------------------------------- hip_cohort
+
+
+class CohortMemberResult(ResultModel):
+    """One member of a cohort, in the request's order."""
+
+    id: str
+    status: Literal["succeeded", "failed"]
+    message: str | None = Field(description="why the member failed (null when it succeeded)")
+    summary: HipSummary | None = Field(description="its hip result's (a study's: its refined or best variant's)")
+    indices: CoverageIndices | None
+
+
+class CohortStatistic(ResultModel):
+    """One figure over the members that succeeded and have it (sd: sample, n − 1; the
+    percentiles by linear interpolation). Null where undefined (n 0; sd of one)."""
+
+    n: int
+    mean: float | None
+    sd: float | None
+    median: float | None
+    p5: float | None
+    p95: float | None
+    min: float | None
+    max: float | None
+
+
+class CohortSummary(ResultModel):
+    members: int
+    succeeded: int
+    failed: int
+
+
+class HipCohortResult(ResultModel):
+    """``analysis: "hip_cohort"``: each member's figures (or why it failed) and the
+    statistics of the figures the request named."""
+
+    analysis: Literal["hip_cohort"]
+    engine_version: str
+    members: list[CohortMemberResult]
+    statistics: dict[str, CohortStatistic] = Field(description="by figure name, in the request's order")
+    summary: CohortSummary
+
+
 # ---------------------------------------------------------------- rbsm
 
 
@@ -428,7 +472,7 @@ class RbsmResult(ResultModel):
     cases: list[RbsmCase]
 
 
-Result = Annotated[HipResult | HipStudyResult | RbsmResult, Field(discriminator="analysis")]
+Result = Annotated[HipResult | HipStudyResult | HipCohortResult | RbsmResult, Field(discriminator="analysis")]
 
 
 class ContractResult(RootModel[Result]):
@@ -491,7 +535,9 @@ class RbsmSummaryView(RbsmResult):
     cases: list[RbsmCaseFigures]  # type: ignore[assignment]
 
 
-SummaryView = Annotated[HipSummaryView | HipStudySummaryView | RbsmSummaryView, Field(discriminator="analysis")]
+SummaryView = Annotated[
+    HipSummaryView | HipStudySummaryView | HipCohortResult | RbsmSummaryView, Field(discriminator="analysis")
+]
 
 
 class ContractSummaryView(RootModel[SummaryView]):

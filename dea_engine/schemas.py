@@ -12,6 +12,7 @@ Units: mm, N, MPa, degrees (radians only where a name says ``_rad``).
 from __future__ import annotations
 
 import itertools
+import re
 from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Discriminator, Field, Tag, ValidationError, model_validator
@@ -200,6 +201,8 @@ _HIP_TAGGED_UNIONS = _TAGGED_UNIONS | {
     "lesion": {"cap", "outline"},
 }
 
+_COHORT_TAGGED_UNIONS = _HIP_TAGGED_UNIONS | {"request": {"hip_contact", "hip_study"}}
+
 
 def _request_path(loc: tuple[str | int, ...], unions: dict[str, set[str]]) -> tuple[str | int, ...]:
     out: list[str | int] = []
@@ -216,8 +219,8 @@ def _request_path(loc: tuple[str | int, ...], unions: dict[str, set[str]]) -> tu
 def field_path(loc: tuple[str | int, ...]) -> str:
     """The JSON path of a Pydantic error location in a contract request. A leading
     analysis tag (from a union of request kinds, as the service's body) is dropped too."""
-    if loc and loc[0] in ("rbsm", "hip_contact", "hip_study"):
-        unions = _TAGGED_UNIONS if loc[0] == "rbsm" else _HIP_TAGGED_UNIONS
+    if loc and loc[0] in ("rbsm", "hip_contact", "hip_study", "hip_cohort"):
+        unions = {"rbsm": _TAGGED_UNIONS, "hip_cohort": _COHORT_TAGGED_UNIONS}.get(loc[0], _HIP_TAGGED_UNIONS)
         return json_path(_request_path(loc[1:], unions))
     return json_path(_request_path(loc, _TAGGED_UNIONS))
 
@@ -254,6 +257,8 @@ def parse(model: type[ContractModel], data: object) -> ContractModel:
         return model.model_validate(data)
     except ValidationError as exc:
         unions = _HIP_TAGGED_UNIONS if model.__name__ in ("HipRequest", "HipStudyRequest") else _TAGGED_UNIONS
+        if model.__name__ == "HipCohortRequest":
+            unions = _COHORT_TAGGED_UNIONS
         raise problems_from_validation(exc, unions) from None
 
 
@@ -726,3 +731,54 @@ class HipStudyRequest(ContractModel):
     base: HipRequest
     vary: Annotated[list[VaryAxis], Field(min_length=1, max_length=4)]
     objective: Objective | None = None
+
+
+# ---------------------------------------------------------------- analysis "hip_cohort"
+
+#: What a cohort's statistics may be taken of: a hip result's summary figures and indices.
+COHORT_METRICS = SUMMARY_METRICS + INDEX_NAMES
+CohortMetric = Literal[COHORT_METRICS]  # type: ignore[valid-type]
+#: The statistics a cohort request that names none gets.
+DEFAULT_COHORT_STATISTICS = ("peak_pressure_mpa", "contact_area_percent", "peak_exposure_mpa_s", "lateral_ce_deg")
+MemberRequest = Annotated[HipRequest | HipStudyRequest, Field(discriminator="analysis")]
+
+
+class CohortMember(ContractModel):
+    """One hip of a cohort: its ``id`` (the registry's or the trial's pseudonymous
+    reference, unique in the cohort) and its whole ``hip_contact`` or ``hip_study``
+    request, solved as a unit of work of its own."""
+
+    id: Annotated[str, Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.:-]+$")]
+    request: MemberRequest
+
+
+class HipCohortRequest(ContractModel):
+    """``analysis: "hip_cohort"``: many hips at once, each member solved on its own (on any
+    worker of a service), and the cohort's ``statistics`` of the named figures (each a
+    summary metric or an index; a study member's are its best variant's)."""
+
+    analysis: Literal["hip_cohort"]
+    members: Annotated[list[CohortMember], Field(min_length=1, max_length=constants.MAX_COHORT_MEMBERS)]
+    statistics: Annotated[list[CohortMetric], Field(min_length=1, max_length=len(COHORT_METRICS))] = list(
+        DEFAULT_COHORT_STATISTICS
+    )
+
+
+_MEMBER = re.compile(r"^members\[(\d+)\]")
+
+
+def name_members(error: InputError, data: object) -> InputError:
+    """``error`` with each problem inside a cohort member (``members[k]....``) saying the
+    member's id first ("member 'p004': ..."), when ``data`` gives it one: a registry
+    finds its hip by its id, not by its place in the list."""
+    members = data.get("members") if isinstance(data, dict) else None
+    members = members if isinstance(members, list) else []
+    problems = []
+    for problem in error.problems:
+        match = _MEMBER.match(problem.field)
+        k = int(match.group(1)) if match else len(members)
+        member_id = members[k].get("id") if k < len(members) and isinstance(members[k], dict) else None
+        if isinstance(member_id, str) and not problem.message.startswith("member "):
+            problem = FieldProblem(problem.field, f"member {member_id[:64]!r}: {problem.message}")
+        problems.append(problem)
+    return InputError(problems)

@@ -62,7 +62,7 @@ def render(
     if fmt not in MEDIA_TYPES:
         raise InputError.at("format", f"{fmt!r} is not one of {list(FORMATS)}")
     if scale_max_mpa is not None:
-        grid = result.get("analysis") == "hip_study" and variant is None
+        grid = result.get("analysis") == "hip_cohort" or (result.get("analysis") == "hip_study" and variant is None)
         if fmt != "png" or compare is not None or grid:
             raise InputError.at(
                 "scale_max_mpa",
@@ -90,8 +90,15 @@ def render(
 def subject(result: dict, fmt: str, *, variant: str | None = None, compare: str | None = None) -> dict:
     """The result that ``render`` draws for these arguments: the hip result itself, a
     study's member, or the study (its grid); ``NothingToDraw`` as ``render`` raises it."""
+    if result.get("analysis") == "hip_cohort":
+        if fmt != "png" or variant is not None or compare is not None:
+            raise NothingToDraw(
+                "a cohort is drawn as its statistics' distributions (png, no variant or compare); "
+                "each member's maps are its own request's"
+            )
+        return result
     if result.get("analysis") not in ("hip_contact", "hip_study"):
-        raise NothingToDraw("pictures are drawn for hip_contact and hip_study results only")
+        raise NothingToDraw("pictures are drawn for hip_contact, hip_study and hip_cohort results only")
     if variant is not None and result["analysis"] != "hip_study":
         raise NothingToDraw("variant= names a member of a hip_study; this is a hip_contact result")
     if result["analysis"] == "hip_study":
@@ -151,6 +158,8 @@ def _png(result: dict, case: str | None, compare: str | None, reference: str | N
         return pictures.cross_check_png(result, reference=reference)
     if result["analysis"] == "hip_study":
         return pictures.study_png(result)
+    if result["analysis"] == "hip_cohort":
+        return pictures.cohort_png(result, reference=reference)
     return pictures.pressure_map_png(result, case, reference=reference)
 
 

@@ -24,9 +24,16 @@ def write_pictures(
     not drawn (a result with no converged case has no pressure to draw). For a study:
     its grid (``study.png``), and the baseline's and the best's pictures (and the
     refined one's) in folders of those names; the GLB is the best's (the baseline's
-    without one)."""
+    without one). For a cohort: ``cohort.png``, its statistics' distributions."""
     if result["analysis"] == "hip_study":
         return _write_study_pictures(result, png_dir, glb_file, case, every)
+    if result["analysis"] == "hip_cohort":  # its statistics' distributions, cohort.png
+        if png_dir is None:
+            return [], []
+        Path(png_dir).mkdir(parents=True, exist_ok=True)
+        target = Path(png_dir) / "cohort.png"
+        target.write_bytes(render(result, "png"))
+        return [str(target)], []
     try:
         subject(result, "png")
     except NothingToDraw as exc:

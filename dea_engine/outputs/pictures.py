@@ -25,9 +25,11 @@ from matplotlib.colors import ListedColormap
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
+from matplotlib.ticker import MaxNLocator
 from numpy.typing import NDArray
 
 from ..errors import InputError
+from ..hip.cohort import figure as member_figure
 from ..hip.meshing import frame_from_axis
 from . import labels
 
@@ -573,3 +575,42 @@ def _edges(centres: FloatArray) -> FloatArray:
         return np.array([centres[0] - 0.5, centres[0] + 0.5])
     mid = 0.5 * (centres[1:] + centres[:-1])
     return np.concatenate([[2 * centres[0] - mid[0]], mid, [2 * centres[-1] - mid[-1]]])
+
+
+def cohort_png(result: dict, reference: str | None = None) -> bytes:
+    """PNG of a cohort's statistics: one panel a figure the request named, the members'
+    values as a histogram with each member a tick beneath it, the median (solid) and the
+    5th and 95th percentiles (dashed) marked, and n, mean and sd in the panel's title.
+    A figure no member has is a panel that says so."""
+    names = list(result["statistics"])
+    columns = 1 if len(names) == 1 else 2
+    rows = -(-len(names) // columns)
+    figure = Figure(figsize=(4.2 * columns, 2.9 * rows + 0.5), dpi=110)
+    succeeded = [m for m in result["members"] if m["status"] == "succeeded"]
+    for k, name in enumerate(names):
+        axes = figure.add_subplot(rows, columns, k + 1)
+        _cohort_panel(axes, name, result["statistics"][name], [member_figure(m, name) for m in succeeded])
+    counts = result["summary"]
+    title = f"cohort of {counts['members']} hips: {counts['succeeded']} solved, {counts['failed']} failed"
+    figure.suptitle(title + (f" · {reference}" if reference else ""), fontsize=10)
+    figure.tight_layout()
+    return _png(figure)
+
+
+def _cohort_panel(axes, name: str, stats: dict, values: list[float | None]) -> None:
+    shown = np.array([v for v in values if v is not None], dtype=np.float64)
+    axes.set_xlabel(labels.titled(name), fontsize=8)
+    axes.tick_params(labelsize=7)
+    if not len(shown):
+        axes.text(0.5, 0.5, "no member has this figure", ha="center", va="center", transform=axes.transAxes)
+        axes.set_yticks([])
+        return
+    axes.hist(shown, bins=min(30, max(5, int(np.sqrt(len(shown))) + 1)), color="#4c72b0", alpha=0.85)
+    axes.plot(shown, np.zeros_like(shown), "|", color="black", markersize=8, clip_on=False)
+    axes.axvline(stats["median"], color="#c44e52", linewidth=1.5)
+    for quantile in ("p5", "p95"):
+        axes.axvline(stats[quantile], color="#c44e52", linewidth=1.0, linestyle="--")
+    spread = "" if stats["sd"] is None else f", sd {stats['sd']:.3g}"
+    axes.set_title(f"n {stats['n']}, mean {stats['mean']:.3g}{spread}; median, p5-p95", fontsize=8)
+    axes.set_ylabel("members", fontsize=8)
+    axes.yaxis.set_major_locator(MaxNLocator(integer=True))

@@ -13,6 +13,8 @@ def summary_lines(result: dict) -> list[str]:
         return lines + hip_summary_lines(result)
     if result["analysis"] == "hip_study":
         return lines + study_summary_lines(result)
+    if result["analysis"] == "hip_cohort":
+        return lines + cohort_summary_lines(result)
     for case in result["cases"]:
         lines.append(f"case {case['label']!r}: {case['status']} after {case['iterations']} iterations")
         if case["status"] != "converged":
@@ -191,4 +193,22 @@ def activities_lines() -> list[str]:
             f"{p['flexion_deg']:5.1f}°, {p['adduction_deg']:4.1f}°, {p['rotation_deg']:4.1f}°  "
             f"({a['description']})"
         )
+    return lines
+
+
+def cohort_summary_lines(result: dict) -> list[str]:
+    """A cohort's counts, each statistic's n, mean ± sd, median and p5-p95, and each
+    failed member with its message."""
+    counts = result["summary"]
+    lines = [f"{counts['members']} members: {counts['succeeded']} succeeded, {counts['failed']} failed"]
+    for name, s in result["statistics"].items():
+        if s["n"] == 0:
+            lines.append(f"{labels.titled(name)}: no member has it")
+            continue
+        spread = "" if s["sd"] is None else f" ± {s['sd']:.3g}"
+        lines.append(
+            f"{labels.titled(name)}: n {s['n']}, mean {s['mean']:.3g}{spread}, median {s['median']:.3g}, "
+            f"p5-p95 {s['p5']:.3g}-{s['p95']:.3g}, range {s['min']:.3g}-{s['max']:.3g}"
+        )
+    lines += [f"member {m['id']!r} failed: {m['message']}" for m in result["members"] if m["status"] == "failed"]
     return lines

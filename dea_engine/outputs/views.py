@@ -31,6 +31,8 @@ def view(result: dict, name: str) -> dict:
         return hip_summary(result)
     if analysis == "hip_study":
         return study_summary(result)
+    if analysis == "hip_cohort":
+        return dict(result)  # members' figures and statistics: no per-element arrays to leave out
     return rbsm_summary(result)
 
 
