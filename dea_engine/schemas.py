@@ -764,6 +764,13 @@ class HipCohortRequest(ContractModel):
     )
 
 
+def at_member(k: int, member_id: str, problem: FieldProblem) -> FieldProblem:
+    """A cohort member request's problem as the cohort's: its field under
+    ``members[k].request``, its message naming the member."""
+    field = f"members[{k}].request" + (f".{problem.field}" if problem.field else "")
+    return FieldProblem(field, f"member {member_id!r}: {problem.message}")
+
+
 _MEMBER = re.compile(r"^members\[(\d+)\]")
 
 

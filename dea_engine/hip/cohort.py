@@ -19,7 +19,7 @@ from collections.abc import Callable
 import numpy as np
 
 from ..errors import FieldProblem, InputError
-from ..schemas import HipCohortRequest, name_members, parse
+from ..schemas import HipCohortRequest, at_member, name_members, parse
 from ..version import __version__
 
 #: ``progress(done, total)``: members done of the cohort's.
@@ -89,13 +89,6 @@ def validate(request: dict, check: Check) -> dict:
         },
         "member_checks": described,
     }
-
-
-def at_member(k: int, member_id: str, problem: FieldProblem) -> FieldProblem:
-    """A member request's problem as the cohort's: its field under ``members[k].request``,
-    its message naming the member."""
-    field = f"members[{k}].request" + (f".{problem.field}" if problem.field else "")
-    return FieldProblem(field, f"member {member_id!r}: {problem.message}")
 
 
 def outcome(result: dict) -> dict:

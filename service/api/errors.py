@@ -15,8 +15,8 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.routing import Match
 
 from dea_engine import InputError
-from dea_engine.errors import NothingToDraw, json_path
-from dea_engine.schemas import describe_error, field_path
+from dea_engine.errors import FieldProblem, NothingToDraw, json_path
+from dea_engine.schemas import describe_error, field_path, name_members
 from service.api import jobs
 from service.api.auth import Forbidden, RateLimited, Unauthorized
 from service.api.middleware import Busy, busy_response, send_response
@@ -96,10 +96,12 @@ async def _invalid(request: Request, exc: RequestValidationError) -> JSONRespons
                 return problem(415, "Unsupported media type", detail)
             if item.get("type") == "missing":
                 return problem(400, "Bad request", "the body is empty: send a JSON object")
-            fields.append({"field": "body", "message": "a request is a JSON object"})
+            fields.append(FieldProblem("body", "a request is a JSON object"))
             continue
         where = field_path(loc[1:]) if loc and loc[0] == "body" else json_path(loc[1:] or loc)
-        fields.append(describe_error(item, where).__dict__)
+        fields.append(describe_error(item, where))
+    # a cohort's member is named by its id, as the engine names it (``name_members``)
+    fields = [p.__dict__ for p in name_members(InputError(fields), getattr(exc, "body", None)).problems]
     return problem(422, "Invalid request", "; ".join(f"{f['field']}: {f['message']}" for f in fields), fields)
 
 

@@ -7,15 +7,18 @@ import json
 import re
 import time
 import uuid
+from dataclasses import dataclass
 from datetime import UTC, datetime
 
 from sqlalchemy import and_, delete, or_, select, update
 from sqlalchemy.orm import Session
 
-from dea_engine import InputError, validate
+from dea_engine import FieldProblem, InputError, validate
+from dea_engine.api import cohort_members
+from dea_engine.schemas import at_member
 from service.api.schemas import Estimate, JobLinks, JobOut, Progress
 from service.api.shares import delete_shares
-from service.core.models import FINISHED, Job
+from service.core.models import COHORT_WAITING, FINISHED, Job
 from service.core.settings import Settings
 from service.core.store import pack, unpack
 
@@ -56,16 +59,60 @@ def job_out(job: Job) -> JobOut:
 JOB_ID = re.compile(r"[0-9a-f]{32}")
 
 
-def check(request: dict, settings: Settings) -> tuple[int, dict]:
+@dataclass(frozen=True)
+class Checked:
+    """A request checked at the door: its progress units (frames, variants, a cohort's
+    members), its estimate, and a cohort's members' own (units, estimate)."""
+
+    frames: int
+    estimate: dict
+    members: tuple[tuple[int, dict], ...] = ()
+
+
+def check(request: dict, settings: Settings) -> Checked:
     """Check a request as the engine will, and against the service's limits, before
     anything is stored; its frame count and its estimate (``check_estimate``). The engine
     bounds the elements from the request's numbers before it meshes (``DEA_MAX_ELEMENTS``)
     and a cross-check's memory (``DEA_JOB_MEMORY_MB``); then the mesh's elements x
     frames (the result's size) is bounded by ``DEA_MAX_RESULT_VALUES``, and a
     cross-check by its elements (``DEA_MAX_FE_ELEMENTS``) and its refined level's
-    unknowns, which set its memory (``DEA_MAX_FE_UNKNOWNS``). ``InputError`` on any,
+    unknowns, which set its memory (``DEA_MAX_FE_UNKNOWNS``). A cohort's members are each
+    a unit of work, each held to these limits (``check_cohort``). ``InputError`` on any,
     naming the field."""
+    if request.get("analysis") == "hip_cohort":
+        return check_cohort(request, settings)
     described = validate(request, max_elements=settings.max_elements, fe_memory_limit_mb=settings.job_memory_mb)
+    limits(request, described, settings)
+    return Checked(described["cases"], described["estimate"])
+
+
+def check_cohort(request: dict, settings: Settings) -> Checked:
+    """A hip_cohort checked: at most ``DEA_MAX_COHORT_MEMBERS`` members (counted before
+    any is checked), then every member as a request of its own, each problem at
+    ``members[k].request....`` naming the member's id."""
+    members = request.get("members") or []
+    if len(members) > settings.max_cohort_members:
+        raise InputError.at(
+            "members",
+            f"{len(members)} members; this service takes at most {settings.max_cohort_members} a cohort "
+            "(DEA_MAX_COHORT_MEMBERS): send it as several cohorts",
+        )
+    described = validate(request, max_elements=settings.max_elements, fe_memory_limit_mb=settings.job_memory_mb)
+    problems: list[FieldProblem] = []
+    checked = zip(cohort_members(request), described["member_checks"], strict=True)
+    for k, ((member_id, document), one) in enumerate(checked):
+        try:
+            limits(document, one, settings)
+        except InputError as error:
+            problems += [at_member(k, member_id, problem) for problem in error.problems]
+    if problems:
+        raise InputError(problems)
+    units = tuple((one["cases"], one["estimate"]) for one in described["member_checks"])
+    return Checked(len(units), described["estimate"], units)
+
+
+def limits(request: dict, described: dict, settings: Settings) -> None:
+    """The service's limits on one checked request (``check``), from its description."""
     elements, frames = described.get("elements", described.get("springs", 0)), described["cases"]
     check_estimate(request, described["estimate"], settings)
     if request.get("cross_check") is not None and elements > settings.max_fe_elements:
@@ -101,7 +148,6 @@ def check(request: dict, settings: Settings) -> tuple[int, dict]:
             f"{held}; this service takes at most {settings.max_result_values} (DEA_MAX_RESULT_VALUES): "
             "fewer frames or larger elements",
         )
-    return frames, described["estimate"]
 
 
 def check_estimate(request: dict, estimate: dict, settings: Settings) -> None:
@@ -159,18 +205,18 @@ def create(
     client_id: str | None = None,
     patient_ref: str | None = None,
     *,
-    frames: int | None = None,
-    estimate: dict | None = None,
+    checked: Checked | None = None,
 ) -> Job:
-    """Store a request queued for ``client_id``, its ``frames`` the progress total. A
-    request not yet checked (``frames`` None) is checked here (``check``): the API checks
-    before its transaction, so that no lock is held while a request is meshed. A
-    repeated Idempotency-Key (per client) returns the first job,
-    and a key reused for another request is a ``Conflict``. Two requests with the same
-    new key racing: one commits, the other's commit is an ``IntegrityError`` (its caller
-    then answers with ``repeated``)."""
-    if frames is None:
-        frames, estimate = check(request, settings)
+    """Store a request queued for ``client_id``, its checked frames the progress total. A
+    request not yet ``checked`` is checked here (``check``): the API checks before its
+    transaction, so that no lock is held while a request is meshed. A repeated
+    Idempotency-Key (per client) returns the first job, and a key reused for another
+    request is a ``Conflict``. Two requests with the same new key racing: one commits,
+    the other's commit is an ``IntegrityError`` (its caller then answers with
+    ``repeated``). A hip_cohort is stored as its own job, waiting, and a queued job for
+    each member (``_members``), in the same transaction: all or nothing."""
+    if checked is None:
+        checked = check(request, settings)
     packed = pack(request)
     if idempotency_key is not None:
         existing = session.scalar(select(Job).where(Job.idempotency_key == _scoped(idempotency_key, client_id)))
@@ -178,6 +224,7 @@ def create(
             return repeated(session, request, idempotency_key, client_id)
         idempotency_key = _scoped(idempotency_key, client_id)
     now = time.time()
+    cohort = request["analysis"] == "hip_cohort"
     job = Job(
         id=uuid.uuid4().hex,
         status="queued",
@@ -185,17 +232,46 @@ def create(
         request_gz=packed,
         idempotency_key=idempotency_key,
         created_at=now,
-        available_at=now,
+        available_at=COHORT_WAITING if cohort else now,
         attempts=0,
         max_attempts=settings.max_attempts,
         progress_done=0,
-        progress_total=frames,
-        estimate_json=None if estimate is None else json.dumps(estimate),
+        progress_total=checked.frames,
+        estimate_json=json.dumps(checked.estimate),
         client_id=client_id,
         patient_ref=patient_ref,
     )
     session.add(job)
+    if cohort:
+        session.add_all(_members(job, request, checked, settings))
     return job
+
+
+def _members(cohort: Job, request: dict, checked: Checked, settings: Settings) -> list[Job]:
+    """A queued job for each of a cohort's members: any worker takes it; when it
+    finishes, it counts towards its cohort's progress (``queue.leases``)."""
+    return [
+        Job(
+            id=uuid.uuid4().hex,
+            status="queued",
+            analysis=document["analysis"],
+            request_gz=pack(document),
+            created_at=cohort.created_at,
+            available_at=cohort.created_at,
+            attempts=0,
+            max_attempts=settings.max_attempts,
+            progress_done=0,
+            progress_total=units,
+            estimate_json=json.dumps(estimate),
+            client_id=cohort.client_id,
+            patient_ref=cohort.patient_ref,
+            parent_id=cohort.id,
+            member_index=k,
+        )
+        for k, ((_member_id, document), (units, estimate)) in enumerate(
+            zip(cohort_members(request), checked.members, strict=True)
+        )
+    ]
 
 
 def get(session: Session, job_id: str, client_id: str | None = None) -> Job:
@@ -226,8 +302,11 @@ def listing(
     client_id: str | None = None,
     patient_ref: str | None = None,
 ) -> tuple[list[Job], str | None]:
-    """This client's jobs newest first, ``limit`` a page, after ``cursor`` (keyset pagination)."""
-    query = select(Job).where(Job.client_id.is_(None) if client_id is None else Job.client_id == client_id)
+    """This client's jobs newest first, ``limit`` a page, after ``cursor`` (keyset pagination).
+    A cohort is listed as one job: its members are its own units of work, not the client's."""
+    query = select(Job).where(
+        Job.client_id.is_(None) if client_id is None else Job.client_id == client_id, Job.parent_id.is_(None)
+    )
     if patient_ref is not None:
         query = query.where(Job.patient_ref == patient_ref)
     if status is not None:
@@ -242,12 +321,13 @@ def listing(
 
 
 def _cancelled(session: Session, job: Job) -> Job:
-    """``job`` marked ``cancelled`` if it is still queued or running (read back)."""
-    session.execute(
-        update(Job)
-        .where(Job.id == job.id, Job.status.in_(("queued", "running")))
-        .values(status="cancelled", finished_at=time.time(), lease_owner=None, lease_expires_at=None)
-    )
+    """``job`` marked ``cancelled`` if it is still queued or running (read back), and so
+    are a cohort's members that are (their workers stop at their next renewal)."""
+    ended = {"status": "cancelled", "finished_at": time.time(), "lease_owner": None, "lease_expires_at": None}
+    unfinished = Job.status.in_(("queued", "running"))
+    session.execute(update(Job).where(Job.id == job.id, unfinished).values(**ended))
+    if job.analysis == "hip_cohort":
+        session.execute(update(Job).where(Job.parent_id == job.id, unfinished).values(**ended))
     session.refresh(job)
     return job
 
@@ -270,7 +350,7 @@ def delete_job(session: Session, job_id: str, client_id: str | None = None) -> J
     a finished one returns None."""
     job = get(session, job_id, client_id)
     ended = None if job.status in FINISHED else job_out(_cancelled(session, job))
-    session.execute(delete(Job).where(Job.id == job_id))
+    session.execute(delete(Job).where(or_(Job.id == job_id, Job.parent_id == job_id)))
     delete_shares(session, job_id)
     return ended
 
@@ -298,7 +378,14 @@ def succeeded(session: Session, job_id: str, client_id: str | None = None) -> Jo
 
 def prune(session: Session, older_than_seconds: float) -> int:
     """Delete finished jobs (and their results) that finished longer ago than this; the
-    number deleted. Queued and running jobs are never pruned."""
+    number deleted. Queued and running jobs are never pruned; a cohort's members go with
+    their cohort (never before it: its result is made from them)."""
     cutoff = time.time() - older_than_seconds
-    deleted = session.execute(delete(Job).where(Job.status.in_(FINISHED), Job.finished_at < cutoff))
-    return deleted.rowcount
+    old = select(Job.id).where(Job.status.in_(FINISHED), Job.finished_at < cutoff, Job.parent_id.is_(None))
+    ids = list(session.scalars(old))
+    deleted = 0
+    for start in range(0, len(ids), 500):  # bounded IN lists
+        chunk = ids[start : start + 500]
+        deleted += session.execute(delete(Job).where(Job.parent_id.in_(chunk))).rowcount
+        deleted += session.execute(delete(Job).where(Job.id.in_(chunk))).rowcount
+    return deleted

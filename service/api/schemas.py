@@ -9,9 +9,19 @@ from typing import Annotated, Literal
 from pydantic import BaseModel, ConfigDict, Field
 
 from dea_engine.result_schemas import CoverageIndices
-from dea_engine.schemas import ACTIVITY_NAMES, HipGeometry, HipRequest, HipStudyRequest, MeshSettings, RbsmRequest
+from dea_engine.schemas import (
+    ACTIVITY_NAMES,
+    HipCohortRequest,
+    HipGeometry,
+    HipRequest,
+    HipStudyRequest,
+    MeshSettings,
+    RbsmRequest,
+)
 
-ContractRequest = Annotated[RbsmRequest | HipRequest | HipStudyRequest, Field(discriminator="analysis")]
+ContractRequest = Annotated[
+    RbsmRequest | HipRequest | HipStudyRequest | HipCohortRequest, Field(discriminator="analysis")
+]
 
 JobStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
 
@@ -35,10 +45,13 @@ EXAMPLE_REQUEST = {
 
 
 class Progress(BaseModel):
-    done: int = Field(description="frames (load cases) solved; for a hip_study, variants solved")
+    done: int = Field(
+        description="frames (load cases) solved; for a hip_study, variants solved; for a hip_cohort, members "
+        "finished (succeeded or failed)"
+    )
     total: int = Field(
-        description="frames (load cases) in the job, or a hip_study's variants (with its baseline and its "
-        "refinement's solves at most), known from its submission"
+        description="frames (load cases) in the job, a hip_study's variants (with its baseline and its "
+        "refinement's solves at most), or a hip_cohort's members, known from its submission"
     )
 
 

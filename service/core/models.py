@@ -14,6 +14,10 @@ NAMING_CONVENTION = {
     "pk": "pk_%(table_name)s",
 }
 
+#: A cohort's job is due at this time (UNIX seconds, far beyond any job's) while its
+#: members are being solved: no worker claims it before the last member makes it due.
+COHORT_WAITING = 1.0e15
+
 JOB_STATUSES = ("queued", "running", "succeeded", "failed", "cancelled")
 FINISHED = ("succeeded", "failed", "cancelled")
 
@@ -57,6 +61,13 @@ class Job(Base):
     #: retry resumes from them. Deferred, like the other blobs.
     checkpoint_gz: Mapped[bytes | None] = mapped_column(LargeBinary, nullable=True, deferred=True)
     patient_ref: Mapped[str | None] = mapped_column(String(64), nullable=True)
+    #: A hip_cohort's member: its cohort's job id and its place in the cohort's members.
+    #: The cohort's own job waits (``COHORT_WAITING``) until its last member finishes.
+    parent_id: Mapped[str | None] = mapped_column(String(32), nullable=True, index=True)
+    member_index: Mapped[int | None] = mapped_column(Integer, nullable=True)
+    #: What a finished member gives its cohort (JSON: status, message, summary, indices),
+    #: made where it was solved, so that the cohort's result never reads its members' results.
+    outcome_json: Mapped[str | None] = mapped_column(Text, nullable=True)
 
     __table_args__ = (
         Index("ix_jobs_status_available_at", "status", "available_at"),

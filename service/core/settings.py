@@ -104,6 +104,13 @@ class Settings(BaseSettings):
         description="elements x frames a job may have: its result's size (the typical hip's 101-frame "
         "cycle is 375,316)",
     )
+    max_cohort_members: int = Field(
+        500,
+        ge=1,
+        le=1000,
+        description="members a hip_cohort may have (the engine's own limit is 1,000). Each member is checked "
+        "at the door as a request of its own, about 17 ms a typical hip here: 500 take about 9 s",
+    )
     max_picture_elements: int = Field(
         50_000, ge=1, description="elements a result may have for its PNG or GLB to be drawn by the API"
     )

@@ -13,6 +13,7 @@ two processes.
 
 from __future__ import annotations
 
+import json
 import multiprocessing
 import os
 import resource
@@ -73,11 +74,52 @@ OUT_OF_MEMORY = (
 
 
 def _solve(
-    request_gz: bytes, resume_gz: bytes | None = None, checkpoint_path: str | None = None
-) -> tuple[str, object, int]:
-    """In the child: ("ok", result_gz, progress units) | ("bad_input", message, 0) | ("error", message, 0).
-    A study resumes from the rows in ``resume_gz`` and writes its rows, as it solves
-    them, to ``checkpoint_path`` (whole, then renamed: the worker never reads half a file)."""
+    request_gz: bytes,
+    resume_gz: bytes | None = None,
+    checkpoint_path: str | None = None,
+    member: bool = False,
+    outcomes: list[dict] | None = None,
+) -> tuple[str, object, int, str | None]:
+    """In the child: ("ok", result_gz, progress units, outcome) | ("bad_input", message, 0,
+    None) | ("error", message, 0, None). A study resumes from the rows in ``resume_gz``
+    and writes its rows, as it solves them, to ``checkpoint_path`` (whole, then renamed:
+    the worker never reads half a file). A cohort's ``member`` also gives what its result
+    gives its cohort (``cohort_outcome``, JSON); a cohort given its members' ``outcomes``
+    makes its result from them (``cohort_result``) and solves nothing."""
+    if outcomes is not None:
+        return _assemble(request_gz, outcomes)
+    kind, payload, units, result = _computed(request_gz, resume_gz, checkpoint_path)
+    if kind != "ok" or not member:
+        return kind, payload, units, None
+    from dea_engine.api import cohort_outcome
+
+    return kind, payload, units, json.dumps(cohort_outcome(result))
+
+
+def _assemble(request_gz: bytes, members: list[dict]) -> tuple[str, object, int, str | None]:
+    """A cohort's result from its members' rows, in order (``status``, ``error``,
+    ``outcome_json``): a member that succeeded gives its outcome, one that failed its
+    error (``_solve``)."""
+    from dea_engine.api import cohort_failed, cohort_result
+    from service.core.store import pack, unpack
+
+    outcomes = [
+        json.loads(row["outcome_json"])
+        if row["status"] == "succeeded" and row["outcome_json"]
+        else cohort_failed(row["error"] or f"the member's job ended {row['status']}")
+        for row in members
+    ]
+    try:
+        return "ok", pack(cohort_result(unpack(request_gz), outcomes)), len(outcomes), None
+    except Exception as exc:
+        traceback.print_exc()
+        return "error", f"the cohort's result could not be made ({exc or 'no message'})", 0, None
+
+
+def _computed(
+    request_gz: bytes, resume_gz: bytes | None, checkpoint_path: str | None
+) -> tuple[str, object, int, dict | None]:
+    """``_solve``'s computation: (kind, payload, units) and the result itself when it is "ok"."""
     from dea_engine import InputError, run
     from service.core.store import pack, unpack
 
@@ -100,21 +142,22 @@ def _solve(
         result = run(unpack(request_gz), progress=report, resume=resume, checkpoint=checkpoint)
         # Progress units done: what the analysis last reported as its total (a hip's frames
         # and cross-check levels, a study's variants), else its cases.
-        return "ok", pack(result), int(_progress[1]) or len(result.get("cases", ()))
+        return "ok", pack(result), int(_progress[1]) or len(result.get("cases", ())), result
     except InputError as exc:
-        return "bad_input", str(exc), 0
+        return "bad_input", str(exc), 0, None
     except MemoryError:
-        return "error", OUT_OF_MEMORY, 0
+        return "error", OUT_OF_MEMORY, 0, None
     except Exception as exc:
         # A solver's own failure is told in words, not by its exception's class; the
         # traceback goes to the service's log (this process's stderr).
         traceback.print_exc()
         if "pardiso" in type(exc).__name__.lower() and "-2" in str(exc):  # PARDISO's "not enough memory"
-            return "error", OUT_OF_MEMORY, 0
+            return "error", OUT_OF_MEMORY, 0, None
         return (
             "error",
             f"the computation failed in the engine ({exc or 'no message'}); the service's log has the details",
             0,
+            None,
         )
 
 
@@ -208,13 +251,18 @@ class Computer:
         timeout_seconds: float | None,
         should_stop: Callable[[], bool],
         resume_gz: bytes | None = None,
-    ) -> tuple[str, object, int]:
+        *,
+        member: bool = False,
+        outcomes: list[dict] | None = None,
+    ) -> tuple[str, object, int, str | None]:
         """Run one job in the child: its outcome, or ``JobTimeout``, ``Stopped``,
-        ``ComputeDied``. A study resumes from ``resume_gz`` (an earlier attempt's rows)."""
+        ``ComputeDied``. A study resumes from ``resume_gz`` (an earlier attempt's rows); a
+        cohort ``member`` also gives its outcome for its cohort, and a cohort given its
+        members' ``outcomes`` makes its result (``_solve``)."""
         self.progress[0] = self.progress[1] = 0
         self.checkpoint_path.unlink(missing_ok=True)
         self._checkpoint_seen = None
-        job = (request_gz, resume_gz, str(self.checkpoint_path))
+        job = (request_gz, resume_gz, str(self.checkpoint_path), member, outcomes)
         try:
             pool = self._ensure()
         except BrokenProcessPool:  # the child cannot even start (e.g. DEA_JOB_MEMORY_MB too small)

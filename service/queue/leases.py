@@ -17,6 +17,11 @@
 * **Checkpoints**: a study's worker keeps the rows it has solved with the job
   (``save_checkpoint``, fenced like every write); the next attempt, after a failure or
   a dead worker, resumes from them instead of from zero.
+* **Cohorts**: a hip_cohort's members are jobs of their own, claimed like any other (so
+  a cohort spreads over every worker that shares the database). The cohort's job waits
+  unclaimable (``COHORT_WAITING``), shows ``running`` from its first member's claim on,
+  counts its members as they finish (in each member's fenced write) and becomes due
+  with the last; the worker that claims it makes its result from the members' outcomes.
 * **Retry**: a failed attempt goes back to ``queued`` after ``retry_backoff_seconds ×
   2^(attempt−1)``, until ``max_attempts``; then it ends ``failed``, and the error is kept.
 """
@@ -29,7 +34,7 @@ from dataclasses import dataclass
 from sqlalchemy import Engine, and_, func, or_, select, update
 
 from service.core.db import is_sqlite
-from service.core.models import Job
+from service.core.models import COHORT_WAITING, Job
 
 JOBS = Job.__table__
 
@@ -41,6 +46,8 @@ class Claim:
     max_attempts: int
     request_gz: bytes
     checkpoint_gz: bytes | None = None  # a study's rows from an earlier attempt
+    analysis: str = ""
+    parent_id: str | None = None  # a cohort member's cohort
 
 
 def claim(engine: Engine, worker_id: str, lease_seconds: float) -> Claim | None:
@@ -78,11 +85,51 @@ def claim(engine: Engine, worker_id: str, lease_seconds: float) -> Claim | None:
             attempts=JOBS.c.attempts + 1,
             started_at=func.coalesce(JOBS.c.started_at, now),
         )
-        .returning(JOBS.c.id, JOBS.c.attempts, JOBS.c.max_attempts, JOBS.c.request_gz, JOBS.c.checkpoint_gz)
+        .returning(
+            JOBS.c.id,
+            JOBS.c.attempts,
+            JOBS.c.max_attempts,
+            JOBS.c.request_gz,
+            JOBS.c.checkpoint_gz,
+            JOBS.c.analysis,
+            JOBS.c.parent_id,
+        )
     )
     with engine.begin() as connection:
         row = connection.execute(statement).first()
-    return None if row is None else Claim(row.id, row.attempts, row.max_attempts, row.request_gz, row.checkpoint_gz)
+        if row is not None and row.parent_id is not None:
+            # A cohort is running from its first member's claim on (it waits, unleased,
+            # until its last member finishes: no worker claims it before).
+            connection.execute(
+                update(JOBS)
+                .where(JOBS.c.id == row.parent_id, JOBS.c.status == "queued", JOBS.c.available_at >= COHORT_WAITING)
+                .values(status="running", started_at=func.coalesce(JOBS.c.started_at, now))
+            )
+    if row is None:
+        return None
+    return Claim(row.id, row.attempts, row.max_attempts, row.request_gz, row.checkpoint_gz, row.analysis, row.parent_id)
+
+
+def _member_finished(connection, claim_: Claim, now: float) -> None:
+    """A cohort member has finished (succeeded, or failed for good): one more member
+    done in its cohort's progress and, with the last, the cohort made due, so that a
+    worker claims it and makes its result. In the member's own transaction, after its
+    fenced write: each member counts once, even when two finish at once (the cohort's
+    row is locked by the first update; PostgreSQL re-reads it for the second)."""
+    if claim_.parent_id is None:
+        return
+    cohort = JOBS.c.id == claim_.parent_id
+    connection.execute(update(JOBS).where(cohort).values(progress_done=JOBS.c.progress_done + 1))
+    connection.execute(
+        update(JOBS)
+        .where(
+            cohort,
+            JOBS.c.status.in_(("queued", "running")),
+            JOBS.c.lease_owner.is_(None),
+            JOBS.c.progress_done >= JOBS.c.progress_total,
+        )
+        .values(status="queued", available_at=now)
+    )
 
 
 def _held(job_id: str, worker_id: str, attempt: int):
@@ -110,15 +157,20 @@ def save_checkpoint(engine: Engine, claim_: Claim, worker_id: str, checkpoint_gz
         return connection.execute(statement).rowcount == 1
 
 
-def succeed(engine: Engine, claim_: Claim, worker_id: str, result_gz: bytes, frames: int) -> bool:
-    """Store the result and finish the job, if this worker still holds this attempt."""
+def succeed(
+    engine: Engine, claim_: Claim, worker_id: str, result_gz: bytes, frames: int, outcome_json: str | None = None
+) -> bool:
+    """Store the result and finish the job, if this worker still holds this attempt; a
+    cohort member keeps its ``outcome_json`` and counts towards its cohort."""
+    now = time.time()
     statement = (
         update(JOBS)
         .where(_held(claim_.job_id, worker_id, claim_.attempt))
         .values(
             status="succeeded",
             result_gz=result_gz,
-            finished_at=time.time(),
+            outcome_json=outcome_json,
+            finished_at=now,
             lease_owner=None,
             lease_expires_at=None,
             progress_done=frames,
@@ -128,7 +180,10 @@ def succeed(engine: Engine, claim_: Claim, worker_id: str, result_gz: bytes, fra
         )
     )
     with engine.begin() as connection:
-        return connection.execute(statement).rowcount == 1
+        stored = connection.execute(statement).rowcount == 1
+        if stored:
+            _member_finished(connection, claim_, now)
+    return stored
 
 
 def fail(engine: Engine, claim_: Claim, worker_id: str, error: str, backoff_seconds: float, retry: bool = True) -> str:
@@ -149,4 +204,6 @@ def fail(engine: Engine, claim_: Claim, worker_id: str, error: str, backoff_seco
     )
     with engine.begin() as connection:
         changed = connection.execute(statement).rowcount == 1
+        if changed and final:
+            _member_finished(connection, claim_, now)
     return values["status"] if changed else ""

@@ -21,12 +21,12 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TypeVar
 
-from sqlalchemy import Engine
+from sqlalchemy import Engine, select
 from sqlalchemy.dialects import postgresql, sqlite
 from sqlalchemy.exc import DBAPIError
 
 from service.core.db import is_sqlite, make_engine
-from service.core.models import Worker
+from service.core.models import Job, Worker
 from service.core.settings import Settings
 from service.core.store import unpack
 from service.queue import leases
@@ -70,6 +70,19 @@ def heartbeat(engine: Engine, worker_id: str, started: float) -> None:
     )
     with engine.begin() as connection:
         connection.execute(statement)
+
+
+def members_of(engine: Engine, cohort_id: str) -> list[dict]:
+    """A cohort's members as its result needs them, in order: each one's ``status``,
+    ``error`` and ``outcome_json`` (small: never a member's result)."""
+    statement = (
+        select(Job.member_index, Job.status, Job.error, Job.outcome_json)
+        .where(Job.parent_id == cohort_id)
+        .order_by(Job.member_index)
+    )
+    with engine.connect() as connection:
+        rows = connection.execute(statement).all()
+    return [{"status": row.status, "error": row.error, "outcome_json": row.outcome_json} for row in rows]
 
 
 def idle_wait(last: float, settings: Settings) -> float:
@@ -149,8 +162,13 @@ class JobWorker:
         keeper = threading.Thread(target=self._keep_lease, args=(claim, lease), daemon=True, name="lease")
         keeper.start()
         try:
-            kind, payload, frames = self.computer.solve(
-                claim.request_gz, self.settings.job_timeout_seconds, lambda: lease.lost, claim.checkpoint_gz
+            kind, payload, frames, outcome = self.computer.solve(
+                claim.request_gz,
+                self.settings.job_timeout_seconds,
+                lambda: lease.lost,
+                claim.checkpoint_gz,
+                member=claim.parent_id is not None,
+                outcomes=members_of(self.engine, claim.job_id) if claim.analysis == "hip_cohort" else None,
             )
         except Stopped:
             log.warning(
@@ -161,12 +179,12 @@ class JobWorker:
             )
             return True
         except (JobTimeout, ComputeDied) as exc:
-            kind, payload, frames = "error", str(exc), 0
+            kind, payload, frames, outcome = "error", str(exc), 0, None
         finally:
             lease.finished.set()
             keeper.join()
         if kind == "ok":
-            if self._until_stored(claim, lambda: leases.succeed(self.engine, claim, self.id, payload, frames)):
+            if self._until_stored(claim, lambda: leases.succeed(self.engine, claim, self.id, payload, frames, outcome)):
                 log.info("job %s succeeded (%d frames)", claim.job_id, frames, extra=self._fields(claim, "succeeded"))
             else:
                 log.warning(

@@ -70,14 +70,12 @@ def _queued(
     if meshing_estimate(request) > settings.heavy_check_elements:
         # Its check meshes a large surface: it takes its turn with the other heavy work.
         with http.app.state.heavy_gate.held(http.scope):
-            frames, estimate = jobs.check(request, settings)
+            checked = jobs.check(request, settings)
     else:
-        frames, estimate = jobs.check(request, settings)
+        checked = jobs.check(request, settings)
     try:
         with database.writing() as s:
-            job = jobs.create(
-                s, request, settings, idempotency_key, client_id, patient_ref, frames=frames, estimate=estimate
-            )
+            job = jobs.create(s, request, settings, idempotency_key, client_id, patient_ref, checked=checked)
             s.flush()
     except IntegrityError:
         # Another request with the same Idempotency-Key committed first: its job is the answer.
