@@ -5,7 +5,8 @@ Prints medians and the fastest of ``--repeat`` runs (and peak RSS) of:
 * ``run()`` on ``examples/typical_hip_radiograph.json`` (normal walking, 101 frames,
   ~3,700 elements): parsing, meshing, 101 solves, the contract result;
 * its stages: meshing (radiograph -> articulation), the 101 solves (as ``run`` solves them,
-  and one after another), building the result;
+  and one after another), building the result; and ``run(..., arrays=True)``, whose
+  per-element fields are numpy arrays (issue 27), with its result's building;
 * one frame's solve, warm-started from the previous frame (the cycle's typical step);
 * the same cycle with an ellipsoidal head (semi-axes 0.15-0.5 mm short of the radius):
   run(), and every frame's gaps to the turned head; and with that ellipsoid as a mesh of
@@ -89,6 +90,11 @@ def main() -> None:
         ),
         ("  101 solves, one after another", lambda: winkler.solve_in_order(system, frames.forces_n, options)),
         ("  building the result", lambda: hip_result(articulation, frames, solutions, __version__)),
+        ("run(..., arrays=True), whole cycle (issue 27)", lambda: run(request, arrays=True)),
+        (
+            "  building the result, arrays",
+            lambda: hip_result(articulation, frames, solutions, __version__, arrays=True),
+        ),
     ]
     k = int(np.argmax(np.linalg.norm(frames.forces_n, axis=1)))
     start = solutions[k - 1].displacement

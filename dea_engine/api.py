@@ -5,6 +5,8 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
+import orjson
+
 from . import cost, rbsm
 from .errors import InputError
 from .hip import analysis as hip
@@ -37,8 +39,15 @@ def run(
     fe_memory_limit_mb: float | None = None,
     resume: list[dict] | None = None,
     checkpoint: Callable[[list[dict]], None] | None = None,
+    arrays: bool = False,
 ) -> dict:
     """Solve a contract request; returns the contract result. Raises ``InputError``.
+    ``arrays``: a hip_contact's, and a hip_study's complete results', per-element fields
+    (``mesh``, each case's ``pressure_mpa``, ``femoral_head``, the cross-check's
+    pressures) as numpy arrays (float64; int64 for indices) instead of lists: the same
+    numbers (``tolist()`` of each gives the list form bit for bit), without making
+    hundreds of thousands of Python floats; serialise with ``dumps``. A cohort's result
+    and an rbsm result have no per-element arrays of this kind and are the same either way.
     ``progress(done, total)``, when given, is called after each load case (frame). A
     hip_contact finite-element cross-check whose estimated memory (``validate``'s
     ``estimate.fe_memory_mb``) is over ``fe_memory_limit_mb`` (default: what this process
@@ -49,13 +58,20 @@ def run(
     is the same (``study.run``); the other analyses ignore both."""
     name = _analysis(request)
     if name == "hip_contact":
-        return hip.run(request, progress, fe_memory_limit_mb)
+        return hip.run(request, progress, fe_memory_limit_mb, arrays=arrays)
     if name == "hip_study":
-        return study.run(request, progress, resume, checkpoint)
+        return study.run(request, progress, resume, checkpoint, arrays=arrays)
     if name == "hip_cohort":
         check = _member_check(None, fe_memory_limit_mb)
         return cohort.run(request, check, lambda member: run(member, fe_memory_limit_mb=fe_memory_limit_mb), progress)
     return ANALYSES[name][0](request, progress)
+
+
+def dumps(result: dict) -> bytes:
+    """A result as JSON bytes (orjson), lists or numpy arrays alike (``run(...,
+    arrays=True)``): the same bytes for both forms. Non-finite numbers are written as
+    null, as ``json`` would refuse them."""
+    return orjson.dumps(result, option=orjson.OPT_SERIALIZE_NUMPY)
 
 
 def _member_check(max_elements: int | None, fe_memory_limit_mb: float | None) -> Callable[[dict], dict]:

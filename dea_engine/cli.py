@@ -73,7 +73,10 @@ def load_mesh_file(request: dict, base: Path) -> dict:
 
 
 def _write(result: dict, target: str | None, out: TextIO) -> None:
-    text = json.dumps(result, allow_nan=False)
+    """The result as JSON (``api.dumps``: its numpy arrays written directly)."""
+    from .api import dumps
+
+    text = dumps(result).decode()
     if target is None or target == "-":
         out.write(text + "\n")
     else:  # into a folder that may not exist yet, as --png DIR does
@@ -147,7 +150,7 @@ def run_command(args: argparse.Namespace) -> int:
         if args.command == "validate":
             print(json.dumps({"valid": True} | validate(request, fe_memory_limit_mb=args.fe_memory_mb)))
             return 0
-        result = run(request, fe_memory_limit_mb=args.fe_memory_mb)
+        result = run(request, fe_memory_limit_mb=args.fe_memory_mb, arrays=True)
     except InputError as exc:
         return bad_input(exc)
     # The result first: a picture that cannot be drawn (a --case no case has) loses nothing.
@@ -173,12 +176,14 @@ def run_command(args: argparse.Namespace) -> int:
 
 def _write_files(args: argparse.Namespace, result: dict, request: dict) -> tuple[list[str], list[str]]:
     """The pictures, VTK file and report the command asked for: (files written, notes)."""
+    from .hip.results import as_lists
     from .outputs.files import write_pictures, write_report, write_vtk
 
     written: list[str] = []
     notes: list[str] = []
     if not (args.png or args.glb or args.vtk or args.pdf):
         return written, notes
+    result = as_lists(result)  # the outputs read the contract's list form
     if result["analysis"] == "hip_cohort":
         if args.glb or args.vtk or args.pdf:
             raise InputError.at("", "a cohort is drawn with --png (its statistics' distributions) only")

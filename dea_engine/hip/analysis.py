@@ -172,11 +172,12 @@ def check_foundation(req: HipRequest) -> None:
     foundation_of(req.cartilage).check_cartilage(req.cartilage)
 
 
-def run(request: dict, progress=None, fe_memory_limit_mb: float | None = None) -> dict:
+def run(request: dict, progress=None, fe_memory_limit_mb: float | None = None, arrays: bool = False) -> dict:
     """Solve a hip_contact request; the result per the contract. ``progress(done, total)``
     is called after each frame (and each level of a cross-check: ``progress_units``). A
     cross-check whose estimated memory is over ``fe_memory_limit_mb`` (by default what
-    this process may use, ``cost.memory_limit_mb``) is refused before anything is solved."""
+    this process may use, ``cost.memory_limit_mb``) is refused before anything is solved.
+    ``arrays``: every per-element field a numpy array (``results.per_element``)."""
     req = parse(HipRequest, request)
     assert isinstance(req, HipRequest)
     check_foundation(req)
@@ -185,7 +186,7 @@ def run(request: dict, progress=None, fe_memory_limit_mb: float | None = None) -
         frames = frames_for(req)
         cross_check.check(req, articulation, frames.labels)
         check_fe_memory(req, estimate(req, articulation, frames), fe_memory_limit_mb)
-    return solve_request(req, articulation, progress)
+    return solve_request(req, articulation, progress, arrays=arrays)
 
 
 def estimate(req: HipRequest, articulation: Articulation, frames: Frames) -> cost.Estimate:
@@ -250,10 +251,13 @@ def solved_frames(req: HipRequest, articulation: Articulation, progress=None) ->
     return Solved(frames, solutions, gaps)
 
 
-def solve_request(req: HipRequest, articulation: Articulation, progress=None, solved: Solved | None = None) -> dict:
+def solve_request(
+    req: HipRequest, articulation: Articulation, progress=None, solved: Solved | None = None, arrays: bool = False
+) -> dict:
     """The result of a checked request on its (corrected) articulation: its frames
     solved (``solved_frames``; or ``solved``, a request's that differs from this one in
-    its femur alone), the contract result and any cross-check."""
+    its femur alone), the contract result and any cross-check; with ``arrays``, its
+    per-element fields as numpy arrays (``results.per_element``)."""
     femur_shape = femur.femur_of(req.femur, req.geometry, articulation.radius_mm)  # refused before solving
     solved = solved or solved_frames(req, articulation, progress)
     frames, solutions, gaps = solved.frames, solved.solutions, solved.gaps
@@ -267,6 +271,7 @@ def solve_request(req: HipRequest, articulation: Articulation, progress=None, so
         req.metrics.threshold_mpa,
         femur_shape,
         solved.carried,
+        arrays,
     )
     if req.cross_check is not None:
         peaks = np.array(
@@ -283,6 +288,8 @@ def solve_request(req: HipRequest, articulation: Articulation, progress=None, so
             level_progress,
             None if gaps is None else gaps[k],
         )
+        if arrays and result["cross_check"]["pressure_mpa"] is not None:
+            result["cross_check"]["pressure_mpa"] = np.asarray(result["cross_check"]["pressure_mpa"], dtype=np.float64)
     return result
 
 

@@ -24,6 +24,34 @@ from .loads import Frames, frame_rotations
 FloatArray = NDArray[np.float64]
 
 
+def per_element(arrays: bool):
+    """How a per-element field goes into a result: a C-contiguous numpy array (float64;
+    int64 for indices) with ``arrays``, else its ``tolist()``; None stays None."""
+
+    def out(values):
+        if values is None:
+            return None
+        if arrays:
+            values = np.ascontiguousarray(values)
+            return values.astype(np.int64, copy=False) if values.dtype.kind in "iu" else values
+        return values.tolist()
+
+    return out
+
+
+def as_lists(document):
+    """``document`` with every numpy array in it made a list (``tolist``: the same
+    numbers, bit for bit); dicts and lists are copied where they hold one, other values
+    kept. The list form of a result built with ``arrays``."""
+    if isinstance(document, np.ndarray):
+        return document.tolist()
+    if isinstance(document, dict):
+        return {key: as_lists(value) for key, value in document.items()}
+    if isinstance(document, list):
+        return [as_lists(value) for value in document]
+    return document
+
+
 def pressure_matrix(solutions: list[Solution], elements: int) -> tuple[FloatArray, NDArray[np.bool_]]:
     """(k, n) contact pressure (MPa, compression positive; zero where not converged) and
     (k,) converged mask."""
@@ -120,7 +148,12 @@ PEAK_CASE_FIELDS = (
 
 
 def _frame_fields(
-    articulation: Articulation, frames: Frames, pressure: FloatArray, solutions: list[Solution], edges=None
+    articulation: Articulation,
+    frames: Frames,
+    pressure: FloatArray,
+    solutions: list[Solution],
+    edges=None,
+    arrays: bool = False,
 ) -> dict:
     """Each frame's converged fields (``CONVERGED_FIELDS``), as (k, ...) arrays and lists.
     One pass over the (k, n) pressures gives each frame's total Σ p ΔS (N), its first
@@ -151,7 +184,7 @@ def _frame_fields(
         "head_displacement_mm": [s.displacement.tolist() if s.status == "converged" else None for s in solutions],
         "force_balance_error_n": np.linalg.norm(frames.forces_n + carried, axis=1),
         "edge_force_percent": edge_force,
-        "pressure_mpa": pressure.tolist(),
+        "pressure_mpa": pressure if arrays else pressure.tolist(),  # a case's row: a view, with ``arrays``
         "peak_on_rim": rim[peak_index] & (total > 0),
     }
 
@@ -269,6 +302,7 @@ def _femoral_head(
     converged,
     femur: femoral.FemurShape,
     cache: dict | None = None,
+    arrays: bool = False,
 ) -> tuple[dict, dict | None, list[str]]:
     """The result's ``femoral_head``: the head mesh in the femur frame and, per face, its
     largest pressure over the converged cases and its exposure over a cycle of converged
@@ -297,12 +331,13 @@ def _femoral_head(
             converged,
             exposure,
         )
+    out = per_element(arrays)
     head = {
-        "vertices_mm": carried.vertices_mm.tolist(),
-        "faces": carried.faces.tolist(),
-        "areas_mm2": carried.areas_mm2.tolist(),
-        "peak_pressure_mpa": None if peak is None else peak.tolist(),
-        "exposure_mpa_s": None if exposure is None else exposure.tolist(),
+        "vertices_mm": out(carried.vertices_mm),
+        "faces": out(carried.faces),
+        "areas_mm2": out(carried.areas_mm2),
+        "peak_pressure_mpa": out(peak),
+        "exposure_mpa_s": out(exposure),
     }
     return head, lesion, warnings
 
@@ -317,37 +352,43 @@ def hip_result(
     threshold_mpa: float | None = None,
     femur: femoral.FemurShape | None = None,
     cache: dict | None = None,
+    arrays: bool = False,
 ) -> dict:
     """The contract result: geometry (with the correction, the coverage indices and the
     range of motion), mesh, one entry per case, the summary and the cycle metrics, and
     the range of motion of ``femur`` (by default the assumed one, ``femur.ASSUMED``).
-    ``cache``: ``analysis.Solved.carried``, the head's map of these solutions."""
+    ``cache``: ``analysis.Solved.carried``, the head's map of these solutions. With
+    ``arrays``, every per-element field is a numpy array (``per_element``); the same
+    numbers as the lists, which are made by ``ndarray.tolist`` from these arrays."""
     femur = femur or femoral.femur_of(None, None)
     edges, owners = rim_edges(articulation, with_faces=True)  # once: indices, edge loading, motion
     rim = femoral.rim_of(articulation, (edges, owners))
     motion, motion_warnings = femoral.range_of_motion(rim, femur)
     areas = articulation.areas_mm2
     pressure, converged = pressure_matrix(solutions, len(areas))
-    fields = _frame_fields(articulation, frames, pressure, solutions, edges)
+    fields = _frame_fields(articulation, frames, pressure, solutions, edges, arrays)
     cases = _cases(frames, solutions, converged, fields)
     summary = _summary(cases, converged, fields["peak_pressure_mpa"])
     metrics, exposure, overload = cycle_metrics(pressure, converged, areas, frames, threshold_mpa)
     summary |= metrics
     summary["threshold_mpa"] = threshold_mpa
     _impingement(rim, frames, femur, cases, summary)
-    femoral_head, lesion, lesion_warnings = _femoral_head(articulation, frames, pressure, converged, femur, cache)
+    femoral_head, lesion, lesion_warnings = _femoral_head(
+        articulation, frames, pressure, converged, femur, cache, arrays
+    )
+    out = per_element(arrays)
     result = {
         "analysis": "hip_contact",
         "engine_version": version,
         "geometry": _geometry(articulation, correction, motion, motion_warnings, edges),
         "mesh": {
-            "vertices_mm": articulation.vertices_mm.tolist(),
-            "faces": articulation.faces.tolist(),
-            "centroids_mm": articulation.centroids_mm.tolist(),
-            "areas_mm2": areas.tolist(),
-            "regions": np.array(REGIONS)[articulation.regions].tolist(),
-            "exposure_mpa_s": None if exposure is None else exposure.tolist(),
-            "overload_mpa_s": None if overload is None else overload.tolist(),
+            "vertices_mm": out(articulation.vertices_mm),
+            "faces": out(articulation.faces),
+            "centroids_mm": out(articulation.centroids_mm),
+            "areas_mm2": out(areas),
+            "regions": np.array(REGIONS)[articulation.regions].tolist(),  # names: a list either way
+            "exposure_mpa_s": out(exposure),
+            "overload_mpa_s": out(overload),
         },
         "loads": {
             "activity": frames.activity,

@@ -42,6 +42,7 @@ from . import analysis, femur
 from .analysis import frames_for
 from .correction import corrected
 from .geometry import Articulation
+from .results import as_lists
 
 #: A study whose axes reach outside ``geometry.correction`` copies and parses its base per
 #: variant, and the API does so for every variant at submission: the copies' JSON size
@@ -542,8 +543,10 @@ def run(
     progress: Progress | None = None,
     resume: list[dict] | None = None,
     checkpoint: Callable[[list[dict]], None] | None = None,
+    arrays: bool = False,
 ) -> dict:
-    """Solve a hip_study request; the result per the contract. ``progress(done, total)``
+    """Solve a hip_study request; the result per the contract (its complete results'
+    per-element fields numpy arrays with ``arrays``). ``progress(done, total)``
     counts variants solved (the baseline and the refinement's solves included).
 
     ``checkpoint(rows)``, when given, is called after each variant of the grid with the
@@ -554,6 +557,7 @@ def run(
     do not hold, are solved again when their variant was resumed, and the refinement
     runs again."""
     checked = checked_variants(request)
+    kept = (lambda result: result) if arrays else as_lists  # the complete results, as the caller asked
     study, builder, variants, meshes = checked.study, checked.builder, checked.variants, checked.meshes
     base, objective = study.base, study.objective
     refine = objective is not None and objective.refine
@@ -566,7 +570,8 @@ def run(
     def solve(req: HipRequest) -> dict:
         nonlocal done
         articulation = meshes(req)
-        result = analysis.solve_request(req, articulation, solved=frames_of(req, articulation))
+        # arrays: a variant's result is read for its figures, and most are then dropped
+        result = analysis.solve_request(req, articulation, solved=frames_of(req, articulation), arrays=True)
         done += 1
         if progress is not None:
             progress(min(done, total), total)
@@ -603,9 +608,9 @@ def run(
             "baseline_value": None if objective is None else _figure(baseline, objective.metric),
         },
         "refined": refined,
-        "baseline": baseline,
-        "best_result": best_result,
-        "refined_result": refined_result,
+        "baseline": kept(baseline),
+        "best_result": kept(best_result),
+        "refined_result": kept(refined_result),
     }
 
 

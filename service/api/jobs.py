@@ -275,9 +275,10 @@ def _members(cohort: Job, request: dict, checked: Checked, settings: Settings) -
 
 
 def get(session: Session, job_id: str, client_id: str | None = None) -> Job:
-    """The job, if it is this client's (another client's job is "not found", not "forbidden")."""
+    """The job, if it is this client's (another client's job is "not found", not "forbidden").
+    A cohort's member is its cohort's unit of work, not a job of the client's: not found."""
     job = session.get(Job, job_id) if JOB_ID.fullmatch(job_id) else None
-    if job is None or job.client_id != client_id:
+    if job is None or job.client_id != client_id or job.parent_id is not None:
         raise NotFound(f"no job {job_id!r}")
     return job
 

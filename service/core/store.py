@@ -16,7 +16,9 @@ GZIP_LEVEL = 1
 
 
 def pack(document: dict) -> bytes:
-    return gzip.compress(orjson.dumps(document), GZIP_LEVEL, mtime=0)
+    """``document`` as gzip JSON; numpy arrays in it (``run(..., arrays=True)``) are written
+    as the lists they hold, the same bytes as the list form's."""
+    return gzip.compress(orjson.dumps(document, option=orjson.OPT_SERIALIZE_NUMPY), GZIP_LEVEL, mtime=0)
 
 
 def unpack(blob: bytes) -> dict:

@@ -83,17 +83,19 @@ def _solve(
     """In the child: ("ok", result_gz, progress units, outcome) | ("bad_input", message, 0,
     None) | ("error", message, 0, None). A study resumes from the rows in ``resume_gz``
     and writes its rows, as it solves them, to ``checkpoint_path`` (whole, then renamed:
-    the worker never reads half a file). A cohort's ``member`` also gives what its result
-    gives its cohort (``cohort_outcome``, JSON); a cohort given its members' ``outcomes``
+    the worker never reads half a file). A cohort's ``member`` gives what its result
+    gives its cohort (``cohort_outcome``, JSON) instead of its packed result; a cohort given its members' ``outcomes``
     makes its result from them (``cohort_result``) and solves nothing."""
     if outcomes is not None:
         return _assemble(request_gz, outcomes)
-    kind, payload, units, result = _computed(request_gz, resume_gz, checkpoint_path)
+    kind, payload, units, result = _computed(request_gz, resume_gz, checkpoint_path, packed=not member)
     if kind != "ok" or not member:
         return kind, payload, units, None
     from dea_engine.api import cohort_outcome
 
-    return kind, payload, units, json.dumps(cohort_outcome(result))
+    # A member keeps its outcome alone: packing its whole result took as long as solving
+    # it (100 ms of a typical cycle's 95), for maps that nobody reads through its cohort.
+    return kind, None, units, json.dumps(cohort_outcome(result))
 
 
 def _assemble(request_gz: bytes, members: list[dict]) -> tuple[str, object, int, str | None]:
@@ -117,9 +119,10 @@ def _assemble(request_gz: bytes, members: list[dict]) -> tuple[str, object, int,
 
 
 def _computed(
-    request_gz: bytes, resume_gz: bytes | None, checkpoint_path: str | None
+    request_gz: bytes, resume_gz: bytes | None, checkpoint_path: str | None, packed: bool = True
 ) -> tuple[str, object, int, dict | None]:
-    """``_solve``'s computation: (kind, payload, units) and the result itself when it is "ok"."""
+    """``_solve``'s computation: (kind, payload, units) and the result itself when it is
+    "ok"; the payload is the packed result (None unless ``packed``)."""
     from dea_engine import InputError, run
     from service.core.store import pack, unpack
 
@@ -139,10 +142,12 @@ def _computed(
 
     resume = None if resume_gz is None else unpack(resume_gz)["variants"]
     try:
-        result = run(unpack(request_gz), progress=report, resume=resume, checkpoint=checkpoint)
+        # arrays: the result's per-element fields packed straight from numpy (``store.pack``)
+        result = run(unpack(request_gz), progress=report, resume=resume, checkpoint=checkpoint, arrays=True)
         # Progress units done: what the analysis last reported as its total (a hip's frames
         # and cross-check levels, a study's variants), else its cases.
-        return "ok", pack(result), int(_progress[1]) or len(result.get("cases", ())), result
+        units = int(_progress[1]) or len(result.get("cases", ()))
+        return "ok", pack(result) if packed else None, units, result
     except InputError as exc:
         return "bad_input", str(exc), 0, None
     except MemoryError:

@@ -158,10 +158,16 @@ def save_checkpoint(engine: Engine, claim_: Claim, worker_id: str, checkpoint_gz
 
 
 def succeed(
-    engine: Engine, claim_: Claim, worker_id: str, result_gz: bytes, frames: int, outcome_json: str | None = None
+    engine: Engine,
+    claim_: Claim,
+    worker_id: str,
+    result_gz: bytes | None,
+    frames: int,
+    outcome_json: str | None = None,
 ) -> bool:
     """Store the result and finish the job, if this worker still holds this attempt; a
-    cohort member keeps its ``outcome_json`` and counts towards its cohort."""
+    cohort member keeps its ``outcome_json`` instead (no result) and counts towards its
+    cohort."""
     now = time.time()
     statement = (
         update(JOBS)

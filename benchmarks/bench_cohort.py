@@ -1,0 +1,112 @@
+"""Cohort benchmark: a hip_cohort of 20 typical-hip cycles through `dea serve` on SQLite.
+
+Prints, for 1, 2 and 4 workers (medians of ``--repeat`` cohorts each):
+
+* the time from submission to the result (``POST /v1/jobs`` until the cohort has
+  succeeded and its result is read);
+* throughput in members a second;
+* that time over the sum of the members' engine times: each member's ``run()`` timed
+  alone in this process, one core, beforehand. Below 1 the workers share the cohort;
+  what is above 1/workers is the per-member overhead of checking, queueing, claiming and
+  storing, and the cores the workers share (this machine has 2).
+
+The members are ``examples/typical_hip_radiograph.json`` with body weights 600-980 N
+(each its own request; the same 3,716 elements and 101 frames).
+
+Usage: ``python benchmarks/bench_cohort.py [--repeat 3] [--members 20] [--workers 1 2 4]``
+"""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # one core, before numpy loads
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import argparse
+import json
+import resource
+import shutil
+import statistics
+import tempfile
+import time
+from pathlib import Path
+
+import doc_writer
+import httpx
+from bench_service import start_serve
+
+from dea_engine import run
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def cohort(members: int) -> dict:
+    typical = json.loads((ROOT / "examples" / "typical_hip_radiograph.json").read_text())
+
+    def weighing(weight_n: float) -> dict:
+        return {**typical, "loads": {**typical["loads"], "body_weight_n": weight_n}}
+
+    return {
+        "analysis": "hip_cohort",
+        "members": [{"id": f"h{k:03d}", "request": weighing(600.0 + 20.0 * k)} for k in range(members)],
+        "statistics": ["peak_pressure_mpa", "contact_area_percent"],
+    }
+
+
+def engine_seconds(request: dict) -> float:
+    """The members' engine times summed: each member's run() alone, here (warm)."""
+    run(request["members"][0]["request"])
+    total = 0.0
+    for member in request["members"]:
+        t0 = time.perf_counter()
+        run(member["request"])
+        total += time.perf_counter() - t0
+    return total
+
+
+def submit_to_result(request: dict, workers: int, repeat: int) -> list[float]:
+    folder = tempfile.mkdtemp(prefix="dea-bench-cohort-")
+    server, base = start_serve(f"sqlite:///{folder}/dea.sqlite3", folder, workers=workers)
+    times = []
+    try:
+        with httpx.Client(base_url=base, timeout=120) as client:
+            for _ in range(repeat):
+                t0 = time.perf_counter()
+                job = client.post("/v1/jobs", json=request).json()
+                while client.get(f"/v1/jobs/{job['id']}").json()["status"] in ("queued", "running"):
+                    time.sleep(0.02)
+                result = client.get(f"/v1/jobs/{job['id']}/result").json()
+                times.append(time.perf_counter() - t0)
+                assert result["summary"]["succeeded"] == len(request["members"]), result["summary"]
+    finally:
+        server.terminate()
+        server.wait(30)
+        shutil.rmtree(folder, ignore_errors=True)
+    return times
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--members", type=int, default=20)
+    parser.add_argument("--workers", type=int, nargs="+", default=[1, 2, 4])
+    parser.add_argument("--write-docs", action="store_true", help=doc_writer.HELP)
+    args = parser.parse_args()
+    doc_writer.record(args.write_docs, __file__)
+    request = cohort(args.members)
+    alone = statistics.median(engine_seconds(request) for _ in range(args.repeat))
+    print(f"cohort of {args.members} typical-hip cycles (101 frames, 3716 elements each)")
+    print(f"sum of the members' engine times, run() alone on one core: {alone:.2f} s (median of {args.repeat})")
+    print("workers   submit-to-result   members/s   over the engine sum")
+    for workers in args.workers:
+        wall = statistics.median(submit_to_result(request, workers, args.repeat))
+        print(f"{workers:>7}   {wall:14.2f} s   {args.members / wall:9.2f}   {wall / alone:17.2f}x")
+    print(
+        f"peak RSS of this process {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MB; "
+        f"medians of {args.repeat} cohorts; {os.cpu_count()} cores"
+    )
+
+
+if __name__ == "__main__":
+    doc_writer.run(main)
