@@ -259,6 +259,31 @@ def test_the_job_list_is_newest_first(browser, keyless):
     watched.check()
 
 
+def test_a_cohort_shows_its_statistics_and_every_member(browser, keyless):
+    server, _, _ = keyless
+    members = [
+        {"id": f"reg-{k}", "request": HIP | {"loads": HIP["loads"] | {"body_weight_n": 600.0 + 100 * k}}}
+        for k in range(3)
+    ]
+    cohort = {"analysis": "hip_cohort", "members": members, "statistics": ["peak_pressure_mpa", "lateral_ce_deg"]}
+    job = wait_for(server.base, httpx.post(f"{server.base}/v1/jobs", json=cohort).json()["id"])
+    assert job["status"] == "succeeded", job
+    result = httpx.get(f"{server.base}/v1/jobs/{job['id']}/result").json()
+    watched = Watched(browser, server.base)
+    watched.open(f"/viewer/?job={job['id']}")
+    page = watched.page
+    assert page.locator("#cohort-counts").inner_text() == "3 members: 3 succeeded, 0 failed"
+    statistics = page.locator("#cohort-statistics").inner_text()
+    peak = result["statistics"]["peak_pressure_mpa"]
+    assert "peak pressure (MPa)" in statistics and f"{peak['mean']:.3g}" in statistics, statistics
+    rows = page.locator("#cohort-members tr")
+    assert rows.count() == 4  # a heading and one row a member, in the request's order
+    for k, member in enumerate(result["members"]):
+        text = rows.nth(k + 1).inner_text()
+        assert member["id"] in text and f"{member['summary']['peak_pressure_mpa']:.3g}" in text, text
+    watched.check()
+
+
 def test_the_page_is_served_with_a_strict_content_security_policy(keyless):
     server, _, _ = keyless
     for path in ("/viewer/", "/viewer/static/viewer.js", "/viewer/static/viewer.css"):

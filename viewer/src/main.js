@@ -4,6 +4,7 @@ import { drawColourBar, drawDifferenceBar } from "./colours.js";
 import { caseLabel, label as labelOf } from "./labels.js";
 import { CyclePlot } from "./plot.js";
 import { HeadView, SurfaceView } from "./surface.js";
+import { showCohort } from "./cohort.js";
 import { showStudy } from "./study.js";
 
 const app = document.getElementById("app");
@@ -174,6 +175,10 @@ async function showJob(id) {
   }
   if (job.analysis === "hip_study") {
     await showStudy(app, job, { element, frameControls, surfacePanel, headPanel, largest, facts, viewer });
+    return;
+  }
+  if (job.analysis === "hip_cohort") {
+    await showCohort(app, job, { element });
     return;
   }
   const frames = await api.frames(id);
