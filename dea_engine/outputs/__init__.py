@@ -91,12 +91,7 @@ def subject(result: dict, fmt: str, *, variant: str | None = None, compare: str 
     """The result that ``render`` draws for these arguments: the hip result itself, a
     study's member, or the study (its grid); ``NothingToDraw`` as ``render`` raises it."""
     if result.get("analysis") == "hip_cohort":
-        if fmt != "png" or variant is not None or compare is not None:
-            raise NothingToDraw(
-                "a cohort is drawn as its statistics' distributions (png, no variant or compare); "
-                "each member's maps are its own request's"
-            )
-        return result
+        return _cohort(result, fmt, variant, compare)
     if result.get("analysis") not in ("hip_contact", "hip_study"):
         raise NothingToDraw("pictures are drawn for hip_contact, hip_study and hip_cohort results only")
     if variant is not None and result["analysis"] != "hip_study":
@@ -120,6 +115,16 @@ def subject(result: dict, fmt: str, *, variant: str | None = None, compare: str 
         _converged(result)
     if fmt == "head.png" and (result.get("femoral_head") or {}).get("peak_pressure_mpa") is None:
         raise NothingToDraw("this result has no femoral head map (results of engine 0.1 before issue 25 have none)")
+    return result
+
+
+def _cohort(result: dict, fmt: str, variant: str | None, compare: str | None) -> dict:
+    """A cohort is drawn as its statistics' distributions, a PNG: nothing else."""
+    if fmt != "png" or variant is not None or compare is not None:
+        raise NothingToDraw(
+            "a cohort is drawn as its statistics' distributions (png, no variant or compare); "
+            "each member's maps are its own request's"
+        )
     return result
 
 
