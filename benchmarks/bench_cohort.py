@@ -6,9 +6,11 @@ Prints, for 1, 2 and 4 workers (medians of ``--repeat`` cohorts each):
   succeeded and its result is read);
 * throughput in members a second;
 * that time over the sum of the members' engine times: each member's ``run()`` timed
-  alone in this process, one core, beforehand. Below 1 the workers share the cohort;
-  what is above 1/workers is the per-member overhead of checking, queueing, claiming and
-  storing, and the cores the workers share (this machine has 2).
+  alone in this process, one core, beforehand; and over the sum of ``run(...,
+  arrays=True)``, which is how a worker solves a member (it keeps the member's figures,
+  not its lists). Below 1 the workers share the cohort; what is above 1/workers is the
+  per-member overhead of checking (at the door, one member after another), queueing,
+  claiming and storing, and the cores the workers share (this machine has 2).
 
 The members are ``examples/typical_hip_radiograph.json`` with body weights 600-980 N
 (each its own request; the same 3,716 elements and 101 frames).
@@ -54,13 +56,14 @@ def cohort(members: int) -> dict:
     }
 
 
-def engine_seconds(request: dict) -> float:
-    """The members' engine times summed: each member's run() alone, here (warm)."""
-    run(request["members"][0]["request"])
+def engine_seconds(request: dict, arrays: bool = False) -> float:
+    """The members' engine times summed: each member's run() alone, here (warm); with
+    ``arrays``, as a worker solves a member (``run(..., arrays=True)``)."""
+    run(request["members"][0]["request"], arrays=arrays)
     total = 0.0
     for member in request["members"]:
         t0 = time.perf_counter()
-        run(member["request"])
+        run(member["request"], arrays=arrays)
         total += time.perf_counter() - t0
     return total
 
@@ -96,12 +99,19 @@ def main() -> None:
     doc_writer.record(args.write_docs, __file__)
     request = cohort(args.members)
     alone = statistics.median(engine_seconds(request) for _ in range(args.repeat))
+    arrays = statistics.median(engine_seconds(request, arrays=True) for _ in range(args.repeat))
     print(f"cohort of {args.members} typical-hip cycles (101 frames, 3716 elements each)")
-    print(f"sum of the members' engine times, run() alone on one core: {alone:.2f} s (median of {args.repeat})")
-    print("workers   submit-to-result   members/s   over the engine sum")
+    print(
+        f"sum of the members' engine times on one core: run() {alone:.2f} s, run(arrays=True) (as a worker "
+        f"solves a member) {arrays:.2f} s (medians of {args.repeat})"
+    )
+    print("workers   submit-to-result   members/s   over run()'s sum   over arrays' sum")
     for workers in args.workers:
         wall = statistics.median(submit_to_result(request, workers, args.repeat))
-        print(f"{workers:>7}   {wall:14.2f} s   {args.members / wall:9.2f}   {wall / alone:17.2f}x")
+        print(
+            f"{workers:>7}   {wall:14.2f} s   {args.members / wall:9.2f}   {wall / alone:15.2f}x"
+            f"   {wall / arrays:15.2f}x"
+        )
     print(
         f"peak RSS of this process {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MB; "
         f"medians of {args.repeat} cohorts; {os.cpu_count()} cores"
