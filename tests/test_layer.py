@@ -21,6 +21,7 @@ from dea_engine import run
 from dea_engine.errors import InputError
 from dea_engine.foundations import layer as layer_foundation
 from dea_engine.foundations.layer_compliance import (
+    COMPACT_TOLERANCE,
     FIT_TOLERANCE,
     LayerCompliance,
     free_edge_excess,
@@ -117,6 +118,20 @@ def test_the_resolvent_fit_holds_the_kernel_and_stays_a_compliance(t_max):
     t = np.concatenate([np.linspace(0, t_max, 3001), np.geomspace(t_max, 1e4 * t_max, 300)])
     assert np.min(fit(t)) > 0
     np.testing.assert_allclose(fit(t[t <= t_max]), layer_kernel(t[t <= t_max], NU), rtol=FIT_TOLERANCE)
+
+
+def test_over_the_hips_spectrum_a_constant_and_two_resolvents_hold_the_kernel():
+    """The compact fit (issue 27): on the typical hip (t up to 13.6) a constant and two
+    resolvents hold the kernel within 2.5 %, so the compliance has two factorisations, not
+    six; its constant is the pole a = 0, which needs none. A thick layer's long tail is
+    beyond it: the ladder takes over there, and still holds the kernel."""
+    compact = kernel_fit(NU, 13.6)
+    assert len(compact.poles) == 3 and np.count_nonzero(compact.poles == 0.0) == 1
+    assert compact.worst_error <= COMPACT_TOLERANCE and abs(compact.weights.sum() - 1.0) < 1e-12
+    t = np.concatenate([np.linspace(0, 13.6, 3001), np.geomspace(13.6, 1e5, 300)])
+    assert np.min(compact(t)) > 0  # a compliance: positive on every wavenumber, not only the mesh's
+    thick = kernel_fit(NU, 120.0)
+    assert np.all(thick.poles > 0) and len(thick.poles) > 3 and thick.worst_error <= FIT_TOLERANCE
 
 
 def flat_compliance(n: int, half_mm: float, h: float) -> tuple[LayerCompliance, np.ndarray, np.ndarray]:

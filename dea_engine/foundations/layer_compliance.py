@@ -75,6 +75,8 @@ POLE_RATIO = 4.0
 SMALLEST_POLE_T = 0.25
 #: The resolvent fit's worst relative error over the mesh's spectrum must stay below this.
 FIT_TOLERANCE = 0.05
+#: The compact fit (a constant and two resolvents) is used when it is this close.
+COMPACT_TOLERANCE = 0.025
 #: The free edge's excess compliance f(s; ν), solved once by ``dea_engine.fe.free_edge``.
 FREE_EDGE_TABLE = Path(__file__).resolve().parents[1] / "data" / "free_edge_compliance.csv"
 
@@ -120,35 +122,89 @@ class KernelFit:
         return (1.0 / (1.0 + np.multiply.outer(t**2, self.poles))) @ self.weights
 
 
-def kernel_fit(poisson_ratio: float, t_max: float) -> KernelFit:
-    """The resolvent sum fitted to ``layer_kernel`` in relative least squares on
-    [0, t_max], with K(0) = 1 held exactly (a uniform pressure compresses the layer by
-    exactly p h/E', as Winkler's springs do). Poles at T, T/2, T/4, … down to
-    ``SMALLEST_POLE_T``, T = max(t_max, ``HUMP_T``). Raises ValueError when the fit is
-    worse than ``FIT_TOLERANCE`` or not positive (the operator would not be a
-    compliance)."""
-    pole_t = [max(t_max, HUMP_T)]
-    while pole_t[-1] / np.sqrt(POLE_RATIO) >= SMALLEST_POLE_T:
-        pole_t.append(pole_t[-1] / np.sqrt(POLE_RATIO))
-    poles = 1.0 / np.asarray(pole_t) ** 2
-    t = np.concatenate([np.linspace(0.0, min(1.0, t_max), 60), np.geomspace(min(1.0, t_max), max(t_max, 1.0), 240)])
-    exact = layer_kernel(t, poisson_ratio)
+def _weights(t: FloatArray, exact: FloatArray, poles: FloatArray) -> FloatArray:
+    """The resolvent weights for these poles in relative least squares on the samples
+    ``t``, with K(0) = 1 held exactly (a uniform pressure compresses the layer by exactly
+    p h/E', as Winkler's springs do): the last weight is 1 − Σ of the others."""
     basis = 1.0 / (1.0 + np.multiply.outer(t**2, poles)) / exact[:, None]
-    # K(0) = 1 exactly: eliminate the last weight, c_m = 1 − Σ_{k<m} c_k
     reduced = basis[:, :-1] - basis[:, -1:]
     rhs = 1.0 - basis[:, -1]
     head, *_ = np.linalg.lstsq(reduced, rhs, rcond=None)
-    weights = np.append(head, 1.0 - head.sum())
+    return np.append(head, 1.0 - head.sum())
+
+
+def _checked(poisson_ratio: float, t_max: float, poles: FloatArray, weights: FloatArray) -> KernelFit:
+    """The fit with its worst relative error on [0, t_max]; ``worst_error`` inf when the
+    fit is not positive on the whole half-line (the operator would not be a compliance)."""
     fit = KernelFit(poles, weights, float(t_max), 0.0)
     check = np.linspace(0.0, t_max, 4001)
     error = float(np.max(np.abs(fit(check) / layer_kernel(check, poisson_ratio) - 1.0)))
     beyond = np.geomspace(max(t_max, 1e-3), 1e3 * max(t_max, 1.0), 400)
-    if error > FIT_TOLERANCE or np.min(fit(np.concatenate([check, beyond]))) <= 0.0:
+    if np.min(fit(np.concatenate([check, beyond]))) <= 0.0:
+        error = float("inf")
+    return KernelFit(poles, weights, float(t_max), error)
+
+
+def _samples(poisson_ratio: float, t_max: float) -> tuple[FloatArray, FloatArray]:
+    t = np.concatenate([np.linspace(0.0, min(1.0, t_max), 60), np.geomspace(min(1.0, t_max), max(t_max, 1.0), 240)])
+    return t, layer_kernel(t, poisson_ratio)
+
+
+def compact_fit(poisson_ratio: float, t_max: float) -> KernelFit:
+    """K(t) ≈ c₀ + c₁/(1 + a₁t²) + c₂/(1 + a₂t²) on [0, t_max]: a constant and two
+    resolvents (a Kerr/Reissner-type two-parameter foundation beside the local term), the
+    poles placed by least squares (``scipy.optimize.least_squares`` on ln a, from poles
+    at t = 4 and 1) and the weights by ``_weights``. The constant is the pole a = 0,
+    whose "resolvent" is the identity: it costs no factorisation. Over the typical hip's
+    spectrum (t up to 13.6, ν = 0.45) it holds the kernel to 2.2 %, where the ladder's
+    six poles hold 1.3 % (``kernel_fit`` decides which is used)."""
+    from scipy.optimize import least_squares
+
+    t, exact = _samples(poisson_ratio, t_max)
+
+    def poles_of(log_a: FloatArray) -> FloatArray:
+        return np.concatenate([np.exp(log_a), [0.0]])
+
+    def residual(log_a: FloatArray) -> FloatArray:
+        poles = poles_of(log_a)
+        basis = 1.0 / (1.0 + np.multiply.outer(t**2, poles)) / exact[:, None]
+        return basis @ _weights(t, exact, poles) - 1.0
+
+    start = np.log(1.0 / np.array([min(max(t_max, 1.0), HUMP_T), 1.0]) ** 2)
+    log_a = least_squares(residual, start).x
+    poles = poles_of(log_a)
+    return _checked(poisson_ratio, t_max, poles, _weights(t, exact, poles))
+
+
+def ladder_fit(poisson_ratio: float, t_max: float) -> KernelFit:
+    """K(t) ≈ Σ c_k/(1 + a_k t²) with poles at T, T/2, T/4, … down to
+    ``SMALLEST_POLE_T`` (in t), T = max(t_max, ``HUMP_T``): a fit for any range."""
+    pole_t = [max(t_max, HUMP_T)]
+    while pole_t[-1] / np.sqrt(POLE_RATIO) >= SMALLEST_POLE_T:
+        pole_t.append(pole_t[-1] / np.sqrt(POLE_RATIO))
+    poles = 1.0 / np.asarray(pole_t) ** 2
+    t, exact = _samples(poisson_ratio, t_max)
+    return _checked(poisson_ratio, t_max, poles, _weights(t, exact, poles))
+
+
+def kernel_fit(poisson_ratio: float, t_max: float) -> KernelFit:
+    """The resolvent sum fitted to ``layer_kernel`` in relative least squares on
+    [0, t_max], with K(0) = 1 held exactly: the compact fit (a constant and two
+    resolvents, ``compact_fit``) when it holds the kernel within ``COMPACT_TOLERANCE``,
+    else the ladder of poles (``ladder_fit``). Each resolvent is a factorisation and a
+    triangular solve in every product of the compliance, so the compact fit's two are
+    what makes the layer fast enough for studies; the ladder is kept for the ranges the
+    compact fit cannot hold (the half-space's long tail of a thick layer). Raises
+    ValueError when neither holds it within ``FIT_TOLERANCE`` or stays positive."""
+    fit = compact_fit(poisson_ratio, t_max)
+    if fit.worst_error > COMPACT_TOLERANCE:
+        fit = ladder_fit(poisson_ratio, t_max)
+    if fit.worst_error > FIT_TOLERANCE:
         raise ValueError(
-            f"the layer kernel cannot be fitted on 0..{t_max:.3g} (worst error {error:.3g}): "
+            f"the layer kernel cannot be fitted on 0..{t_max:.3g} (worst error {fit.worst_error:.3g}): "
             "the mesh is too fine or too coarse for the layer's thickness"
         )
-    return KernelFit(poles, weights, float(t_max), error)
+    return fit
 
 
 def surface_laplacian(vertices_mm: FloatArray, faces: IntArray) -> tuple[sp.csc_matrix, sp.csr_matrix]:
@@ -248,7 +304,8 @@ class LayerCompliance:
       L = M⁻¹S is consistent (``surface_laplacian``); W moves pressures to the vertices
       and deflections back. K(h√L) = Σ_k c_k (M + a_k h² S)⁻¹ M (``kernel_fit``): m
       resolvents, factorised once as one block-diagonal sparse LU, so a product costs
-      one triangular solve;
+      one triangular solve (a pole a = 0, the compact fit's constant, is the identity
+      and needs none);
     * B, the free edge's bulge (``edge_bulge``).
 
     Far from an edge a uniform pressure gets exactly p h/E' (K(0) = 1). A pattern finer
@@ -291,7 +348,11 @@ class LayerCompliance:
         strip_weight = np.asarray(self._strips.sum(axis=1)).ravel()
         self._strip_weight = np.where(strip_weight > 0, strip_weight, 1.0)
         lumped = sp.diags(self._lumped)
-        blocks = [lumped + a * thickness_mm**2 * stiffness for a in self.fit.poles]
+        # A pole a = 0 (the compact fit's constant) is the identity: M⁻¹ W p itself, no factor.
+        resolvents = self.fit.poles > 0.0
+        self._weights_of_resolvents = self.fit.weights[resolvents]
+        self._constant = float(self.fit.weights[~resolvents].sum())
+        blocks = [lumped + a * thickness_mm**2 * stiffness for a in self.fit.poles[resolvents]]
         # The blocks are symmetric positive definite: a symmetric ordering (MMD on A + Aᵀ)
         # with diagonal pivots keeps L and U at a Cholesky factor's fill, 502,000 entries
         # on the typical hip against 735,000 for MMD on AᵀA, and the solves 27 % faster.
@@ -301,7 +362,7 @@ class LayerCompliance:
             diag_pivot_thresh=0.0,
             options={"SymmetricMode": True},
         )
-        self._count = len(self.fit.poles)
+        self._count = len(blocks)
 
     def __call__(self, pressure: FloatArray) -> FloatArray:
         """w = G p for p (n,) or (n, r) MPa: (n,) or (n, r) mm."""
@@ -311,7 +372,9 @@ class LayerCompliance:
         parts = stacked.reshape((self._count, len(self._lumped), *pressure.shape[1:]))
         # (K − K_e) M⁻¹ W p at the vertices, then back to the elements
         smoothed = vertex_load / self._lumped.reshape(shape)  # M⁻¹ W p
-        coupled = np.tensordot(self.fit.weights, parts, axes=1) - self.element_kernel * smoothed
+        coupled = (
+            np.tensordot(self._weights_of_resolvents, parts, axes=1) + (self._constant - self.element_kernel) * smoothed
+        )
         correction = (self._weights @ coupled) / self.areas_mm2.reshape(shape)
         return self.winkler_mm_per_mpa * (self.element_kernel * pressure + correction + self.edge_bulge(pressure))
 
@@ -345,19 +408,29 @@ class LayerContact:
     iterations: int
 
 
-def _rigid_fit(normals: FloatArray, weights: FloatArray, gap: FloatArray, active: NDArray[np.bool_]) -> FloatArray:
-    """The translation u (3,) that best closes ``gap`` over the active elements:
-    min Σ_active A_i (gap_i + n_i·u)² (the Lagrange multiplier of the force balance).
+class _RigidFit:
+    """The translation u (3,) that best closes a gap over the active elements:
+    min Σ_active A_i (gap_i + n_i·u)² (the Lagrange multiplier of the force balance),
+    u = −P Σ_active A_i n_i gap_i with P the pseudo-inverse of the 3 × 3 normal matrix
+    Σ_active A_i n_i n_iᵀ, made once an active set (a CG step fits three gaps on one).
     Directions no active normal has (every normal alike on a flat patch) get no motion:
-    the minimum-norm answer, from the eigenvalues of the 3 × 3 normal matrix."""
-    w = np.where(active, weights, 0.0)
-    weighted = normals * w[:, None]
-    values, vectors = np.linalg.eigh(weighted.T @ normals)
-    kept = values > 1e-12 * max(values[-1], 0.0)
-    if not kept.any():
-        return np.zeros(3)
-    rhs = vectors.T @ (weighted.T @ np.where(active, gap, 0.0))  # an unreachable element's gap is inf
-    return -(vectors[:, kept] @ (rhs[kept] / values[kept]))
+    the minimum-norm answer, from the matrix's eigenvalues."""
+
+    def __init__(self, normals: FloatArray, weights: FloatArray, active: NDArray[np.bool_]) -> None:
+        self.active = active
+        self.weighted = normals * np.where(active, weights, 0.0)[:, None]
+        values, vectors = np.linalg.eigh(self.weighted.T @ normals)
+        kept = values > 1e-12 * max(values[-1], 0.0)
+        self.inverse = (vectors[:, kept] / values[kept]) @ vectors[:, kept].T  # (3, 3); zero if none kept
+
+    def __call__(self, gap: FloatArray) -> FloatArray:
+        # an unreachable element's gap is inf: masked, not multiplied by its zero weight
+        return -(self.inverse @ (self.weighted.T @ np.where(self.active, gap, 0.0)))
+
+
+def _rigid_fit(normals: FloatArray, weights: FloatArray, gap: FloatArray, active: NDArray[np.bool_]) -> FloatArray:
+    """``_RigidFit`` of one gap."""
+    return _RigidFit(normals, weights, active)(gap)
 
 
 def solve_layer_contact(
@@ -401,16 +474,17 @@ def solve_layer_contact(
     w = compliance(p)
     for iteration in range(1, max_iterations + 1):
         active = p > 0.0
+        rigid = _RigidFit(normals, areas, active)
         gap = w + gaps_mm
-        u = _rigid_fit(normals, areas, gap, active)
+        u = rigid(gap)
         s = gap + normals @ u
         norm = float(np.sum(areas[active] * s[active] ** 2))
         direction = np.where(active, s + (norm / previous_norm if conjugate else 0.0) * direction, 0.0)
         # carrying no force: after a change of the contact set the old direction may
-        direction = np.where(active, direction + normals @ _rigid_fit(normals, areas, direction, active), 0.0)
+        direction = np.where(active, direction + normals @ rigid(direction), 0.0)
         previous_norm = norm
         compliance_of_direction = compliance(direction)
-        q = compliance_of_direction + normals @ _rigid_fit(normals, areas, compliance_of_direction, active)
+        q = compliance_of_direction + normals @ rigid(compliance_of_direction)
         curvature = float(np.sum(areas * q * direction))
         if curvature <= 0.0:
             break
