@@ -20,6 +20,7 @@ import pytest
 from dea_engine import run
 from dea_engine.errors import InputError
 from dea_engine.foundations import layer as layer_foundation
+from dea_engine.foundations import layer_compliance
 from dea_engine.foundations.layer_compliance import (
     COMPACT_TOLERANCE,
     FIT_TOLERANCE,
@@ -132,6 +133,33 @@ def test_over_the_hips_spectrum_a_constant_and_two_resolvents_hold_the_kernel():
     assert np.min(compact(t)) > 0  # a compliance: positive on every wavenumber, not only the mesh's
     thick = kernel_fit(NU, 120.0)
     assert np.all(thick.poles > 0) and len(thick.poles) > 3 and thick.worst_error <= FIT_TOLERANCE
+
+
+def test_the_banded_cholesky_and_superlu_give_one_compliance(monkeypatch):
+    """The resolvents' two factorisations (``Resolvents``: a banded Cholesky in reverse
+    Cuthill-McKee order, or SuperLU past ``BANDED_ENTRIES``) are the same operator: on
+    the typical hip their products agree to round-off, for one pressure and for three."""
+    articulation, banded, _ = layer_problem(json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text()))
+    monkeypatch.setattr(layer_compliance, "BANDED_ENTRIES", 0)
+    _, lu, _ = layer_problem(json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text()))
+    assert banded._resolvents.banded and not lu._resolvents.banded
+    rng = np.random.default_rng(7)
+    for p in (rng.random(len(articulation.areas_mm2)), rng.random((len(articulation.areas_mm2), 3))):
+        np.testing.assert_allclose(banded(p), lu(p), rtol=1e-11, atol=1e-14)
+
+
+def test_the_layers_stopping_rule_leaves_the_peaks_where_a_hundred_times_tighter_one_puts_them():
+    """``cg_tolerance``: the default solver.tolerance (1e-6) stops the layer's steps at a
+    change of 1e-4; on the typical cycle every frame's peak is then within 1e-4 (measured
+    1.8e-5) of the peaks that a request a hundred times tighter gets, in far fewer steps."""
+    request = layered(json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text()))
+    default, tight = run(request), run(request | {"solver": {"tolerance": 1e-8}})
+    assert layer_foundation.cg_tolerance(1e-6) == pytest.approx(1e-4)
+    ours = np.array([c["peak_pressure_mpa"] for c in default["cases"]])
+    tighter = np.array([c["peak_pressure_mpa"] for c in tight["cases"]])
+    assert np.max(np.abs(ours / tighter - 1.0)) < 1e-4
+    assert sum(c["iterations"] for c in default["cases"]) < 0.7 * sum(c["iterations"] for c in tight["cases"])
+    assert all(c["force_balance_error_n"] < 1e-6 * np.linalg.norm(c["force_n"]) for c in default["cases"])
 
 
 def flat_compliance(n: int, half_mm: float, h: float) -> tuple[LayerCompliance, np.ndarray, np.ndarray]:

@@ -32,6 +32,24 @@ def _linear(cartilage: LinearCartilage | NonlinearCartilage, field: str = "carti
     return cartilage
 
 
+#: The layer's conjugate gradients stop when a step changes the carried force by less
+#: than ``solver.tolerance`` times this (``cg_tolerance``).
+CG_TOLERANCE_FACTOR = 100.0
+
+
+def cg_tolerance(tolerance: float) -> float:
+    """The relative change of the pressures (area-weighted, over the load) that ends the
+    layer's iteration, for the request's ``solver.tolerance`` (seed eq. 31's, which ends a
+    Newton iteration): that times ``CG_TOLERANCE_FACTOR``. Newton converges quadratically,
+    so its last step's 1e-6 leaves far less; conjugate gradients converge linearly, a
+    step's change bounding what is left to within a small factor. On the typical cycle a
+    change of 1e-4 (the default's) leaves every frame's peak within 2.3e-5 of a change of
+    1e-6, a thousandth of the layer's distance from the continuum (about 1 %), in 480 steps
+    instead of 820 (measured; ``tests/test_layer.py`` holds it). A tighter request
+    tightens it alike."""
+    return tolerance * CG_TOLERANCE_FACTOR
+
+
 def layer_compliance(surface: Surface, cartilage: LinearCartilage | NonlinearCartilage) -> LayerCompliance:
     """The layer's compliance over the surface (its factorisations), or an ``InputError``
     naming the field when it cannot be made."""
@@ -59,7 +77,7 @@ def solve_layer_frames(
 ) -> list[Solution]:
     """Each frame on the layer (``stepping.warm_started``, carrying the pressures; the
     first frame, and one after a frame without an equilibrium, from its Winkler springs'
-    answer). A frame is reported in the Winkler springs' terms: the layer's compression
+    answer), stopped at ``cg_tolerance``. A frame is reported in the Winkler springs' terms: the layer's compression
     w as the strain −w/h, the contact pressure as the normal stress −p, and the
     relative force residual |R + Σ A p n| / |R| as its one residual. A frame that the
     springs find ``unstable`` is so on the layer (with their message). ``gaps_mm``
@@ -75,7 +93,13 @@ def solve_layer_frames(
         contact = None
         if springs is None or springs.status != "unstable":
             contact = solve_layer_contact(
-                compliance, group.normal_rows, group.gaps_mm, force, start, options.tolerance, options.max_iterations
+                compliance,
+                group.normal_rows,
+                group.gaps_mm,
+                force,
+                start,
+                cg_tolerance(options.tolerance),
+                options.max_iterations,
             )
         if contact is not None and contact.status == "converged":
             p, w = contact.pressure_mpa, contact.deflection_mm

@@ -59,6 +59,7 @@ from pathlib import Path
 import numpy as np
 import scipy.sparse as sp
 from numpy.typing import NDArray
+from scipy.linalg import lapack
 from scipy.sparse.linalg import splu
 from scipy.spatial import cKDTree
 
@@ -328,6 +329,7 @@ class LayerCompliance:
         nu = poisson_ratio
         self.winkler_mm_per_mpa = thickness_mm * (1 + nu) * (1 - 2 * nu) / (youngs_modulus_mpa * (1 - nu))  # h/E'
         stiffness, self._weights = surface_laplacian(vertices_mm, faces)
+        self._weights_t = self._weights.T.tocsr()  # Wᵀ, made once: a transpose is an object a call
         self._lumped = np.asarray(self._weights.sum(axis=0)).ravel()
         self.fit = mesh_kernel_fit(stiffness, self._lumped, thickness_mm, poisson_ratio)
         side = np.sqrt(2.0 * np.median(self.areas_mm2))  # mm: a right triangle's leg
@@ -352,24 +354,13 @@ class LayerCompliance:
         resolvents = self.fit.poles > 0.0
         self._weights_of_resolvents = self.fit.weights[resolvents]
         self._constant = float(self.fit.weights[~resolvents].sum())
-        blocks = [lumped + a * thickness_mm**2 * stiffness for a in self.fit.poles[resolvents]]
-        # The blocks are symmetric positive definite: a symmetric ordering (MMD on A + Aᵀ)
-        # with diagonal pivots keeps L and U at a Cholesky factor's fill, 502,000 entries
-        # on the typical hip against 735,000 for MMD on AᵀA, and the solves 27 % faster.
-        self._factor = splu(
-            sp.block_diag(blocks, format="csc"),
-            permc_spec="MMD_AT_PLUS_A",
-            diag_pivot_thresh=0.0,
-            options={"SymmetricMode": True},
-        )
-        self._count = len(blocks)
+        self._resolvents = Resolvents(lumped, stiffness, thickness_mm, self.fit.poles[resolvents])
 
     def __call__(self, pressure: FloatArray) -> FloatArray:
         """w = G p for p (n,) or (n, r) MPa: (n,) or (n, r) mm."""
         shape = (-1,) + (1,) * (pressure.ndim - 1)  # a column per right-hand side
-        vertex_load = self._weights.T @ pressure  # W p: (v,) or (v, r), N
-        stacked = self._factor.solve(np.concatenate([vertex_load] * self._count))
-        parts = stacked.reshape((self._count, len(self._lumped), *pressure.shape[1:]))
+        vertex_load = self._weights_t @ pressure  # W p: (v,) or (v, r), N
+        parts = self._resolvents.solve(vertex_load)  # (m, v) or (m, v, r)
         # (K − K_e) M⁻¹ W p at the vertices, then back to the elements
         smoothed = vertex_load / self._lumped.reshape(shape)  # M⁻¹ W p
         coupled = (
@@ -387,6 +378,67 @@ class LayerCompliance:
         shape = (-1,) + (1,) * (pressure.ndim - 1)
         mean = (self._strips @ pressure) / self._strip_weight.reshape(shape)  # f-weighted, per strip
         return self.edge_excess.reshape(shape) * mean[self._strip_of]
+
+
+#: The banded Cholesky factors are used while they hold at most this many entries each
+#: ((bandwidth + 1) x vertices); past it, SuperLU's sparse LU, whose fill grows slower.
+BANDED_ENTRIES = 4_000_000
+
+
+class Resolvents:
+    """The m blocks M + a_k h² S (v, v), symmetric positive definite, factorised once;
+    ``solve(b)`` gives (M + a_k h² S)⁻¹ b for each k: (m, v) or (m, v, r).
+
+    The vertices are put in reverse Cuthill–McKee order (the surface's stiffness is a
+    2D mesh's: its bandwidth then grows as √v, 64 on the typical hip's 1,954 vertices),
+    and each block is factorised as a banded Cholesky (LAPACK's pbtrf; its solves are
+    pbtrs, two sweeps over the band). On the typical hip the two solves take about a
+    third of SuperLU's on the same blocks (measured in ``benchmarks/bench_hip.py``). A
+    mesh whose band would exceed ``BANDED_ENTRIES`` uses SuperLU instead (a symmetric
+    ordering, MMD on A + Aᵀ, with diagonal pivots: a Cholesky factor's fill)."""
+
+    def __init__(self, lumped: sp.spmatrix, stiffness: sp.spmatrix, thickness_mm: float, poles: FloatArray) -> None:
+        from scipy.linalg import cholesky_banded
+        from scipy.sparse.csgraph import reverse_cuthill_mckee
+
+        self.count = len(poles)
+        blocks = [(lumped + a * thickness_mm**2 * stiffness).tocsr() for a in poles]
+        v = lumped.shape[0]
+        self.order = reverse_cuthill_mckee(stiffness.tocsr(), symmetric_mode=True) if v else np.zeros(0, np.intp)
+        ordered = [block[self.order][:, self.order].tocoo() for block in blocks]
+        band = int(max((np.max(np.abs(b.row - b.col)) if b.nnz else 0) for b in ordered)) if ordered else 0
+        self.banded = (band + 1) * v <= BANDED_ENTRIES
+        if self.banded:
+            self.factors = [cholesky_banded(_upper_band(b, band), check_finite=False) for b in ordered]
+        else:
+            self.factors = [
+                splu(b.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
+                for b in blocks
+            ]
+
+    def solve(self, b: FloatArray) -> FloatArray:
+        if not self.banded:
+            return np.stack([factor.solve(b) for factor in self.factors])
+        ordered = b[self.order].reshape(len(self.order), -1)  # LAPACK's (v, r)
+        parts = np.empty((self.count, *b.shape))
+        for k, factor in enumerate(self.factors):
+            x, info = _PBTRS(factor, ordered)  # LAPACK straight: scipy's wrapper cost a third again
+            if info != 0:
+                raise ValueError(f"pbtrs failed (info {info})")
+            parts[k][self.order] = x.reshape(b.shape)
+        return parts
+
+
+_PBTRS = lapack.dpbtrs
+
+
+def _upper_band(block: sp.coo_matrix, band: int) -> FloatArray:
+    """A symmetric matrix's upper band in LAPACK's storage: (band + 1, v), row band + i − j
+    holding entry (i, j) for i ≤ j."""
+    upper = block.row <= block.col
+    stored = np.zeros((band + 1, block.shape[0]))
+    stored[band + block.row[upper] - block.col[upper], block.col[upper]] = block.data[upper]
+    return stored
 
 
 @dataclass(frozen=True, eq=False)
@@ -478,17 +530,19 @@ def solve_layer_contact(
         gap = w + gaps_mm
         u = rigid(gap)
         s = gap + normals @ u
-        norm = float(np.sum(areas[active] * s[active] ** 2))
+        s_active = np.where(active, s, 0.0)
+        norm = float(areas @ (s_active * s_active))
         direction = np.where(active, s + (norm / previous_norm if conjugate else 0.0) * direction, 0.0)
         # carrying no force: after a change of the contact set the old direction may
         direction = np.where(active, direction + normals @ rigid(direction), 0.0)
         previous_norm = norm
         compliance_of_direction = compliance(direction)
         q = compliance_of_direction + normals @ rigid(compliance_of_direction)
-        curvature = float(np.sum(areas * q * direction))
+        weighted_direction = areas * direction
+        curvature = float(q @ weighted_direction)
         if curvature <= 0.0:
             break
-        step = float(np.sum(areas * np.where(active, s, 0.0) * direction)) / curvature
+        step = float(s_active @ weighted_direction) / curvature
         before = p
         stepped = p - step * direction
         overlap = (~active) & (s < 0.0)
@@ -503,7 +557,7 @@ def solve_layer_contact(
             if p is None:
                 break
             w = compliance(p)
-        change = float(np.sum(areas * np.abs(p - before))) / scale
+        change = float(areas @ np.abs(p - before)) / scale
         if change <= tolerance:
             settled = _settled(compliance, p, normals, gaps_mm, target, iteration)
             if settled is None:
