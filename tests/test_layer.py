@@ -123,7 +123,7 @@ def test_the_resolvent_fit_holds_the_kernel_and_stays_a_compliance(t_max):
 
 def test_over_the_hips_spectrum_a_constant_and_two_resolvents_hold_the_kernel():
     """The compact fit (issue 27): on the typical hip (t up to 13.6) a constant and two
-    resolvents hold the kernel within 2.5 %, so the compliance has two factorisations, not
+    resolvents hold the kernel within 3 %, so the compliance has two factorisations, not
     six; its constant is the pole a = 0, which needs none. A thick layer's long tail is
     beyond it: the ladder takes over there, and still holds the kernel."""
     compact = kernel_fit(NU, 13.6)

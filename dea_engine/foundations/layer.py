@@ -147,8 +147,37 @@ class Layer(Foundation):
         return cost.layer(elements, frames)
 
     def solve_frames(self, system, surface, cartilage, forces_n, options, progress=None, gaps_mm=None):
-        compliance = layer_compliance(surface, cartilage)
+        compliance = _kept_compliance(surface, cartilage)
         return solve_layer_frames(system, compliance, forces_n, options, progress, gaps_mm)
+
+
+#: The last compliance made, with the faces and areas it was made on (held, so that
+#: they cannot be another surface's by a reused id).
+_last: dict = {}
+
+
+def _kept_compliance(surface: Surface, cartilage) -> LayerCompliance:
+    """``layer_compliance``, made once for the variants of a correction: a corrected
+    socket is the same mesh turned (``hip.correction.corrected`` keeps its faces and
+    areas, the same arrays), and the layer's compliance does not change when it turns
+    (its Laplacian, areas and distances to the rim are a rotation's invariants; the
+    turned mesh's differ by round-off). So a study's grid over the correction makes it
+    once, not once a variant (about 70 ms each on the typical hip)."""
+    key = (cartilage.thickness_mm, cartilage.youngs_modulus_mpa, cartilage.poisson_ratio)
+    edges = _edge_lengths(surface)
+    same = _last.get("faces") is surface.faces and _last.get("areas") is surface.areas_mm2 and _last["key"] == key
+    # and turned, not bent: every edge as long as it was (a caller may move vertices itself)
+    if same and np.allclose(edges, _last["edges"], rtol=1e-12, atol=0.0):
+        return _last["compliance"]
+    compliance = layer_compliance(surface, cartilage)
+    _last.update(faces=surface.faces, areas=surface.areas_mm2, key=key, edges=edges, compliance=compliance)
+    return compliance
+
+
+def _edge_lengths(surface: Surface) -> FloatArray:
+    """(n, 3) mm: each face's three edge lengths."""
+    corners = surface.vertices_mm[surface.faces]
+    return np.linalg.norm(corners - np.roll(corners, 1, axis=1), axis=2)
 
 
 LAYER = Layer()

@@ -77,7 +77,7 @@ SMALLEST_POLE_T = 0.25
 #: The resolvent fit's worst relative error over the mesh's spectrum must stay below this.
 FIT_TOLERANCE = 0.05
 #: The compact fit (a constant and two resolvents) is used when it is this close.
-COMPACT_TOLERANCE = 0.025
+COMPACT_TOLERANCE = 0.03
 #: The free edge's excess compliance f(s; ν), solved once by ``dea_engine.fe.free_edge``.
 FREE_EDGE_TABLE = Path(__file__).resolve().parents[1] / "data" / "free_edge_compliance.csv"
 
@@ -152,16 +152,31 @@ def _samples(poisson_ratio: float, t_max: float) -> tuple[FloatArray, FloatArray
 
 
 def compact_fit(poisson_ratio: float, t_max: float) -> KernelFit:
-    """K(t) ≈ c₀ + c₁/(1 + a₁t²) + c₂/(1 + a₂t²) on [0, t_max]: a constant and two
-    resolvents (a Kerr/Reissner-type two-parameter foundation beside the local term), the
-    poles placed by least squares (``scipy.optimize.least_squares`` on ln a, from poles
-    at t = 4 and 1) and the weights by ``_weights``. The constant is the pole a = 0,
-    whose "resolvent" is the identity: it costs no factorisation. Over the typical hip's
-    spectrum (t up to 13.6, ν = 0.45) it holds the kernel to 2.2 %, where the ladder's
-    six poles hold 1.3 % (``kernel_fit`` decides which is used)."""
-    from scipy.optimize import least_squares
-
+    """K(t) ≈ c₀ + Σ_k c_k/(1 + a_k t²) on [0, t_max] with two resolvents, or three where
+    two cannot hold the kernel within ``COMPACT_TOLERANCE``: a constant beside them (a
+    Kerr/Reissner-type two-parameter foundation beside the local term). The poles are
+    placed by least squares (``scipy.optimize.least_squares`` on ln a; two from t = 4
+    and 1, a third from the two's optimum and t = 0.8 t_max), the weights by
+    ``_weights``. The constant is the pole a = 0, whose "resolvent" is the identity: it
+    costs no factorisation. Over the typical hip's spectrum (t up to 13.6, ν = 0.45) two
+    hold the kernel to 2.2 %, where the ladder's six poles hold 1.3 % (``kernel_fit``
+    decides which is used)."""
     t, exact = _samples(poisson_ratio, t_max)
+    top = max(t_max, 1.0)
+    starts_of_two = ([min(top, HUMP_T), 0.5], [0.8 * top, 0.25 * top])
+    two = min((_placed(poisson_ratio, t_max, t, exact, start) for start in starts_of_two), key=lambda f: f.worst_error)
+    if two.worst_error <= COMPACT_TOLERANCE:
+        return two
+    seeded = np.append(1.0 / np.sqrt(two.poles[two.poles > 0.0]), 0.8 * top)
+    starts = (seeded, [0.8 * top, 3.7, 1.0], [6.0, 2.0, 0.7])
+    three = min((_placed(poisson_ratio, t_max, t, exact, start) for start in starts), key=lambda fit: fit.worst_error)
+    return three if three.worst_error < two.worst_error else two
+
+
+def _placed(poisson_ratio: float, t_max: float, t: FloatArray, exact: FloatArray, start_t: FloatArray) -> KernelFit:
+    """The resolvents (and the constant) whose poles least squares places, from poles at
+    ``start_t`` (in t), checked (``_checked``)."""
+    from scipy.optimize import least_squares
 
     def poles_of(log_a: FloatArray) -> FloatArray:
         return np.concatenate([np.exp(log_a), [0.0]])
@@ -171,8 +186,7 @@ def compact_fit(poisson_ratio: float, t_max: float) -> KernelFit:
         basis = 1.0 / (1.0 + np.multiply.outer(t**2, poles)) / exact[:, None]
         return basis @ _weights(t, exact, poles) - 1.0
 
-    start = np.log(1.0 / np.array([min(max(t_max, 1.0), HUMP_T), 1.0]) ** 2)
-    log_a = least_squares(residual, start).x
+    log_a = least_squares(residual, np.log(1.0 / np.asarray(start_t, dtype=np.float64) ** 2)).x
     poles = poles_of(log_a)
     return _checked(poisson_ratio, t_max, poles, _weights(t, exact, poles))
 
@@ -188,6 +202,7 @@ def ladder_fit(poisson_ratio: float, t_max: float) -> KernelFit:
     return _checked(poisson_ratio, t_max, poles, _weights(t, exact, poles))
 
 
+@lru_cache(maxsize=64)
 def kernel_fit(poisson_ratio: float, t_max: float) -> KernelFit:
     """The resolvent sum fitted to ``layer_kernel`` in relative least squares on
     [0, t_max], with K(0) = 1 held exactly: the compact fit (a constant and two
@@ -290,7 +305,11 @@ def mesh_kernel_fit(
     """``kernel_fit`` over the spectrum this mesh holds: t up to h √λ_max, with λ_max
     (1/mm²) of M⁻¹S bounded by Gershgorin's max_i 2 S_ii / M_i."""
     top = float(np.max(2.0 * stiffness.diagonal() / lumped_mm2))
-    return kernel_fit(poisson_ratio, thickness_mm * np.sqrt(top))
+    # t_max to 4 significant digits: the fit is then a function of that (a study's
+    # variants, whose meshes differ by a rotation's round-off, share one fit), and the
+    # fit holds the kernel past the exact bound by at most a part in 10⁴ of the range
+    t_max = float(f"{thickness_mm * np.sqrt(top):.4g}")
+    return kernel_fit(poisson_ratio, t_max * (1.0 + 1e-4))
 
 
 class LayerCompliance:
@@ -363,9 +382,9 @@ class LayerCompliance:
         parts = self._resolvents.solve(vertex_load)  # (m, v) or (m, v, r)
         # (K − K_e) M⁻¹ W p at the vertices, then back to the elements
         smoothed = vertex_load / self._lumped.reshape(shape)  # M⁻¹ W p
-        coupled = (
-            np.tensordot(self._weights_of_resolvents, parts, axes=1) + (self._constant - self.element_kernel) * smoothed
-        )
+        coupled = (self._constant - self.element_kernel) * smoothed
+        for weight, part in zip(self._weights_of_resolvents, parts, strict=True):  # two or three: no tensordot
+            coupled += weight * part
         correction = (self._weights @ coupled) / self.areas_mm2.reshape(shape)
         return self.winkler_mm_per_mpa * (self.element_kernel * pressure + correction + self.edge_bulge(pressure))
 
