@@ -42,6 +42,8 @@ from dea_engine.schemas import HipRequest, parse
 from dea_engine.solver import SolverOptions, solve, solve_linear_unilateral
 
 ROOT = Path(__file__).resolve().parents[1]
+WINKLER_ROW = "run() on the JSON request, whole cycle"
+LAYER_ROW = "run(), whole cycle, foundation 'layer'"
 
 
 def timings(fn, repeat: int) -> tuple[float, float]:
@@ -82,7 +84,7 @@ def main() -> None:
         f"Newton iterations per frame median {statistics.median(iterations):g} (max {max(iterations)})"
     )
     rows = [
-        ("run() on the JSON request, whole cycle", lambda: run(request)),
+        (WINKLER_ROW, lambda: run(request)),
         ("  meshing (radiograph -> springs)", lambda: analysis.articulation_for(req)),
         (
             "  101 solves (coarse in order, the rest side by side)",
@@ -138,7 +140,7 @@ def main() -> None:
     layer_req = parse(HipRequest, layered)
     compliance = layer.layer_compliance(articulation, layer_req.cartilage)
     rows += [
-        ("run(), whole cycle, foundation 'layer'", lambda: run(layered)),
+        (LAYER_ROW, lambda: run(layered)),
         (
             "  the layer's compliance (once a geometry)",
             lambda: layer.layer_compliance(articulation, layer_req.cartilage),
@@ -149,15 +151,20 @@ def main() -> None:
         ),
     ]
     print(f"{'':<56} {'median':>9}    {'fastest':>9}")
+    measured = {}
     for name, fn in rows:
-        median, fastest = timings(fn, args.repeat)
+        measured[name] = median, fastest = timings(fn, args.repeat)
         print(f"{name:<56} {median * 1e3:9.2f} ms {fastest * 1e3:9.2f} ms")
     layer_solutions = layer.solve_layer_frames(system, compliance, frames.forces_n, options)
     layer_iterations = [s.iterations for s in layer_solutions]
+    resolvents = int(np.count_nonzero(compliance.fit.poles > 0))
+    constant = " and a constant" if resolvents < len(compliance.fit.poles) else ""
     print(
-        f"layer: {len(compliance.fit.poles)} resolvents (kernel fit error {compliance.fit.worst_error:.1%}), "
+        f"layer: {resolvents} resolvents{constant} (kernel fit error {compliance.fit.worst_error:.1%}), "
         f"CG iterations per frame median {statistics.median(layer_iterations):g} (max {max(layer_iterations)})"
     )
+    ratio = [a / b for a, b in zip(measured[LAYER_ROW], measured[WINKLER_ROW], strict=True)]
+    print(f"layer cycle over Winkler's in this run: {ratio[0]:.1f}x by medians, {ratio[1]:.1f}x by the fastest")
 
     if not args.skip_million:
         big = parse(

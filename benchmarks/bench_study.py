@@ -9,6 +9,8 @@ Prints medians over ``--repeat`` runs, and peak RSS:
 * the same plan with the aspherical example's ellipsoidal head (and its sourcil socket),
   every variant's every frame with gaps of its own;
 * ``examples/aspherical_pao_plan.json``: 22 variants at the cycle's peak on the ``layer``;
+* the PAO plan's grid on the ``layer`` foundation, and its time over the grid's on
+  Winkler's springs (issue 27's goal: within 12x);
 * ``examples/osteonecrosis_tro_plan.json``: 7 x 4 femoral osteotomies over the cycle, one
   solve shared by every variant (issue 25's goal: within 2 s on one core);
 * through the service: POST /v1/jobs, poll every 20 ms until it has succeeded, GET the
@@ -40,6 +42,8 @@ from bench_hip import median_time
 from dea_engine import run, validate
 
 ROOT = Path(__file__).resolve().parents[1]
+GRID = "run(): the grid"
+LAYER_PLAN = "run(): the grid on the layer (issue 27)"
 
 
 def service_latency(plan: dict, repeat: int) -> list[float]:
@@ -89,16 +93,22 @@ def main() -> None:
         aspherical["base"]["geometry"][name] = aspherical_hip["geometry"][name]
     layer_plan = json.loads((ROOT / "examples" / "aspherical_pao_plan.json").read_text())
     tro_plan = json.loads((ROOT / "examples" / "osteonecrosis_tro_plan.json").read_text())
+    on_layer = copy.deepcopy(plan)
+    on_layer["base"]["cartilage"]["foundation"] = "layer"
     rows = [
         ("validate(): every variant checked, one meshing", lambda: validate(plan)),
-        ("run(): the grid", lambda: run(plan)),
+        (GRID, lambda: run(plan)),
         ("run(): the grid and the refinement", lambda: run(refined)),
         ("run(): the grid, an ellipsoidal head (issue 24)", lambda: run(aspherical)),
         ("run(): aspherical_pao_plan.json (layer, peak)", lambda: run(layer_plan)),
         ("run(): osteonecrosis_tro_plan.json (issue 25)", lambda: run(tro_plan)),
+        (LAYER_PLAN, lambda: run(on_layer)),
     ]
+    measured = {}
     for name, fn in rows:
-        print(f"{name:<52} {median_time(fn, args.repeat):7.3f} s")
+        measured[name] = median_time(fn, args.repeat)
+        print(f"{name:<52} {measured[name]:7.3f} s")
+    print(f"the PAO plan on the layer over the same on Winkler: {measured[LAYER_PLAN] / measured[GRID]:.1f}x (medians)")
     print(f"peak RSS {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MB; medians of {args.repeat} runs")
     if not args.skip_service:
         latencies = service_latency(plan, args.repeat)
