@@ -28,15 +28,12 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import argparse
 import json
 import resource
-import shutil
 import statistics
-import tempfile
 import time
 from pathlib import Path
 
+import bench_service
 import doc_writer
-import httpx
-from bench_service import start_serve
 
 from dea_engine import run
 
@@ -69,24 +66,10 @@ def engine_seconds(request: dict, arrays: bool = False) -> float:
 
 
 def submit_to_result(request: dict, workers: int, repeat: int) -> list[float]:
-    folder = tempfile.mkdtemp(prefix="dea-bench-cohort-")
-    server, base = start_serve(f"sqlite:///{folder}/dea.sqlite3", folder, workers=workers)
-    times = []
-    try:
-        with httpx.Client(base_url=base, timeout=120) as client:
-            for _ in range(repeat):
-                t0 = time.perf_counter()
-                job = client.post("/v1/jobs", json=request).json()
-                while client.get(f"/v1/jobs/{job['id']}").json()["status"] in ("queued", "running"):
-                    time.sleep(0.02)
-                result = client.get(f"/v1/jobs/{job['id']}/result").json()
-                times.append(time.perf_counter() - t0)
-                assert result["summary"]["succeeded"] == len(request["members"]), result["summary"]
-    finally:
-        server.terminate()
-        server.wait(30)
-        shutil.rmtree(folder, ignore_errors=True)
-    return times
+    def every_member_solved(result: dict) -> None:
+        assert result["summary"]["succeeded"] == len(request["members"]), result["summary"]
+
+    return bench_service.submit_to_result(request, workers, repeat, every_member_solved)
 
 
 def main() -> None:

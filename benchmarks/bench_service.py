@@ -74,6 +74,33 @@ def _rss_mb(pid: int, field: str = "VmHWM") -> float:
     return sum(process_rss_mb(p, field) or 0.0 for p in [pid, *_descendants(pid)])
 
 
+def submit_to_result(request: dict, workers: int, repeat: int, check) -> list[float]:
+    """Seconds from ``POST /v1/jobs`` to the result read (polling every 20 ms), ``repeat``
+    times, on a fresh keyless `dea serve` on SQLite with ``workers`` workers;
+    ``check(result)`` asserts on each result. The server and its folder go afterwards."""
+    import shutil
+
+    folder = tempfile.mkdtemp(prefix="dea-bench-")
+    server, base = start_serve(f"sqlite:///{folder}/dea.sqlite3", folder, workers=workers)
+    times = []
+    try:
+        with httpx.Client(base_url=base, timeout=120) as client:
+            for _ in range(repeat):
+                t0 = time.perf_counter()
+                job = client.post("/v1/jobs", json=request).json()
+                while client.get(f"/v1/jobs/{job['id']}").json()["status"] in ("queued", "running"):
+                    time.sleep(0.02)
+                result = client.get(f"/v1/jobs/{job['id']}/result", headers={"accept-encoding": "gzip"})
+                times.append(time.perf_counter() - t0)
+                assert result.status_code == 200, result.text[:500]
+                check(result.json())
+    finally:
+        server.terminate()
+        server.wait(30)
+        shutil.rmtree(folder, ignore_errors=True)
+    return times
+
+
 def start_serve(url: str, folder: str, workers: int = 2, **settings: str) -> tuple[subprocess.Popen, str]:
     """Start `dea serve` on a free loopback port with ``workers`` workers, keyless (loopback
     only) and with any more ``DEA_`` ``settings``; return the process and its base URL

@@ -30,10 +30,7 @@ import argparse
 import copy
 import json
 import resource
-import shutil
 import statistics
-import tempfile
-import time
 from pathlib import Path
 
 import doc_writer
@@ -47,27 +44,12 @@ LAYER_PLAN = "run(): the grid on the layer (issue 27)"
 
 
 def service_latency(plan: dict, repeat: int) -> list[float]:
-    import httpx
-    from bench_service import start_serve
+    from bench_service import submit_to_result
 
-    folder = tempfile.mkdtemp(prefix="dea-bench-study-")
-    server, base = start_serve(f"sqlite:///{folder}/dea.sqlite3", folder, workers=2)
-    latencies = []
-    try:
-        with httpx.Client(base_url=base, timeout=60) as client:
-            for _ in range(repeat):
-                t0 = time.perf_counter()
-                job = client.post("/v1/jobs", json=plan).json()
-                while client.get(f"/v1/jobs/{job['id']}").json()["status"] in ("queued", "running"):
-                    time.sleep(0.02)
-                result = client.get(f"/v1/jobs/{job['id']}/result", headers={"accept-encoding": "gzip"})
-                assert result.status_code == 200 and result.json()["best"] is not None
-                latencies.append(time.perf_counter() - t0)
-    finally:
-        server.terminate()
-        server.wait(30)
-        shutil.rmtree(folder, ignore_errors=True)
-    return latencies
+    def has_a_best(result: dict) -> None:
+        assert result["best"] is not None
+
+    return submit_to_result(plan, 2, repeat, has_a_best)
 
 
 def main() -> None:
