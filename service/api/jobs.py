@@ -326,9 +326,11 @@ def _cancelled(session: Session, job: Job) -> Job:
     are a cohort's members that are (their workers stop at their next renewal)."""
     ended = {"status": "cancelled", "finished_at": time.time(), "lease_owner": None, "lease_expires_at": None}
     unfinished = Job.status.in_(("queued", "running"))
-    session.execute(update(Job).where(Job.id == job.id, unfinished).values(**ended))
     if job.analysis == "hip_cohort":
+        # the members first, then the cohort: the order a finishing member's worker locks
+        # them in (``queue.leases``), so that the two never wait on each other
         session.execute(update(Job).where(Job.parent_id == job.id, unfinished).values(**ended))
+    session.execute(update(Job).where(Job.id == job.id, unfinished).values(**ended))
     session.refresh(job)
     return job
 

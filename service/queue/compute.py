@@ -84,8 +84,9 @@ def _solve(
     None) | ("error", message, 0, None). A study resumes from the rows in ``resume_gz``
     and writes its rows, as it solves them, to ``checkpoint_path`` (whole, then renamed:
     the worker never reads half a file). A cohort's ``member`` gives what its result
-    gives its cohort (``cohort_outcome``, JSON) instead of its packed result; a cohort given its members' ``outcomes``
-    makes its result from them (``cohort_result``) and solves nothing."""
+    gives its cohort (``cohort_outcome``, JSON) instead of its packed result; a cohort
+    given its members' ``outcomes`` makes its result from them (``cohort_result``) and
+    solves nothing."""
     if outcomes is not None:
         return _assemble(request_gz, outcomes)
     kind, payload, units, result = _computed(request_gz, resume_gz, checkpoint_path, packed=not member)
@@ -93,8 +94,8 @@ def _solve(
         return kind, payload, units, None
     from dea_engine.api import cohort_outcome
 
-    # A member keeps its outcome alone: packing its whole result took as long as solving
-    # it (100 ms of a typical cycle's 95), for maps that nobody reads through its cohort.
+    # A member keeps its outcome alone: packing a typical cycle's whole result took 100 ms,
+    # as long as solving it (95 ms), for maps that nobody reads through its cohort.
     return kind, None, units, json.dumps(cohort_outcome(result))
 
 
