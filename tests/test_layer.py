@@ -495,3 +495,24 @@ def test_an_rbsm_interface_refuses_the_layer_foundation():
         run(req)
     assert caught.value.problems[0].field == "interfaces[0].normal.cartilage.foundation"
     assert "hip_contact" in caught.value.problems[0].message
+
+
+def test_a_turned_socket_reuses_the_compliance_and_a_bent_one_does_not(monkeypatch):
+    """``layer._kept_compliance``: a corrected socket (the same faces and areas, turned)
+    gets the compliance already made; one whose vertices moved otherwise gets a new one."""
+    import dataclasses
+
+    from dea_engine.hip.correction import corrected
+    from dea_engine.schemas import Correction
+
+    req = parse(HipRequest, layered(json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text())))
+    articulation = analysis.articulation_for(req)
+    made = []
+    monkeypatch.setattr(layer_foundation, "layer_compliance", lambda s, c: made.append(s) or object())
+    layer_foundation._last.clear()
+    first = layer_foundation._kept_compliance(articulation, req.cartilage)
+    turned = corrected(articulation, Correction(lateral_deg=20.0))
+    assert layer_foundation._kept_compliance(turned, req.cartilage) is first and len(made) == 1
+    bent = dataclasses.replace(turned, vertices_mm=turned.vertices_mm * np.array([1.0, 1.0, 1.01]))
+    assert layer_foundation._kept_compliance(bent, req.cartilage) is not first and len(made) == 2
+    layer_foundation._last.clear()
