@@ -12,7 +12,9 @@ Prints medians and the fastest of ``--repeat`` runs (and peak RSS) of:
   run(), and every frame's gaps to the turned head; and with that ellipsoid as a mesh of
   20,480 faces (an icosphere, subdivision 5, scaled), as a CT head would come;
 * the range of motion and each frame's impingement flag (``hip.femur``, issue 25), and the
-  femoral head's map of every frame (``hip.head_map``);
+  femoral head's map of every frame (``hip.head_map``), and what the two add to the rest
+  of the cycle (issue 25's goal: at most 20 %). The rim's edges are not counted: the
+  indices and the edge loading made them before issue 25, and the femur shares them;
 * the same cycle on the ``layer`` foundation: run(), its compliance, its 101 solves;
 * 10^6 elements on a hemisphere (element area 0.0039 mm²): meshing, one solve.
 
@@ -36,6 +38,7 @@ from dea_engine import __version__, run
 from dea_engine.foundations import layer, winkler
 from dea_engine.hip import analysis, femur
 from dea_engine.hip.head_map import head_map
+from dea_engine.hip.indices import rim_edges
 from dea_engine.hip.loads import frame_rotations
 from dea_engine.hip.results import hip_result, pressure_matrix
 from dea_engine.schemas import HipRequest, parse
@@ -44,6 +47,45 @@ from dea_engine.solver import SolverOptions, solve, solve_linear_unilateral
 ROOT = Path(__file__).resolve().parents[1]
 WINKLER_ROW = "run() on the JSON request, whole cycle"
 LAYER_ROW = "run(), whole cycle, foundation 'layer'"
+ARRAYS_ROW = "run(..., arrays=True), whole cycle (issue 27)"
+ROM_ROW = "  range of motion and each frame's impingement (issue 25)"
+HEAD_MAP_ROW = "  the femoral head's map, every frame (issue 25)"
+
+
+def femur_share(request: dict, arrays: bool, repeat: int) -> float:
+    """What issue 25's parts add to the typical cycle's ``run()``, as a fraction of the
+    rest: ``run()`` as it is against ``run()`` with the range of motion, each frame's
+    impingement and the femoral head's map (with what the result makes of it: peak,
+    exposure, per-element fields) left out, the two alternated ``repeat`` times so that
+    the shared machine's drift falls on both alike; the ratio of their medians."""
+    from unittest import mock
+
+    from dea_engine.hip import results
+
+    def no_head(*args, **kwargs):
+        return {}, None, []
+
+    def no_motion(rim, shape):
+        return dict.fromkeys(femur.MOTIONS), []
+
+    def whole():
+        run(request, arrays=arrays)
+
+    def without():
+        with (
+            mock.patch.object(results.femoral, "range_of_motion", no_motion),
+            mock.patch.object(results, "_impingement", lambda *args: None),
+            mock.patch.object(results, "_femoral_head", no_head),
+        ):
+            run(request, arrays=arrays)
+
+    with_parts, without_parts = [], []
+    for _ in range(repeat):
+        for fn, times in ((whole, with_parts), (without, without_parts)):
+            t0 = time.perf_counter()
+            fn()
+            times.append(time.perf_counter() - t0)
+    return statistics.median(with_parts) / statistics.median(without_parts) - 1.0
 
 
 def timings(fn, repeat: int) -> tuple[float, float]:
@@ -92,7 +134,7 @@ def main() -> None:
         ),
         ("  101 solves, one after another", lambda: winkler.solve_in_order(system, frames.forces_n, options)),
         ("  building the result", lambda: hip_result(articulation, frames, solutions, __version__)),
-        ("run(..., arrays=True), whole cycle (issue 27)", lambda: run(request, arrays=True)),
+        (ARRAYS_ROW, lambda: run(request, arrays=True)),
         (
             "  building the result, arrays",
             lambda: hip_result(articulation, frames, solutions, __version__, arrays=True),
@@ -127,14 +169,18 @@ def main() -> None:
     shape = femur.femur_of(req.femur, req.geometry)
     rotations = frame_rotations(frames)
 
+    # The rim's edges are the indices' and the edge loading's (issue 24), made once by
+    # hip_result before issue 25 and shared since: what the femur adds is its arcs.
+    edges = rim_edges(articulation, with_faces=True)
+
     def range_and_impingement():
-        rim = femur.rim_of(articulation)  # once, as hip_result makes it
+        rim = femur.rim_of(articulation, edges)  # once, as hip_result makes it
         return femur.range_of_motion(rim, shape), femur.impinging(rim, shape, rotations)
 
     pressure, _ = pressure_matrix(solutions, len(articulation.areas_mm2))
     rows += [
-        ("  range of motion and each frame's impingement (issue 25)", range_and_impingement),
-        ("  the femoral head's map, every frame (issue 25)", lambda: head_map(articulation, pressure, rotations)),
+        (ROM_ROW, range_and_impingement),
+        (HEAD_MAP_ROW, lambda: head_map(articulation, pressure, rotations)),
     ]
     layered = {**request, "cartilage": {**request.get("cartilage", {}), "foundation": "layer"}}
     layer_req = parse(HipRequest, layered)
@@ -163,6 +209,12 @@ def main() -> None:
         f"layer: {resolvents} resolvents{constant} (kernel fit error {compliance.fit.worst_error:.1%}), "
         f"CG iterations per frame median {statistics.median(layer_iterations):g} (max {max(layer_iterations)})"
     )
+    for arrays in (False, True):
+        added = femur_share(request, arrays, 3 * args.repeat)
+        print(
+            f"issue 25's parts (range of motion, impingement, the head's map) over the rest of run(arrays={arrays}): "
+            f"{added:.1%} (goal: at most 20 %; medians of {3 * args.repeat} interleaved pairs)"
+        )
     ratio = [a / b for a, b in zip(measured[LAYER_ROW], measured[WINKLER_ROW], strict=True)]
     print(f"layer cycle over Winkler's in this run: {ratio[0]:.1f}x by medians, {ratio[1]:.1f}x by the fastest")
 

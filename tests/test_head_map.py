@@ -132,3 +132,64 @@ def test_explicit_cases_have_no_exposure_and_a_closed_socket_s_head_is_still_map
     assert len(result["femoral_head"]["faces"]) == 5120
     cycle = copy.deepcopy(TYPICAL)
     assert len(run(cycle)["femoral_head"]["exposure_mpa_s"]) == 5120
+
+
+def _typical_socket():
+    from dea_engine.hip import analysis
+    from dea_engine.schemas import HipRequest, parse
+
+    request = parse(HipRequest, TYPICAL)
+    return analysis.articulation_for(request)
+
+
+def test_the_socket_table_holds_the_nearest_element_to_each_cell_s_middle_found_by_brute_force():
+    """The table's bounded tree search against every element's angle to every cell middle."""
+    from dea_engine.hip.head_map import socket_table
+
+    articulation = _typical_socket()
+    table = socket_table(articulation)
+    n = len(articulation.areas_mm2)
+    directions = articulation.centroids_mm / np.linalg.norm(articulation.centroids_mm, axis=1, keepdims=True)
+    unit = articulation.vertices_mm / np.linalg.norm(articulation.vertices_mm, axis=1, keepdims=True)
+    reach = np.array(
+        [max(_angle_deg(unit[v], d) for v in face) for face, d in zip(articulation.faces, directions, strict=True)]
+    )
+    middle = (np.arange(table.cells) + 0.5) * table.cell - table.half_width
+    x, y = np.meshgrid(middle, middle, indexing="ij")
+    r2 = x**2 + y**2
+    points = np.stack([2 * x, 2 * y, 1.0 - r2], axis=-1) / (1.0 + r2)[..., None]
+    angles = np.degrees(np.arccos(np.clip((points @ table.axes) @ directions.T, -1.0, 1.0)))  # (G, G, n)
+    nearest = angles.argmin(axis=2)
+    on = (r2 <= table.half_width**2) & (np.take_along_axis(angles, nearest[..., None], 2)[..., 0] <= reach[nearest])
+    expected = np.where(on, nearest, n)
+    elements = table.elements.reshape(table.cells + 2, table.cells + 2)
+    assert (elements[0] == n).all() and (elements[-1] == n).all() and (elements[:, 0] == n).all()
+    assert on.sum() > 0.5 * on.size * np.pi / 4  # most of the disc is on the socket
+    # ties at rounding aside (none on this socket), the same element in every cell
+    assert np.array_equal(elements[1:-1, 1:-1], expected)
+
+
+def test_the_head_map_looks_up_every_face_in_every_frame_as_the_plain_formula_does():
+    """Only the faces near the socket in some frame are looked up: the others must come
+    out as the plain lookup of every face would give them, in postures far from the
+    cycle's too."""
+    from scipy.spatial.transform import Rotation
+
+    from dea_engine.hip.head_map import head_map, socket_table, unit_head
+
+    articulation = _typical_socket()
+    table = socket_table(articulation)
+    rotations = Rotation.random(40, random_state=3).as_matrix()
+    pressure = np.random.default_rng(4).uniform(0.1, 5.0, (40, len(articulation.areas_mm2)))
+    _, _, centres, _ = unit_head()
+    along = np.einsum("kji,mj,fi->kmf", rotations, table.axes, centres).astype(np.float32)  # (k, 3, f)
+    scale = np.float32(1.0 / table.cell) / np.maximum(np.float32(1.0) + along[:, 2], np.float32(1e-12))
+    offset = np.float32(table.half_width / table.cell + 1.0)
+    i = np.clip(along[:, 0] * scale + offset, 0, table.cells + 1).astype(np.int32)
+    j = np.clip(along[:, 1] * scale + offset, 0, table.cells + 1).astype(np.int32)
+    element = table.elements[i * (table.cells + 2) + j]
+    padded = np.concatenate([pressure, np.zeros((40, 1))], axis=1)
+    expected = np.take_along_axis(padded, element, axis=1)
+    carried = head_map(articulation, pressure, rotations).pressure_mpa
+    assert (expected == 0).any(axis=0).sum() > 0 and (expected > 0).any()
+    np.testing.assert_array_equal(carried, expected)

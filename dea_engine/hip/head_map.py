@@ -96,8 +96,9 @@ def socket_table(articulation: Articulation) -> SocketTable:
     first /= np.linalg.norm(first)
     axes = np.array([first, np.cross(pole, first), pole])
     directions = articulation.centroids_mm / np.linalg.norm(articulation.centroids_mm, axis=1, keepdims=True)
-    corners = articulation.vertices_mm[articulation.faces]
-    corners = corners / np.linalg.norm(corners, axis=2, keepdims=True)
+    corners = (articulation.vertices_mm / np.linalg.norm(articulation.vertices_mm, axis=1, keepdims=True))[
+        articulation.faces
+    ]
     reach = np.arccos(np.clip(np.einsum("nci,ni->nc", corners, directions), -1.0, 1.0)).max(axis=1)
     polar = np.arccos(np.clip(corners.reshape(-1, 3) @ pole, -1.0, 1.0)).max()
     half_width = float(np.tan(min(polar + reach.max(), np.radians(175.0)) / 2.0))
@@ -109,10 +110,17 @@ def socket_table(articulation: Articulation) -> SocketTable:
     inside = np.flatnonzero(x * x + y * y <= half_width**2)
     squared = x[inside] ** 2 + y[inside] ** 2  # the inverse projection: u = (2x, 2y, 1 − r²) / (1 + r²)
     points = np.column_stack([2 * x[inside], 2 * y[inside], 1.0 - squared]) / (1.0 + squared)[:, None]
-    chord, nearest = cKDTree(directions).query(points @ axes)
-    angle = 2.0 * np.arcsin(np.clip(chord / 2.0, 0.0, 1.0))
+    # A cell farther from every element than the farthest reach is off whichever is
+    # nearest: the bounded search gives up there (n, inf) instead of finding it (a
+    # corner of the plane far off the socket took most of the table's time).
+    bound = 2.0 * np.sin(min(reach.max(), np.pi) / 2.0) * (1.0 + 1e-9)
+    tree = cKDTree(directions, balanced_tree=False, compact_nodes=False)  # built in half the time
+    chord, nearest = tree.query(points @ axes, distance_upper_bound=bound)
+    found = nearest < len(directions)
+    angle = np.full(len(nearest), np.inf)
+    angle[found] = 2.0 * np.arcsin(np.clip(chord[found] / 2.0, 0.0, 1.0))
     grid = np.full(cells * cells, len(directions), dtype=np.intp)
-    grid[inside] = np.where(angle <= reach[nearest], nearest, len(directions))
+    grid[inside] = np.where(angle <= reach[np.minimum(nearest, len(directions) - 1)], nearest, len(directions))
     elements = np.full((cells + 2, cells + 2), len(directions), dtype=np.intp)
     elements[1:-1, 1:-1] = grid.reshape(cells, cells)
     return SocketTable(axes, half_width, cell, cells, elements.ravel())
@@ -123,28 +131,38 @@ def head_map(articulation: Articulation, pressure_mpa: FloatArray, rotations: Fl
     rotation (k, 3, 3) (module docstring)."""
     vertices, faces, centres, unit_areas = unit_head()
     radius = articulation.radius_mm
-    out = np.zeros((len(pressure_mpa), len(faces)))
-    if (pressure_mpa > 0.0).any():
-        table = socket_table(articulation)
-        k, n = pressure_mpa.shape
-        # (Rᵀ e) · c for e = e₁, e₂, a, every frame and face, in float32 (it only picks a
-        # table cell, ~1/100 of the plane; float32 rounds at 1e-7), ``FRAMES_A_BLOCK``
-        # frames at a time so that the temporaries stay in cache
-        carried = np.einsum("kji,mj->kmi", rotations, table.axes).astype(np.float32)  # (k, 3, 3)
-        towards = centres.T.astype(np.float32)
-        offset = np.float32(table.half_width / table.cell + 1.0)  # the border of off cells: row and column 0
-        inverse_cell, last, row = np.float32(1.0 / table.cell), table.cells + 1, table.cells + 2
-        cells = table.elements.astype(np.int32)
-        padded = np.zeros((k, n + 1))  # a zero column for the faces off the socket
-        padded[:, :n] = pressure_mpa
-        flat = padded.ravel()
-        for first in range(0, k, FRAMES_A_BLOCK):
-            block = slice(first, min(first + FRAMES_A_BLOCK, k))
-            along = (carried[block].reshape(-1, 3) @ towards).reshape(-1, 3, len(centres))
-            scale = inverse_cell / np.maximum(np.float32(1.0) + along[:, 2], np.float32(1e-12))
-            i = np.clip(along[:, 0] * scale + offset, 0, last).astype(np.int32)
-            j = np.clip(along[:, 1] * scale + offset, 0, last).astype(np.int32)
-            element = cells[i * row + j]  # n where off the socket
-            starts = ((n + 1) * np.arange(block.start, block.stop, dtype=np.int64))[:, None]
-            out[block] = np.take(flat, element + starts)
+    if not (pressure_mpa > 0.0).any():
+        return HeadMap(vertices * radius, faces, unit_areas * radius**2, np.zeros((len(pressure_mpa), len(faces))))
+    table = socket_table(articulation)
+    k, n = pressure_mpa.shape
+    carried = np.einsum("kji,mj->kmi", rotations, table.axes)  # (k, 3, 3): rows Rᵀ e₁, Rᵀ e₂, Rᵀ a
+    # Only the faces that come near the socket in some frame are looked up. The rest
+    # lie farther from the pole than the table's disc by a cell and a half in every
+    # frame, so their cell is off (on the typical cycle, 39 % of the head's faces).
+    beyond = np.cos(min(2.0 * np.arctan(table.half_width + 1.5 * table.cell), np.pi))
+    candidates = np.flatnonzero((centres @ np.ascontiguousarray(carried[:, 2, :]).T >= beyond).any(axis=1))
+    # (Rᵀ e) · c for every frame and candidate face in float32 (it only picks a table
+    # cell, ~1/100 of the plane; float32 rounds at 1e-7), ``FRAMES_A_BLOCK`` frames at
+    # a time so that the temporaries stay in cache
+    towards = np.ascontiguousarray(centres[candidates].T, dtype=np.float32)
+    carried = carried.astype(np.float32)
+    offset = np.float32(table.half_width / table.cell + 1.0)  # the border of off cells: row and column 0
+    inverse_cell, last, row = np.float32(1.0 / table.cell), table.cells + 1, table.cells + 2
+    cells = table.elements.astype(np.int32)
+    padded = np.zeros((k, n + 1))  # a zero column for the faces off the socket
+    padded[:, :n] = pressure_mpa
+    flat = padded.ravel()
+    looked_up = np.zeros((k, len(candidates) + 1))  # and a zero column for the rest
+    for first in range(0, k, FRAMES_A_BLOCK):
+        block = slice(first, min(first + FRAMES_A_BLOCK, k))
+        along = (carried[block].reshape(-1, 3) @ towards).reshape(-1, 3, len(candidates))
+        scale = inverse_cell / np.maximum(np.float32(1.0) + along[:, 2], np.float32(1e-12))
+        i = np.clip(along[:, 0] * scale + offset, 0, last).astype(np.int32)
+        j = np.clip(along[:, 1] * scale + offset, 0, last).astype(np.int32)
+        element = cells[i * row + j]  # n where off the socket
+        starts = ((n + 1) * np.arange(block.start, block.stop, dtype=np.int64))[:, None]
+        np.take(flat, element + starts, out=looked_up[block, :-1])
+    column = np.full(len(faces), len(candidates))  # each face's column of looked_up
+    column[candidates] = np.arange(len(candidates))
+    out = looked_up[:, column]
     return HeadMap(vertices * radius, faces, unit_areas * radius**2, out)
