@@ -74,10 +74,22 @@ def _rss_mb(pid: int, field: str = "VmHWM") -> float:
     return sum(process_rss_mb(p, field) or 0.0 for p in [pid, *_descendants(pid)])
 
 
+#: A job of a few milliseconds that each worker solves once before the timing starts.
+WARM_UP = {
+    "analysis": "hip_contact",
+    "geometry": {"kind": "spherical_cap", "radius_mm": 25.0, "axis": [0, 1, 0], "half_angle_deg": 90},
+    "mesh": {"element_area_mm2": 8.0},
+    "loads": {"cases": [{"label": "axial", "force_n": [0, 2000, 0]}]},
+}
+
+
 def submit_to_result(request: dict, workers: int, repeat: int, check) -> list[float]:
     """Seconds from ``POST /v1/jobs`` to the result read (polling every 20 ms), ``repeat``
-    times, on a fresh keyless `dea serve` on SQLite with ``workers`` workers;
-    ``check(result)`` asserts on each result. The server and its folder go afterwards."""
+    times, on a fresh keyless `dea serve` on SQLite with ``workers`` workers, each of
+    them first warmed by a small job of its own (a service that is running, not one
+    that is starting: a worker counts as live before its compute process has loaded
+    the engine); ``check(result)`` asserts on each result. The server and its folder go
+    afterwards."""
     import shutil
 
     folder = tempfile.mkdtemp(prefix="dea-bench-")
@@ -85,6 +97,10 @@ def submit_to_result(request: dict, workers: int, repeat: int, check) -> list[fl
     times = []
     try:
         with httpx.Client(base_url=base, timeout=120) as client:
+            warming = [client.post("/v1/jobs", json=WARM_UP).json()["id"] for _ in range(workers)]
+            for job_id in warming:
+                while client.get(f"/v1/jobs/{job_id}").json()["status"] in ("queued", "running"):
+                    time.sleep(0.02)
             for _ in range(repeat):
                 t0 = time.perf_counter()
                 job = client.post("/v1/jobs", json=request).json()

@@ -10,13 +10,16 @@ from __future__ import annotations
 import logging
 import multiprocessing
 import os
+import shutil
 import signal
+import tempfile
 import threading
 import time
 from contextlib import asynccontextmanager, contextmanager
 
 from sqlalchemy import func, select
 
+from service.core.doorbell import Doorbell
 from service.core.models import ApiKey
 from service.core.settings import Settings
 
@@ -24,7 +27,7 @@ log = logging.getLogger("dea.serve")
 ONE_THREAD = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
 
 
-def _worker_process(settings_json: str, name: str, parent: int) -> None:  # runs in the child
+def _worker_process(settings_json: str, name: str, parent: int, doorbell: str | None = None) -> None:  # the child
     from service.core.logs import configure
     from service.queue.worker import JobWorker
 
@@ -45,7 +48,7 @@ def _worker_process(settings_json: str, name: str, parent: int) -> None:  # runs
         stopping.set()
 
     threading.Thread(target=watch_parent, daemon=True, name="parent-watch").start()
-    JobWorker(settings, name).run_forever(stopping)
+    JobWorker(settings, name, None if doorbell is None else Doorbell(doorbell)).run_forever(stopping)
     end_worker_process()
 
 
@@ -101,10 +104,11 @@ class WorkerPool:
     ``set`` waits for every process sleeping on it to wake, and a child that died while
     waiting never does, so ``set`` would hang for ever."""
 
-    def __init__(self, settings: Settings, count: int, prefix: str):
+    def __init__(self, settings: Settings, count: int, prefix: str, doorbell: str | None = None):
         self.context = multiprocessing.get_context("spawn")
         self.settings_json = settings.model_dump_json()
         self.prefix = prefix
+        self.doorbell = doorbell  # the path of the API's doorbell (``service.core.doorbell``), if any
         self.closing = threading.Event()
         self.processes = [self._start(k) for k in range(count)]
 
@@ -113,7 +117,7 @@ class WorkerPool:
         with _one_blas_thread(), _interrupts_ignored():
             process = self.context.Process(
                 target=_worker_process,
-                args=(self.settings_json, name, os.getpid()),
+                args=(self.settings_json, name, os.getpid(), self.doorbell),
                 name=f"dea-worker-{k}",
                 daemon=False,
             )
@@ -161,9 +165,13 @@ def serve(settings: Settings) -> None:
 
     upgrade(settings)
     check_binding(settings)
-    pool = WorkerPool(settings, settings.workers, "serve")
+    # The API rings its own workers' doorbell when it queues work (service.core.doorbell).
+    folder = tempfile.mkdtemp(prefix="dea-doorbell-")
+    doorbell = os.path.join(folder, "queued")
+    pool = WorkerPool(settings, settings.workers, "serve", doorbell)
     pool.supervise()
     app = create_app(settings)
+    app.state.doorbell = Doorbell(doorbell)
     inner = app.router.lifespan_context
 
     @asynccontextmanager
@@ -187,6 +195,7 @@ def serve(settings: Settings) -> None:
         uvicorn.Server(uvicorn_config(app, settings)).run()
     finally:
         pool.close()
+        shutil.rmtree(folder, ignore_errors=True)
 
 
 class RefusedToStart(SystemExit):

@@ -46,7 +46,8 @@ class Settings(BaseSettings):
         le=5,
         description="a worker that keeps finding no work doubles its wait from poll_seconds up to this: at 20 ms "
         "an idle worker took 5 % of a core (measured here), at 250 ms about 1 %; a job submitted to "
-        "an idle service waits at most this long to be claimed",
+        "an idle service waits at most this long to be claimed by a `dea worker` (`dea serve`'s own workers "
+        "are woken by its API at once)",
     )
     worker_heartbeat_seconds: float = Field(2.0, gt=0)
     job_timeout_seconds: float | None = Field(

@@ -26,6 +26,7 @@ from sqlalchemy.dialects import postgresql, sqlite
 from sqlalchemy.exc import DBAPIError
 
 from service.core.db import is_sqlite, make_engine
+from service.core.doorbell import LOOK_SECONDS, Doorbell
 from service.core.models import Job, Worker
 from service.core.settings import Settings
 from service.core.store import unpack
@@ -94,12 +95,13 @@ def idle_wait(last: float, settings: Settings) -> float:
 class JobWorker:
     """One worker: ``run_forever`` until ``stop`` is set, or ``run_once`` for one job."""
 
-    def __init__(self, settings: Settings, name: str | None = None):
+    def __init__(self, settings: Settings, name: str | None = None, doorbell: Doorbell | None = None):
         self.settings = settings
         self.engine = make_engine(settings.database_url, timeout_seconds=settings.database_timeout_seconds)
         self.id = name or f"{socket.gethostname()}:{os.getpid()}"
         self.started = time.time()
         self.computer = Computer(settings.job_memory_mb)
+        self.doorbell = doorbell  # ``dea serve``'s: rung when its API queues work
 
     def run_forever(self, stop: threading.Event) -> None:
         beat = threading.Thread(target=self._beat, args=(stop,), daemon=True, name="heartbeat")
@@ -113,7 +115,7 @@ class JobWorker:
                 if self.run_once():
                     wait = self.settings.poll_seconds
                 else:
-                    stop.wait(wait)
+                    self._idle(stop, wait)
                     wait = idle_wait(wait, self.settings)
             except DBAPIError as exc:  # the database is away or locked: wait, go on
                 log.warning("worker %s: database unavailable (%s); waiting", self.id, _reason(exc))
@@ -123,6 +125,18 @@ class JobWorker:
                 stop.wait(1.0)
         self.computer.close()
         log.info("worker %s stopped", self.id)
+
+    def _idle(self, stop: threading.Event, seconds: float) -> None:
+        """Wait ``seconds`` before the next claim, or until ``stop``; with a doorbell,
+        only until it rings (looked at every ``LOOK_SECONDS``)."""
+        if self.doorbell is None:
+            stop.wait(seconds)
+            return
+        deadline = time.monotonic() + seconds
+        while not self.doorbell.rung():
+            left = deadline - time.monotonic()
+            if left <= 0.0 or stop.wait(min(LOOK_SECONDS, left)):
+                return
 
     def _beat(self, stop: threading.Event) -> None:
         while not stop.is_set():

@@ -199,3 +199,33 @@ def test_a_client_that_floods_the_queue_does_not_hold_every_worker_while_another
         session.execute(update(Job).where(Job.id.in_(order)).values(status="succeeded"))
     assert [leases.claim(engine, f"x{k}", 60.0).job_id for k in range(4)] == a[2:]
     assert leases.claim(engine, "x5", 60.0) is None
+
+
+def test_dea_serve_s_api_rings_its_idle_workers_doorbell_so_a_job_is_claimed_at_once(live_server):
+    """A real ``dea serve`` whose one worker claims only every 5 s when idle: without the
+    doorbell a job queued half a second after the worker last looked waits about 4.5 s
+    to be claimed; with it, the API's ring has the worker claim it within a few
+    ``LOOK_SECONDS``. A first job makes sure the worker is past its start and has just
+    looked (after a job it looks once more at once, then waits 5 s)."""
+    import httpx
+
+    server = live_server(workers=1, poll_seconds=5, idle_poll_max_seconds=5)
+    with httpx.Client(base_url=server.base, timeout=30) as client:
+
+        def solved(request: dict) -> dict:
+            job = client.post("/v1/jobs", json=request).json()
+            deadline = time.monotonic() + 20
+            while (out := client.get(f"/v1/jobs/{job['id']}").json())["status"] in ("queued", "running"):
+                assert time.monotonic() < deadline, out
+                time.sleep(0.01)
+            assert out["status"] == "succeeded", out
+            return out
+
+        solved(SMALL)
+        time.sleep(0.5)
+        t0 = time.monotonic()
+        out = solved(SMALL)
+        waited = time.monotonic() - t0
+    # the second job's whole round trip (claim, solve, store, polls), far inside the 4.5 s
+    # it would wait unrung
+    assert waited < 2.0, (waited, out)

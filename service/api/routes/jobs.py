@@ -82,6 +82,9 @@ def _queued(
         with database.reading() as s:
             job = jobs.repeated(s, request, idempotency_key, client_id)
     response.headers["Location"] = f"/v1/jobs/{job.id}"  # committed: the job is stored
+    doorbell = getattr(http.app.state, "doorbell", None)  # ``dea serve``'s own workers: claim it now
+    if doorbell is not None:
+        doorbell.ring()
     return jobs.job_out(job)
 
 
