@@ -83,12 +83,13 @@ WARM_UP = {
 }
 
 
-def submit_to_result(request: dict, workers: int, repeat: int, check) -> list[float]:
+def submit_to_result(request: dict, workers: int, repeat: int, check, before=None) -> list[float]:
     """Seconds from ``POST /v1/jobs`` to the result read (polling every 20 ms), ``repeat``
     times, on a fresh keyless `dea serve` on SQLite with ``workers`` workers, each of
     them first warmed by a small job of its own (a service that is running, not one
     that is starting: a worker counts as live before its compute process has loaded
-    the engine); ``check(result)`` asserts on each result. The server and its folder go
+    the engine); ``check(result)`` asserts on each result; ``before()``, if given, runs
+    before each timed submission (with the service idle). The server and its folder go
     afterwards."""
     import shutil
 
@@ -102,6 +103,8 @@ def submit_to_result(request: dict, workers: int, repeat: int, check) -> list[fl
                 while client.get(f"/v1/jobs/{job_id}").json()["status"] in ("queued", "running"):
                     time.sleep(0.02)
             for _ in range(repeat):
+                if before is not None:
+                    before()
                 t0 = time.perf_counter()
                 job = client.post("/v1/jobs", json=request).json()
                 while client.get(f"/v1/jobs/{job['id']}").json()["status"] in ("queued", "running"):

@@ -63,7 +63,9 @@ def run(
         return study.run(request, progress, resume, checkpoint, arrays=arrays)
     if name == "hip_cohort":
         check = _member_check(None, fe_memory_limit_mb)
-        return cohort.run(request, check, lambda member: run(member, fe_memory_limit_mb=fe_memory_limit_mb), progress)
+        return cohort.run(
+            request, check, lambda member: member_outcome(member, fe_memory_limit_mb=fe_memory_limit_mb), progress
+        )
     return ANALYSES[name][0](request, progress)
 
 
@@ -90,6 +92,16 @@ def cohort_outcome(result: dict) -> dict:
     status, message, summary and indices. A service computes it where the member was
     solved and keeps it, so that the cohort's result never reads the members' results."""
     return cohort.outcome(result)
+
+
+def member_outcome(request: dict, progress: Progress | None = None, fe_memory_limit_mb: float | None = None) -> dict:
+    """A cohort member's request solved for its outcome alone: ``cohort_outcome(run(request,
+    arrays=True))``, without the femoral head's map of a hip_contact with no lesion (the
+    outcome, its summary and indices, never reads it: about a sixth of a typical cycle).
+    Raises ``InputError``, as ``run``."""
+    if _analysis(request) == "hip_contact":
+        return cohort.outcome(hip.run(request, progress, fe_memory_limit_mb, arrays=True, head_map=False))
+    return cohort.outcome(run(request, progress, fe_memory_limit_mb=fe_memory_limit_mb, arrays=True))
 
 
 def cohort_failed(message: str) -> dict:

@@ -106,7 +106,7 @@ def test_a_member_whose_computation_fails_is_kept_with_its_message():
     def solve(member: dict) -> dict:
         if member["loads"]["cases"][0]["force_n"][1] == FORCES[1]:
             raise RuntimeError("the factorisation broke")
-        return run(member)
+        return cohort.outcome(run(member))
 
     result = cohort.run(request, validate, solve)
     failed = result["members"][1]
@@ -224,3 +224,28 @@ def test_the_command_line_solves_a_cohort_and_draws_it(tmp_path):
     assert "peak pressure (MPa): n 5" in done.stdout
     assert (tmp_path / "cohort.png").read_bytes()[:4] == b"\x89PNG"
     assert json.loads(out.read_text())["statistics"] == run(loaded_cohort())["statistics"]
+
+
+def test_a_member_solved_for_its_outcome_alone_gives_what_its_whole_result_gives():
+    """``member_outcome`` leaves out the femoral head's map where no lesion needs it (a
+    third of a typical cycle's time here): the outcome must be the whole result's, bit
+    for bit, on the typical hip, on a hip with a lesion (whose figures need the map) and
+    on a study member."""
+    from pathlib import Path
+
+    from dea_engine.api import cohort_outcome, member_outcome
+
+    examples = Path(__file__).resolve().parents[1] / "examples"
+    typical = json.loads((examples / "typical_hip_radiograph.json").read_text())
+    necrotic = json.loads((examples / "osteonecrosis_tro_plan.json").read_text())["base"]
+    study = {
+        "analysis": "hip_study",
+        "base": hemisphere(1000.0),
+        "vary": [{"path": "loads.cases.0.force_n.1", "values": [900.0, 1200.0]}],
+        "objective": {"minimise": "peak_pressure_mpa"},
+    }
+    for request in (typical, necrotic, study):
+        whole = cohort_outcome(run(request, arrays=True))
+        assert member_outcome(request) == whole
+    lesioned = member_outcome(necrotic)["summary"]
+    assert lesioned["lesion_peak_pressure_mpa"] > 0 and lesioned["intact_ratio_percent"] is not None

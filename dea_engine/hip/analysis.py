@@ -172,12 +172,20 @@ def check_foundation(req: HipRequest) -> None:
     foundation_of(req.cartilage).check_cartilage(req.cartilage)
 
 
-def run(request: dict, progress=None, fe_memory_limit_mb: float | None = None, arrays: bool = False) -> dict:
+def run(
+    request: dict,
+    progress=None,
+    fe_memory_limit_mb: float | None = None,
+    arrays: bool = False,
+    head_map: bool = True,
+) -> dict:
     """Solve a hip_contact request; the result per the contract. ``progress(done, total)``
     is called after each frame (and each level of a cross-check: ``progress_units``). A
     cross-check whose estimated memory is over ``fe_memory_limit_mb`` (by default what
     this process may use, ``cost.memory_limit_mb``) is refused before anything is solved.
-    ``arrays``: every per-element field a numpy array (``results.per_element``)."""
+    ``arrays``: every per-element field a numpy array (``results.per_element``).
+    ``head_map`` False: no femoral head map unless a lesion needs it (``femoral_head``
+    null: not a contract result, for a caller that reads only the summary and indices)."""
     req = parse(HipRequest, request)
     assert isinstance(req, HipRequest)
     check_foundation(req)
@@ -186,7 +194,7 @@ def run(request: dict, progress=None, fe_memory_limit_mb: float | None = None, a
         frames = frames_for(req)
         cross_check.check(req, articulation, frames.labels)
         check_fe_memory(req, estimate(req, articulation, frames), fe_memory_limit_mb)
-    return solve_request(req, articulation, progress, arrays=arrays)
+    return solve_request(req, articulation, progress, arrays=arrays, head_map=head_map)
 
 
 def estimate(req: HipRequest, articulation: Articulation, frames: Frames) -> cost.Estimate:
@@ -252,7 +260,12 @@ def solved_frames(req: HipRequest, articulation: Articulation, progress=None) ->
 
 
 def solve_request(
-    req: HipRequest, articulation: Articulation, progress=None, solved: Solved | None = None, arrays: bool = False
+    req: HipRequest,
+    articulation: Articulation,
+    progress=None,
+    solved: Solved | None = None,
+    arrays: bool = False,
+    head_map: bool = True,
 ) -> dict:
     """The result of a checked request on its (corrected) articulation: its frames
     solved (``solved_frames``; or ``solved``, a request's that differs from this one in
@@ -272,6 +285,7 @@ def solve_request(
         femur_shape,
         solved.carried,
         arrays,
+        head_map,
     )
     if req.cross_check is not None:
         peaks = np.array(

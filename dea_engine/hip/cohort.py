@@ -26,7 +26,8 @@ from ..version import __version__
 Progress = Callable[[int, int], None]
 #: A member's request checked: its ``validate`` description (``dea_engine.api.validate``).
 Check = Callable[[dict], dict]
-#: A member's request solved: its contract result.
+#: A member's request solved: its outcome (``outcome`` of its contract result; what
+#: ``dea_engine.api.member_outcome`` gives).
 Solve = Callable[[dict], dict]
 
 #: What a member may be.
@@ -184,10 +185,10 @@ def run(request: dict, check: Check, solve: Solve, progress: Progress | None = N
 
 
 def solved(document: dict, solve: Solve) -> dict:
-    """One member's outcome: its result's (``outcome``), or ``failed`` with the reason
-    its computation gave (out of memory; an engine failure, said in words)."""
+    """One member's outcome (``solve``'s), or ``failed`` with the reason its computation
+    gave (out of memory; an engine failure, said in words)."""
     try:
-        return outcome(solve(document))
+        return solve(document)
     except InputError as error:  # checked already: only what solving found
         return failed(f"bad input: {error}")
     except MemoryError:

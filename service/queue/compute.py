@@ -83,20 +83,18 @@ def _solve(
     """In the child: ("ok", result_gz, progress units, outcome) | ("bad_input", message, 0,
     None) | ("error", message, 0, None). A study resumes from the rows in ``resume_gz``
     and writes its rows, as it solves them, to ``checkpoint_path`` (whole, then renamed:
-    the worker never reads half a file). A cohort's ``member`` gives what its result
-    gives its cohort (``cohort_outcome``, JSON) instead of its packed result; a cohort
+    the worker never reads half a file). A cohort's ``member`` gives what it gives its
+    cohort (``member_outcome``, JSON) instead of a packed result; a cohort
     given its members' ``outcomes`` makes its result from them (``cohort_result``) and
     solves nothing."""
     if outcomes is not None:
         return _assemble(request_gz, outcomes)
-    kind, payload, units, result = _computed(request_gz, resume_gz, checkpoint_path, packed=not member)
+    kind, payload, units, result = _computed(request_gz, resume_gz, checkpoint_path, member=member)
     if kind != "ok" or not member:
         return kind, payload, units, None
-    from dea_engine.api import cohort_outcome
-
     # A member keeps its outcome alone: packing a typical cycle's whole result took 100 ms,
     # as long as solving it (95 ms), for maps that nobody reads through its cohort.
-    return kind, None, units, json.dumps(cohort_outcome(result))
+    return kind, None, units, json.dumps(result)
 
 
 def _assemble(request_gz: bytes, members: list[dict]) -> tuple[str, object, int, str | None]:
@@ -120,11 +118,13 @@ def _assemble(request_gz: bytes, members: list[dict]) -> tuple[str, object, int,
 
 
 def _computed(
-    request_gz: bytes, resume_gz: bytes | None, checkpoint_path: str | None, packed: bool = True
+    request_gz: bytes, resume_gz: bytes | None, checkpoint_path: str | None, member: bool = False
 ) -> tuple[str, object, int, dict | None]:
     """``_solve``'s computation: (kind, payload, units) and the result itself when it is
-    "ok"; the payload is the packed result (None unless ``packed``)."""
+    "ok"; the payload is the packed result. A cohort's ``member`` is solved for its
+    outcome alone (``member_outcome``): that is the "result", and there is no payload."""
     from dea_engine import InputError, run
+    from dea_engine.api import member_outcome
     from service.core.store import pack, unpack
 
     def report(done: int, total: int) -> None:
@@ -143,12 +143,15 @@ def _computed(
 
     resume = None if resume_gz is None else unpack(resume_gz)["variants"]
     try:
+        if member:
+            result = member_outcome(unpack(request_gz), progress=report)
+            return "ok", None, int(_progress[1]) or 1, result
         # arrays: the result's per-element fields packed straight from numpy (``store.pack``)
         result = run(unpack(request_gz), progress=report, resume=resume, checkpoint=checkpoint, arrays=True)
         # Progress units done: what the analysis last reported as its total (a hip's frames
         # and cross-check levels, a study's variants), else its cases.
         units = int(_progress[1]) or len(result.get("cases", ()))
-        return "ok", pack(result) if packed else None, units, result
+        return "ok", pack(result), units, result
     except InputError as exc:
         return "bad_input", str(exc), 0, None
     except MemoryError:
