@@ -313,7 +313,9 @@ def _femoral_head(
     if "head_map" not in cache:
         cache["head_map"] = head_map(articulation, pressure, frame_rotations(frames))
     carried = cache["head_map"]
-    peak = carried.pressure_mpa[converged].max(axis=0) if converged.any() else None
+    peak = None
+    if converged.any():  # all converged, as usual: the largest over the map itself, not a 4 MB copy of it
+        peak = (carried.pressure_mpa if converged.all() else carried.pressure_mpa[converged]).max(axis=0)
     exposure = None
     if frames.is_cycle and converged.all():
         assert frames.cycle_percent is not None and frames.cycle_duration_s is not None
