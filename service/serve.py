@@ -165,14 +165,17 @@ def serve(settings: Settings) -> None:
 
     upgrade(settings)
     check_binding(settings)
-    # The API rings its own workers' doorbell when it queues work (service.core.doorbell).
-    folder = tempfile.mkdtemp(prefix="dea-doorbell-")
-    doorbell = os.path.join(folder, "queued")
+    folder, doorbell = _doorbell_folder()
     pool = WorkerPool(settings, settings.workers, "serve", doorbell)
     pool.supervise()
     app = create_app(settings)
-    app.state.doorbell = Doorbell(doorbell)
+    app.state.doorbell = None if doorbell is None else Doorbell(doorbell)
     inner = app.router.lifespan_context
+
+    def stopped() -> None:
+        pool.close()
+        if folder is not None:
+            shutil.rmtree(folder, ignore_errors=True)
 
     @asynccontextmanager
     async def lifespan(application):
@@ -180,7 +183,7 @@ def serve(settings: Settings) -> None:
         # does not run then: the workers are stopped here, as the app shuts down.
         async with inner(application) as state:
             yield state
-        pool.close()
+        stopped()
 
     app.router.lifespan_context = lifespan
     try:
@@ -194,8 +197,19 @@ def serve(settings: Settings) -> None:
         raise_open_file_limit()
         uvicorn.Server(uvicorn_config(app, settings)).run()
     finally:
-        pool.close()
-        shutil.rmtree(folder, ignore_errors=True)
+        stopped()
+
+
+def _doorbell_folder() -> tuple[str | None, str | None]:
+    """A folder of this ``dea serve``'s own and its doorbell's path in it, which the API
+    rings when it queues work (``service.core.doorbell``); (None, None) where no
+    temporary folder can be made: the workers then find work by polling alone."""
+    try:
+        folder = tempfile.mkdtemp(prefix="dea-doorbell-")
+    except OSError as exc:
+        log.warning("no folder for the workers' doorbell (%s): they find new work by polling alone", exc)
+        return None, None
+    return folder, os.path.join(folder, "queued")
 
 
 class RefusedToStart(SystemExit):

@@ -1,18 +1,18 @@
-"""A doorbell between ``dea serve``'s API and its own workers: a file whose modification
-time the API bumps each time it queues work, and that idle workers look at.
+"""A doorbell between ``dea serve``'s API and its own workers: a file that the API
+changes (a byte added) each time it queues work, and that idle workers look at.
 
 Without it an idle worker finds new work only at its next claim, which it makes less
 often the longer it has found none (``DEA_IDLE_POLL_MAX_SECONDS``, 250 ms by default):
 a job submitted to an idle service waited up to that long before any worker took it,
 longer than a typical cycle takes to solve (about 60 ms). With it, an idle worker looks
-at the file every ``LOOK_SECONDS`` (a ``stat``, microseconds: cheap where a claim, a
-database transaction, is not) and claims at once when it has changed.
+at the file's size and time every ``LOOK_SECONDS`` (a ``stat``, microseconds: cheap
+where a claim, a database transaction, is not) and claims at once when they change.
 
 The bell only hastens a claim; it never decides one. A ring that is missed (the file
-gone, say) leaves the worker to its next claim, as without a bell.
-Workers of another ``dea worker`` process, or on other machines, have no bell and poll
-as before. A file, rather than a shared ``multiprocessing.Event``, because that event's
-``set`` waits for every sleeper to wake, and a worker killed while it slept never does
+gone, say) leaves the worker to its next claim, as without a bell. Workers of another
+``dea worker`` process, or on other machines, have no bell and poll as before. A file,
+rather than a shared ``multiprocessing.Event``, because that event's ``set`` waits for
+every sleeper to wake, and a worker killed while it slept never does
 (``service.serve.WorkerPool``): ringing must never block the API.
 """
 
