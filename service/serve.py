@@ -10,16 +10,14 @@ from __future__ import annotations
 import logging
 import multiprocessing
 import os
-import shutil
 import signal
-import tempfile
 import threading
 import time
 from contextlib import asynccontextmanager, contextmanager
 
 from sqlalchemy import func, select
 
-from service.core.doorbell import Doorbell
+from service.core.doorbell import Bells, Doorbell
 from service.core.models import ApiKey
 from service.core.settings import Settings
 
@@ -27,7 +25,7 @@ log = logging.getLogger("dea.serve")
 ONE_THREAD = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
 
 
-def _worker_process(settings_json: str, name: str, parent: int, doorbell: str | None = None) -> None:  # the child
+def _worker_process(settings_json: str, name: str, parent: int, doorbell=None) -> None:  # runs in the child
     from service.core.logs import configure
     from service.queue.worker import JobWorker
 
@@ -104,24 +102,34 @@ class WorkerPool:
     ``set`` waits for every process sleeping on it to wake, and a child that died while
     waiting never does, so ``set`` would hang for ever."""
 
-    def __init__(self, settings: Settings, count: int, prefix: str, doorbell: str | None = None):
+    def __init__(self, settings: Settings, count: int, prefix: str, doorbell: bool = False):
         self.context = multiprocessing.get_context("spawn")
         self.settings_json = settings.model_dump_json()
         self.prefix = prefix
-        self.doorbell = doorbell  # the path of the API's doorbell (``service.core.doorbell``), if any
+        # ``doorbell``: a pipe to each worker, which ``ring`` (the API) uses when it queues work
+        self.bells = Bells() if doorbell else None
         self.closing = threading.Event()
         self.processes = [self._start(k) for k in range(count)]
 
+    def ring(self) -> None:
+        """Wake the idle workers: there is work (``service.core.doorbell``)."""
+        if self.bells is not None:
+            self.bells.ring()
+
     def _start(self, k: int):
         name = f"{self.prefix}:{os.getpid()}:{k}"
+        reader, writer = self.context.Pipe(duplex=False) if self.bells is not None else (None, None)
         with _one_blas_thread(), _interrupts_ignored():
             process = self.context.Process(
                 target=_worker_process,
-                args=(self.settings_json, name, os.getpid(), self.doorbell),
+                args=(self.settings_json, name, os.getpid(), reader),
                 name=f"dea-worker-{k}",
                 daemon=False,
             )
             process.start()
+        if reader is not None and writer is not None and self.bells is not None:
+            reader.close()  # the child has its own copy now
+            self.bells.attach(k, writer)
         return process
 
     def supervise(self, every_seconds: float = 1.0) -> None:
@@ -153,6 +161,8 @@ class WorkerPool:
                 log.warning("worker pid %s did not stop in %.0f s: killing it", process.pid, timeout)
                 process.kill()
                 process.join(2.0)
+        if self.bells is not None:
+            self.bells.close()
 
 
 def serve(settings: Settings) -> None:
@@ -165,17 +175,11 @@ def serve(settings: Settings) -> None:
 
     upgrade(settings)
     check_binding(settings)
-    folder, doorbell = _doorbell_folder()
-    pool = WorkerPool(settings, settings.workers, "serve", doorbell)
+    pool = WorkerPool(settings, settings.workers, "serve", doorbell=True)
     pool.supervise()
     app = create_app(settings)
-    app.state.doorbell = None if doorbell is None else Doorbell(doorbell)
+    app.state.doorbell = pool  # the API rings its own workers when it queues work (service.core.doorbell)
     inner = app.router.lifespan_context
-
-    def stopped() -> None:
-        pool.close()
-        if folder is not None:
-            shutil.rmtree(folder, ignore_errors=True)
 
     @asynccontextmanager
     async def lifespan(application):
@@ -183,7 +187,7 @@ def serve(settings: Settings) -> None:
         # does not run then: the workers are stopped here, as the app shuts down.
         async with inner(application) as state:
             yield state
-        stopped()
+        pool.close()
 
     app.router.lifespan_context = lifespan
     try:
@@ -197,19 +201,7 @@ def serve(settings: Settings) -> None:
         raise_open_file_limit()
         uvicorn.Server(uvicorn_config(app, settings)).run()
     finally:
-        stopped()
-
-
-def _doorbell_folder() -> tuple[str | None, str | None]:
-    """A folder of this ``dea serve``'s own and its doorbell's path in it, which the API
-    rings when it queues work (``service.core.doorbell``); (None, None) where no
-    temporary folder can be made: the workers then find work by polling alone."""
-    try:
-        folder = tempfile.mkdtemp(prefix="dea-doorbell-")
-    except OSError as exc:
-        log.warning("no folder for the workers' doorbell (%s): they find new work by polling alone", exc)
-        return None, None
-    return folder, os.path.join(folder, "queued")
+        pool.close()
 
 
 class RefusedToStart(SystemExit):

@@ -1,65 +1,88 @@
-"""A doorbell between ``dea serve``'s API and its own workers: a file that the API
-changes (a byte added) each time it queues work, and that idle workers look at.
+"""A doorbell between ``dea serve``'s API and its own workers: a pipe to each worker, on
+which the API writes a byte each time it queues work, and on which an idle worker waits.
 
 Without it an idle worker finds new work only at its next claim, which it makes less
 often the longer it has found none (``DEA_IDLE_POLL_MAX_SECONDS``, 250 ms by default):
 a job submitted to an idle service waited up to that long before any worker took it,
-longer than a typical cycle takes to solve (about 60 ms). With it, an idle worker looks
-at the file's size and time every ``LOOK_SECONDS`` (a ``stat``, microseconds: cheap
-where a claim, a database transaction, is not) and claims at once when they change.
+longer than a typical cycle takes to solve (about 60 ms). With it, an idle worker's
+wait between claims ends as soon as the bell rings.
 
-The bell only hastens a claim; it never decides one. A ring that is missed (the file
-gone, say) leaves the worker to its next claim, as without a bell. Workers of another
-``dea worker`` process, or on other machines, have no bell and poll as before. A file,
-rather than a shared ``multiprocessing.Event``, because that event's ``set`` waits for
-every sleeper to wake, and a worker killed while it slept never does
-(``service.serve.WorkerPool``): ringing must never block the API.
+The bell only hastens a claim; it never decides one: a worker still claims at least
+every ``DEA_IDLE_POLL_MAX_SECONDS``, and a ring that finds a pipe full (its worker busy)
+or gone (its worker dead) is dropped. Ringing never blocks the API: the pipes are
+written without blocking, under one lock that a worker's restart also takes, so that no
+byte goes to a file descriptor that was closed and used again. Pipes rather than a
+shared ``multiprocessing.Event``: that event's ``set`` waits for every sleeper to wake,
+and a worker killed while it slept never does (``service.serve.WorkerPool``). Workers of
+another ``dea worker`` process, or on other machines, have no bell and poll as before.
 """
 
 from __future__ import annotations
 
-import logging
 import os
-from pathlib import Path
+import select
+import threading
+from multiprocessing.connection import Connection
 
-log = logging.getLogger("dea.doorbell")
 
-#: How often an idle worker looks at the bell (s): 50 stats a second.
-LOOK_SECONDS = 0.02
-#: The bell's file is emptied when it reaches this size (bytes): one byte a ring.
-RESET_BYTES = 4096
+class Bells:
+    """The API's side: the write end of each worker's pipe, by the worker's index."""
+
+    def __init__(self) -> None:
+        self._lock = threading.Lock()
+        self._ends: dict[int, Connection] = {}
+
+    def attach(self, worker: int, writer: Connection) -> None:
+        """Worker ``worker``'s (new) pipe; a pipe it had before is closed."""
+        os.set_blocking(writer.fileno(), False)
+        with self._lock:
+            old = self._ends.pop(worker, None)
+            if old is not None:
+                old.close()
+            self._ends[worker] = writer
+
+    def ring(self) -> None:
+        """A byte to every worker, dropped where a pipe is full or its reader gone."""
+        with self._lock:
+            for writer in self._ends.values():
+                try:
+                    os.write(writer.fileno(), b".")
+                except OSError:  # full (BlockingIOError: the worker is busy) or gone (BrokenPipeError)
+                    pass
+
+    def close(self) -> None:
+        with self._lock:
+            for writer in self._ends.values():
+                writer.close()
+            self._ends.clear()
 
 
 class Doorbell:
-    """The bell at ``path`` (a file in a folder of ``dea serve``'s own)."""
+    """A worker's side: the read end of its pipe from ``dea serve``."""
 
-    def __init__(self, path: str | Path):
-        self.path = Path(path)
-        self._seen = self._stamp()
+    def __init__(self, reader: Connection):
+        self.reader: Connection | None = reader
+        os.set_blocking(reader.fileno(), False)
 
-    def ring(self) -> None:
-        """Add a byte to the file (making it if needed; emptied past ``RESET_BYTES``): its
-        size changes with every ring, even two in one tick of the file system's clock. A
-        failure is logged, not raised: the workers then find the work at their next claim."""
-        try:
-            with open(self.path, "ab") as bell:
-                bell.write(b".")
-                if bell.tell() >= RESET_BYTES:
-                    bell.truncate(0)
-        except OSError as exc:
-            log.warning("the workers' doorbell %s could not be rung (%s): they poll for the work", self.path, exc)
+    @property
+    def silent(self) -> bool:
+        """The API's end has closed: this bell rings no more."""
+        return self.reader is None
 
-    def rung(self) -> bool:
-        """Whether the bell rang since this was last asked (or since it was made)."""
-        stamp = self._stamp()
-        if stamp == self._seen:
+    def wait(self, seconds: float) -> bool:
+        """Wait until the bell rings or ``seconds`` pass; True if it rang. Every ring so
+        far is taken at once (one claim answers them all)."""
+        if self.reader is None:
             return False
-        self._seen = stamp
-        return True
-
-    def _stamp(self) -> tuple[int, int] | None:
-        try:
-            status = os.stat(self.path)
-        except OSError:
-            return None
-        return status.st_mtime_ns, status.st_size
+        ready, _, _ = select.select([self.reader.fileno()], [], [], seconds)
+        if not ready:
+            return False
+        while True:
+            try:
+                taken = os.read(self.reader.fileno(), 65536)
+            except BlockingIOError:
+                return True
+            if not taken:  # end of file: the API's process has gone
+                self.reader.close()
+                self.reader = None
+                return False

@@ -26,7 +26,7 @@ from sqlalchemy.dialects import postgresql, sqlite
 from sqlalchemy.exc import DBAPIError
 
 from service.core.db import is_sqlite, make_engine
-from service.core.doorbell import LOOK_SECONDS, Doorbell
+from service.core.doorbell import Doorbell
 from service.core.models import Job, Worker
 from service.core.settings import Settings
 from service.core.store import unpack
@@ -128,15 +128,11 @@ class JobWorker:
 
     def _idle(self, stop: threading.Event, seconds: float) -> None:
         """Wait ``seconds`` before the next claim, or until ``stop``; with a doorbell,
-        only until it rings (looked at every ``LOOK_SECONDS``)."""
-        if self.doorbell is None:
+        only until it rings (a stop then waits at most ``seconds``, 250 ms by default)."""
+        if self.doorbell is None or self.doorbell.silent:
             stop.wait(seconds)
-            return
-        deadline = time.monotonic() + seconds
-        while not self.doorbell.rung():
-            left = deadline - time.monotonic()
-            if left <= 0.0 or stop.wait(min(LOOK_SECONDS, left)):
-                return
+        else:
+            self.doorbell.wait(seconds)
 
     def _beat(self, stop: threading.Event) -> None:
         while not stop.is_set():

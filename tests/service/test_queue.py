@@ -229,3 +229,39 @@ def test_dea_serve_s_api_rings_its_idle_workers_doorbell_so_a_job_is_claimed_at_
     # the second job's whole round trip (claim, solve, store, polls), far inside the 4.5 s
     # it would wait unrung
     assert waited < 2.0, (waited, out)
+
+
+def test_the_doorbell_wakes_a_waiting_worker_and_ringing_never_blocks_or_fails():
+    """The pipes of ``service.core.doorbell`` on their own: a ring ends a wait at once and
+    one wait takes every ring before it; a full pipe (its worker busy) and a gone one (its
+    worker killed) drop the byte without blocking or raising; a closed API end silences
+    the bell, so that a worker falls back to polling rather than spinning on it."""
+    from service.core.doorbell import Bells, Doorbell
+
+    context = multiprocessing.get_context("spawn")
+    bells = Bells()
+    reader, writer = context.Pipe(duplex=False)
+    bells.attach(0, writer)
+    doorbell = Doorbell(reader)
+    t0 = time.monotonic()
+    assert doorbell.wait(0.05) is False and time.monotonic() - t0 >= 0.04  # nothing rang: the whole wait
+    for _ in range(3):
+        bells.ring()
+    t0 = time.monotonic()
+    assert doorbell.wait(5.0) is True and time.monotonic() - t0 < 1.0
+    assert doorbell.wait(0.01) is False  # the three rings were taken by one wait
+
+    t0 = time.monotonic()
+    for _ in range(100_000):  # more than a pipe holds: the rest are dropped, not waited for
+        bells.ring()
+    assert time.monotonic() - t0 < 30.0
+    assert doorbell.wait(0.0) is True and doorbell.wait(0.0) is False
+
+    gone_reader, gone_writer = context.Pipe(duplex=False)
+    bells.attach(1, gone_writer)
+    gone_reader.close()  # a worker that was killed
+    bells.ring()  # BrokenPipeError, swallowed
+    assert doorbell.wait(1.0) is True  # the live worker still heard it
+
+    bells.close()  # the API has gone
+    assert doorbell.wait(1.0) is False and doorbell.silent
