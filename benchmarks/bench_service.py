@@ -98,10 +98,8 @@ def submit_to_result(request: dict, workers: int, repeat: int, check, before=Non
     times = []
     try:
         with httpx.Client(base_url=base, timeout=120) as client:
-            warming = [client.post("/v1/jobs", json=WARM_UP).json()["id"] for _ in range(workers)]
-            for job_id in warming:
-                while client.get(f"/v1/jobs/{job_id}").json()["status"] in ("queued", "running"):
-                    time.sleep(0.02)
+            for job_id in [client.post("/v1/jobs", json=WARM_UP).json()["id"] for _ in range(workers)]:
+                _wait(client, job_id, 0.02)
             for _ in range(repeat):
                 if before is not None:
                     before()

@@ -100,7 +100,7 @@ def member_outcome(request: dict, progress: Progress | None = None, fe_memory_li
     outcome, its summary and indices, never reads it; leaving it out took a typical
     member from 73 to 49 ms here). Raises ``InputError``, as ``run``."""
     if _analysis(request) == "hip_contact":
-        return cohort.outcome(hip.run(request, progress, fe_memory_limit_mb, arrays=True, head_map=False))
+        return cohort.outcome(hip.run(request, progress, fe_memory_limit_mb, arrays=True, with_head_map=False))
     return cohort.outcome(run(request, progress, fe_memory_limit_mb=fe_memory_limit_mb, arrays=True))
 
 

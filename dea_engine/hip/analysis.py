@@ -177,14 +177,14 @@ def run(
     progress=None,
     fe_memory_limit_mb: float | None = None,
     arrays: bool = False,
-    head_map: bool = True,
+    with_head_map: bool = True,
 ) -> dict:
     """Solve a hip_contact request; the result per the contract. ``progress(done, total)``
     is called after each frame (and each level of a cross-check: ``progress_units``). A
     cross-check whose estimated memory is over ``fe_memory_limit_mb`` (by default what
     this process may use, ``cost.memory_limit_mb``) is refused before anything is solved.
     ``arrays``: every per-element field a numpy array (``results.per_element``).
-    ``head_map`` False: no femoral head map unless a lesion needs it (``femoral_head``
+    ``with_head_map`` False: no femoral head map unless a lesion needs it (``femoral_head``
     null: not a contract result, for a caller that reads only the summary and indices)."""
     req = parse(HipRequest, request)
     assert isinstance(req, HipRequest)
@@ -194,7 +194,7 @@ def run(
         frames = frames_for(req)
         cross_check.check(req, articulation, frames.labels)
         check_fe_memory(req, estimate(req, articulation, frames), fe_memory_limit_mb)
-    return solve_request(req, articulation, progress, arrays=arrays, head_map=head_map)
+    return solve_request(req, articulation, progress, arrays=arrays, with_head_map=with_head_map)
 
 
 def estimate(req: HipRequest, articulation: Articulation, frames: Frames) -> cost.Estimate:
@@ -265,7 +265,7 @@ def solve_request(
     progress=None,
     solved: Solved | None = None,
     arrays: bool = False,
-    head_map: bool = True,
+    with_head_map: bool = True,
 ) -> dict:
     """The result of a checked request on its (corrected) articulation: its frames
     solved (``solved_frames``; or ``solved``, a request's that differs from this one in
@@ -285,7 +285,7 @@ def solve_request(
         femur_shape,
         solved.carried,
         arrays,
-        head_map,
+        with_head_map,
     )
     if req.cross_check is not None:
         peaks = np.array(

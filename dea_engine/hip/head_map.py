@@ -16,7 +16,8 @@ everywhere but at −a. Each cell holds the element nearest its middle, or "off"
 that element's centroid is farther than the element reaches (the element count n, which
 indexes a column of zeros beside the pressures). For R c the three dot products
 are c · (Rᵀ e₁), c · (Rᵀ e₂), c · (Rᵀ a): one matrix product carries every face into
-every frame.
+every frame (every face that comes near the socket in some frame: the others are off
+in all of them, and stay zero).
 
 Over the cases the map keeps each face's largest pressure (``peak_pressure_mpa``). Over a
 cycle of converged frames it keeps the time integral (``exposure_mpa_s``, by the trapezoid

@@ -355,7 +355,7 @@ def hip_result(
     femur: femoral.FemurShape | None = None,
     cache: dict | None = None,
     arrays: bool = False,
-    head_map: bool = True,
+    with_head_map: bool = True,
 ) -> dict:
     """The contract result: geometry (with the correction, the coverage indices and the
     range of motion), mesh, one entry per case, the summary and the cycle metrics, and
@@ -363,7 +363,7 @@ def hip_result(
     ``cache``: ``analysis.Solved.carried``, the head's map of these solutions. With
     ``arrays``, every per-element field is a numpy array (``per_element``); the same
     numbers as the lists, which are made by ``ndarray.tolist`` from these arrays.
-    ``head_map`` False leaves ``femoral_head`` null when no lesion needs the map (the
+    ``with_head_map`` False leaves ``femoral_head`` null when no lesion needs the map (the
     summary and indices are the same): for a cohort's member, whose outcome is those."""
     femur = femur or femoral.femur_of(None, None)
     edges, owners = rim_edges(articulation, with_faces=True)  # once: indices, edge loading, motion
@@ -379,7 +379,7 @@ def hip_result(
     summary["threshold_mpa"] = threshold_mpa
     _impingement(rim, frames, femur, cases, summary)
     femoral_head, lesion, lesion_warnings = None, None, []
-    if head_map or femur.lesion is not None:
+    if with_head_map or femur.lesion is not None:
         femoral_head, lesion, lesion_warnings = _femoral_head(
             articulation, frames, pressure, converged, femur, cache, arrays
         )
