@@ -169,18 +169,28 @@ def test_the_socket_table_holds_the_nearest_element_to_each_cell_s_middle_found_
     assert np.array_equal(elements[1:-1, 1:-1], expected)
 
 
-def test_the_head_map_looks_up_every_face_in_every_frame_as_the_plain_formula_does():
+def _cycle_rotations() -> np.ndarray:
+    from dea_engine.hip import analysis
+    from dea_engine.hip.loads import frame_rotations
+    from dea_engine.schemas import HipRequest, parse
+
+    return frame_rotations(analysis.frames_for(parse(HipRequest, TYPICAL)))
+
+
+@pytest.mark.parametrize("postures", ["random", "walking"])
+def test_the_head_map_looks_up_every_face_in_every_frame_as_the_plain_formula_does(postures):
     """Only the faces near the socket in some frame are looked up: the others must come
-    out as the plain lookup of every face would give them, in postures far from the
-    cycle's too."""
+    out as the plain lookup of every face would give them, in random postures (every
+    face is near in some) and in the walking cycle's (the poles' cone leaves 39 % of the
+    head out)."""
     from scipy.spatial.transform import Rotation
 
     from dea_engine.hip.head_map import head_map, socket_table, unit_head
 
     articulation = _typical_socket()
     table = socket_table(articulation)
-    rotations = Rotation.random(40, random_state=3).as_matrix()
-    pressure = np.random.default_rng(4).uniform(0.1, 5.0, (40, len(articulation.areas_mm2)))
+    rotations = Rotation.random(40, random_state=3).as_matrix() if postures == "random" else _cycle_rotations()
+    pressure = np.random.default_rng(4).uniform(0.1, 5.0, (len(rotations), len(articulation.areas_mm2)))
     _, _, centres, _ = unit_head()
     along = np.einsum("kji,mj,fi->kmf", rotations, table.axes, centres).astype(np.float32)  # (k, 3, f)
     scale = np.float32(1.0 / table.cell) / np.maximum(np.float32(1.0) + along[:, 2], np.float32(1e-12))
@@ -188,8 +198,11 @@ def test_the_head_map_looks_up_every_face_in_every_frame_as_the_plain_formula_do
     i = np.clip(along[:, 0] * scale + offset, 0, table.cells + 1).astype(np.int32)
     j = np.clip(along[:, 1] * scale + offset, 0, table.cells + 1).astype(np.int32)
     element = table.elements[i * (table.cells + 2) + j]
-    padded = np.concatenate([pressure, np.zeros((40, 1))], axis=1)
+    padded = np.concatenate([pressure, np.zeros((len(rotations), 1))], axis=1)
     expected = np.take_along_axis(padded, element, axis=1)
-    carried = head_map(articulation, pressure, rotations).pressure_mpa
+    carried = head_map(articulation, pressure, rotations)
     assert (expected == 0).any(axis=0).sum() > 0 and (expected > 0).any()
-    np.testing.assert_array_equal(carried, expected)
+    np.testing.assert_array_equal(carried.pressure_mpa, expected)
+    if postures == "walking":  # faces are left out, and none that is ever on the socket
+        assert 0.5 * len(expected.T) < len(carried.near) < 0.7 * len(expected.T)
+        assert not expected[:, np.setdiff1d(np.arange(len(expected.T)), carried.near)].any()

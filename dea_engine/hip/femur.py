@@ -67,6 +67,8 @@ COARSE_STEP_DEG = 2.0
 #: How narrow (degrees) the bracket of each first contact is made, and the most steps.
 CONTACT_TOLERANCE_DEG = 1e-6
 CONTACT_STEPS = 60
+#: Coarse angles turned at once (``_coarse_clearance``): 16 steps of 2° are 32°.
+COARSE_CHUNK = 16
 
 
 @dataclass(frozen=True)
@@ -264,6 +266,25 @@ def _first_contact(
     return high, arcs
 
 
+def _coarse_clearance(rim: Rim, femur: FemurShape, motions: list[str], steps: FloatArray) -> FloatArray:
+    """(m, s) each motion's clearance (deg, ``clearance_deg``) at each coarse angle
+    ``steps`` (s,), up to the first where it is met: +inf after that (those angles are
+    not needed). ``COARSE_CHUNK`` angles at a time, so that a motion that meets the rim
+    early (most do within 60°) is not turned through the whole grid."""
+    clearance = np.full((len(motions), len(steps)), np.inf)
+    turning = np.arange(len(motions))  # the motions that have not met the rim yet
+    for first in range(0, len(steps), COARSE_CHUNK):
+        angles = steps[first : first + COARSE_CHUNK]
+        chunk = np.broadcast_to(angles, (len(turning), len(angles)))
+        rotations = _motion_rotations([motions[j] for j in turning], chunk).reshape(-1, 3, 3)
+        found = clearance_deg(rim, femur, rotations).reshape(chunk.shape)
+        clearance[turning, first : first + len(angles)] = found
+        turning = turning[~(found <= 0.0).any(axis=1)]
+        if not len(turning):
+            break
+    return clearance
+
+
 def motion_limits(rim: Rim, femur: FemurShape) -> dict[str, tuple[float | None, str | None]]:
     """Per motion of ``MOTIONS``, the largest angle (deg) before impingement and the rim
     region met; (None, None) when the rim is not met within ``ROM_LIMIT_DEG``. The first
@@ -273,7 +294,7 @@ def motion_limits(rim: Rim, femur: FemurShape) -> dict[str, tuple[float | None, 
     motions = list(MOTIONS)
     steps = np.arange(0.0, ROM_LIMIT_DEG + 0.5 * COARSE_STEP_DEG, COARSE_STEP_DEG)
     coarse = np.broadcast_to(steps, (len(motions), len(steps)))
-    clearance = clearance_deg(rim, femur, _motion_rotations(motions, coarse).reshape(-1, 3, 3)).reshape(coarse.shape)
+    clearance = _coarse_clearance(rim, femur, motions, steps)
     met = clearance <= 0.0
     first = np.argmax(met, axis=1)
     out: dict[str, tuple[float | None, str | None]] = {}

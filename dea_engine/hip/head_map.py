@@ -27,7 +27,7 @@ rule of ``results.cycle_integral``). Units: mm, MPa, s.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 
 import numpy as np
 import trimesh
@@ -68,12 +68,28 @@ def unit_head() -> tuple[FloatArray, NDArray[np.intp], FloatArray, FloatArray]:
 @dataclass(frozen=True)
 class HeadMap:
     """The head mesh (femur frame = joint frame at neutral, relative to the head centre,
-    mm) and each frame's pressure on each face, (k, f) MPa."""
+    mm) and each frame's pressure on the faces that come near the socket in some frame:
+    ``near`` (c,) their indices and ``near_pressure_mpa`` (k, c) MPa. Every other face is
+    off the socket in every frame, so its pressure is zero throughout; ``spread`` puts
+    values of the near faces back on the whole head, and ``pressure_mpa`` is the (k, f)
+    map of every face (made on first use: the peak and exposure need only the near ones)."""
 
     vertices_mm: FloatArray
     faces: NDArray[np.intp]
     areas_mm2: FloatArray
-    pressure_mpa: FloatArray
+    near: NDArray[np.intp]
+    near_pressure_mpa: FloatArray
+
+    def spread(self, values: FloatArray) -> FloatArray:
+        """(..., c) values of the near faces -> (..., f), zero on the rest."""
+        out = np.zeros((*values.shape[:-1], len(self.faces)))
+        out[..., self.near] = values
+        return out
+
+    @cached_property
+    def pressure_mpa(self) -> FloatArray:
+        """(k, f) MPa: each frame's pressure on every face."""
+        return self.spread(self.near_pressure_mpa)
 
 
 @dataclass(frozen=True)
@@ -132,38 +148,62 @@ def head_map(articulation: Articulation, pressure_mpa: FloatArray, rotations: Fl
     rotation (k, 3, 3) (module docstring)."""
     vertices, faces, centres, unit_areas = unit_head()
     radius = articulation.radius_mm
-    if not (pressure_mpa > 0.0).any():
-        return HeadMap(vertices * radius, faces, unit_areas * radius**2, np.zeros((len(pressure_mpa), len(faces))))
-    table = socket_table(articulation)
     k, n = pressure_mpa.shape
+    if not (pressure_mpa > 0.0).any():
+        return HeadMap(vertices * radius, faces, unit_areas * radius**2, np.zeros(0, np.intp), np.zeros((k, 0)))
+    table = socket_table(articulation)
     carried = np.einsum("kji,mj->kmi", rotations, table.axes)  # (k, 3, 3): rows Rᵀ e₁, Rᵀ e₂, Rᵀ a
-    # Only the faces that come near the socket in some frame are looked up. The rest
-    # lie farther from the pole than the table's disc by a cell and a half in every
-    # frame, so their cell is off (on the typical cycle, 39 % of the head's faces).
-    beyond = np.cos(min(2.0 * np.arctan(table.half_width + 1.5 * table.cell), np.pi))
-    candidates = np.flatnonzero((centres @ np.ascontiguousarray(carried[:, 2, :]).T >= beyond).any(axis=1))
-    # (Rᵀ e) · c for every frame and candidate face in float32 (it only picks a table
-    # cell, ~1/100 of the plane; float32 rounds at 1e-7), ``FRAMES_A_BLOCK`` frames at
-    # a time so that the temporaries stay in cache
-    towards = np.ascontiguousarray(centres[candidates].T, dtype=np.float32)
+    near = _near_faces(centres, carried[:, 2, :], table)
+    # (Rᵀ e) · c for every frame and near face in float32 (it only picks a table cell,
+    # ~1/100 of the plane; float32 rounds at 1e-7), ``FRAMES_A_BLOCK`` frames at a time
+    # into buffers made once, so that every temporary stays in cache
+    towards = np.ascontiguousarray(centres[near].T, dtype=np.float32)
     carried = carried.astype(np.float32)
     offset = np.float32(table.half_width / table.cell + 1.0)  # the border of off cells: row and column 0
     inverse_cell, last, row = np.float32(1.0 / table.cell), table.cells + 1, table.cells + 2
     cells = table.elements.astype(np.int32)
-    padded = np.zeros((k, n + 1))  # a zero column for the faces off the socket
-    padded[:, :n] = pressure_mpa
-    flat = padded.ravel()
-    looked_up = np.zeros((k, len(candidates) + 1))  # and a zero column for the rest
-    for first in range(0, k, FRAMES_A_BLOCK):
-        block = slice(first, min(first + FRAMES_A_BLOCK, k))
-        along = (carried[block].reshape(-1, 3) @ towards).reshape(-1, 3, len(candidates))
-        scale = inverse_cell / np.maximum(np.float32(1.0) + along[:, 2], np.float32(1e-12))
-        i = np.clip(along[:, 0] * scale + offset, 0, last).astype(np.int32)
-        j = np.clip(along[:, 1] * scale + offset, 0, last).astype(np.int32)
-        element = cells[i * row + j]  # n where off the socket
-        starts = ((n + 1) * np.arange(block.start, block.stop, dtype=np.int64))[:, None]
-        np.take(flat, element + starts, out=looked_up[block, :-1])
-    column = np.full(len(faces), len(candidates))  # each face's column of looked_up
-    column[candidates] = np.arange(len(candidates))
-    out = looked_up[:, column]
-    return HeadMap(vertices * radius, faces, unit_areas * radius**2, out)
+    block, c = FRAMES_A_BLOCK, len(near)
+    along = np.empty((block, 3, c), np.float32)  # (Rᵀ e₁, Rᵀ e₂, Rᵀ a) · c
+    scale = np.empty((block, 1, c), np.float32)
+    plane = np.empty((block, 2, c), np.float32)  # x / cell + offset, y / cell + offset
+    cell = np.empty((block, 2, c), np.int32)  # the table's row and column
+    element = np.empty((block, c), np.int32)
+    padded = np.zeros((block, n + 1))  # a zero column for the faces off the socket
+    starts = ((n + 1) * np.arange(block, dtype=np.int32))[:, None]
+    looked_up = np.empty((k, c))
+    for first in range(0, k, block):
+        m = min(block, k - first)
+        np.matmul(carried[first : first + m].reshape(-1, 3), towards, out=along[:m].reshape(3 * m, c))
+        np.add(along[:m, 2:], np.float32(1.0), out=scale[:m])
+        np.maximum(scale[:m], np.float32(1e-12), out=scale[:m])
+        np.divide(inverse_cell, scale[:m], out=scale[:m])
+        np.multiply(along[:m, :2], scale[:m], out=plane[:m])
+        np.add(plane[:m], offset, out=plane[:m])
+        np.clip(plane[:m], 0, last, out=plane[:m])
+        cell[:m] = plane[:m]  # truncated: every value is ≥ 0, so this is the floor
+        np.multiply(cell[:m, 0], row, out=element[:m])
+        np.add(element[:m], cell[:m, 1], out=element[:m])
+        np.take(cells, element[:m], out=element[:m])  # the element, n where off the socket
+        np.add(element[:m], starts[:m], out=element[:m])
+        padded[:m, :n] = pressure_mpa[first : first + m]
+        np.take(padded, element[:m], out=looked_up[first : first + m])
+    return HeadMap(vertices * radius, faces, unit_areas * radius**2, near, looked_up)
+
+
+def _near_faces(centres: FloatArray, poles: FloatArray, table: SocketTable) -> NDArray[np.intp]:
+    """The faces (f,) of unit centre directions ``centres`` (f, 3) that come near the
+    socket in some frame whose socket pole, in the femur frame, is ``poles`` (k, 3).
+
+    A face is near when it lies within the table's disc and a cell and a half more of
+    some frame's pole; every other face's cell is off in every frame. The poles lie in
+    a cone (axis m, half-angle β: their mean direction and the largest angle from it),
+    so a face farther than the disc's angle plus β from m is far in every frame: one
+    product with m, not one per frame (an (f, k) temporary), and then the test of every
+    frame for the faces left (on the typical cycle, 61 % of the head's faces are near)."""
+    reach = min(2.0 * np.arctan(table.half_width + 1.5 * table.cell), np.pi)
+    axis = poles.sum(axis=0)
+    spread = np.arccos(np.clip(poles @ (axis / np.linalg.norm(axis)), -1.0, 1.0)).max() if axis.any() else np.pi
+    maybe = np.flatnonzero(centres @ axis >= np.cos(min(reach + spread, np.pi)) * np.linalg.norm(axis))
+    # in float32 (half the temporary): the test has a margin of a cell and a half
+    nearby = centres[maybe].astype(np.float32) @ poles.T.astype(np.float32) >= np.float32(np.cos(reach))
+    return maybe[nearby.any(axis=1)]

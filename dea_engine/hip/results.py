@@ -313,13 +313,14 @@ def _femoral_head(
     if "head_map" not in cache:
         cache["head_map"] = head_map(articulation, pressure, frame_rotations(frames))
     carried = cache["head_map"]
+    near = carried.near_pressure_mpa  # (k, c): every other face is zero in every frame
     peak = None
-    if converged.any():  # all converged, as usual: the largest over the map itself, not a 4 MB copy of it
-        peak = (carried.pressure_mpa if converged.all() else carried.pressure_mpa[converged]).max(axis=0)
+    if converged.any():  # all converged, as usual: the largest over the map itself, not a copy of it
+        peak = carried.spread((near if converged.all() else near[converged]).max(axis=0))
     exposure = None
     if frames.is_cycle and converged.all():
         assert frames.cycle_percent is not None and frames.cycle_duration_s is not None
-        exposure = cycle_integral(carried.pressure_mpa, frames.cycle_percent, frames.cycle_duration_s)
+        exposure = carried.spread(cycle_integral(near, frames.cycle_percent, frames.cycle_duration_s))
     lesion, warnings = None, []
     if femur.lesion is not None:
         unit = unit_head()[0]  # the head's mesh on the unit sphere, as carried is built on it
