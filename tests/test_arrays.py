@@ -57,6 +57,25 @@ def test_a_hip_cycle_in_arrays_is_the_list_form_bit_for_bit():
     assert all(c["force_balance_error_n"] < 1e-6 * np.linalg.norm(c["force_n"]) for c in arrayed["cases"])
 
 
+def test_changing_a_result_in_place_leaves_the_next_one_as_it_was():
+    """A caller may write into its result (a researcher rescaling a map in place): no
+    per-element field, array or list, is shared with what the engine keeps for the next
+    result (the head's mesh is the same for every hip and is kept once)."""
+    before = api.dumps(run(TYPICAL))  # bytes: nothing the engine keeps can change them
+    for arrays in (True, False):
+        mine = run(TYPICAL, arrays=arrays)
+        for path, _ in PER_ELEMENT:
+            value = _at(mine, path)
+            if arrays:
+                assert value.flags.writeable, path
+                value[...] = 7
+            elif isinstance(value[0], list):  # rows: change the row itself, not the outer list
+                value[0][0] = 7
+            else:
+                value[0] = 7
+        assert api.dumps(run(TYPICAL)) == before
+
+
 def test_a_studys_complete_results_come_in_arrays_and_its_rows_are_unchanged():
     plan = json.loads((ROOT / "examples" / "pao_plan.json").read_text())
     plan["vary"] = [{"path": "geometry.correction.lateral_deg", "values": [0.0, 15.0]}]

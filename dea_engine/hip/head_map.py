@@ -54,15 +54,30 @@ def unit_head() -> tuple[FloatArray, NDArray[np.intp], FloatArray, FloatArray]:
     direction (f, 3) and area (f,): the flat triangles' areas scaled to sum to the
     sphere's 4π (they fall 0.3 % short), so that areas on the head are the sphere's."""
     sphere = trimesh.creation.icosphere(subdivisions=HEAD_SUBDIVISIONS)
-    vertices, faces = np.asarray(sphere.vertices), np.asarray(sphere.faces, dtype=np.intp)
+    vertices, faces = np.array(sphere.vertices), np.array(sphere.faces, dtype=np.intp)
     centroids = vertices[faces].mean(axis=1)
     areas = np.asarray(sphere.area_faces)
-    return (
+    arrays = (
         vertices,
         faces,
         centroids / np.linalg.norm(centroids, axis=1, keepdims=True),
         areas * (4 * np.pi / areas.sum()),
     )
+    for array in arrays:  # shared by every map and result: read-only, and a result gets a copy of the faces
+        array.setflags(write=False)
+    return arrays
+
+
+@lru_cache(maxsize=1)
+def _face_rows() -> tuple[tuple[int, ...], ...]:
+    return tuple(map(tuple, unit_head()[1].tolist()))
+
+
+def face_lists() -> list[list[int]]:
+    """The head mesh's faces (f, 3) as new lists for a list-form result: a caller may
+    change them, and the next result's are new again. Their ints are shared (an int
+    cannot change), which makes this a third of the time of ``faces.tolist()``."""
+    return list(map(list, _face_rows()))
 
 
 @dataclass(frozen=True)
@@ -116,8 +131,9 @@ def socket_table(articulation: Articulation) -> SocketTable:
     corners = (articulation.vertices_mm / np.linalg.norm(articulation.vertices_mm, axis=1, keepdims=True))[
         articulation.faces
     ]
-    reach = np.arccos(np.clip(np.einsum("nci,ni->nc", corners, directions), -1.0, 1.0)).max(axis=1)
-    polar = np.arccos(np.clip(corners.reshape(-1, 3) @ pole, -1.0, 1.0)).max()
+    # the largest angles as the arccos of the smallest cosines (arccos falls): one a row
+    reach = np.arccos(np.clip(np.einsum("nci,ni->nc", corners, directions).min(axis=1), -1.0, 1.0))
+    polar = np.arccos(np.clip((corners.reshape(-1, 3) @ pole).min(), -1.0, 1.0))
     half_width = float(np.tan(min(polar + reach.max(), np.radians(175.0)) / 2.0))
     width = float(np.median(np.sqrt(articulation.areas_mm2))) / articulation.radius_mm
     cell = CELL_IN_ELEMENTS * width

@@ -16,7 +16,7 @@ from ..schemas import Correction
 from ..solver import Solution
 from . import femur as femoral
 from .geometry import REGIONS, Articulation
-from .head_map import head_map, unit_head
+from .head_map import face_lists, head_map, unit_head
 from .indices import coverage_indices, rim_edges, rim_elements
 from .lesion import lesion_figures
 from .loads import Frames, frame_rotations
@@ -337,7 +337,7 @@ def _femoral_head(
     out = per_element(arrays)
     head = {
         "vertices_mm": out(carried.vertices_mm),
-        "faces": out(carried.faces),
+        "faces": carried.faces.astype(np.int64) if arrays else face_lists(),  # a copy: carried's are shared
         "areas_mm2": out(carried.areas_mm2),
         "peak_pressure_mpa": out(peak),
         "exposure_mpa_s": out(exposure),
