@@ -190,11 +190,14 @@ def posture_rotations(posture_deg: FloatArray) -> FloatArray:
     """(k, 3, 3) rotations R_z(flexion) R_x(adduction) R_y(rotation); ``posture_deg``: (k, 3)."""
     f, a, r = np.radians(np.asarray(posture_deg, dtype=np.float64)).T
     cf, sf, ca, sa, cr, sr = np.cos(f), np.sin(f), np.cos(a), np.sin(a), np.cos(r), np.sin(r)
-    one, zero = np.ones_like(f), np.zeros_like(f)
-    rz = np.stack([np.stack([cf, -sf, zero], -1), np.stack([sf, cf, zero], -1), np.stack([zero, zero, one], -1)], -2)
-    rx = np.stack([np.stack([one, zero, zero], -1), np.stack([zero, ca, -sa], -1), np.stack([zero, sa, ca], -1)], -2)
-    ry = np.stack([np.stack([cr, zero, sr], -1), np.stack([zero, one, zero], -1), np.stack([-sr, zero, cr], -1)], -2)
-    return rz @ rx @ ry
+    # the product written out (the range of motion turns the femur through hundreds of
+    # postures, and nine products of vectors are a fifth of the time of two of 3 x 3 stacks)
+    sfsa, cfsa = sf * sa, cf * sa
+    out = np.empty((len(f), 3, 3))
+    out[:, 0, 0], out[:, 0, 1], out[:, 0, 2] = cf * cr - sfsa * sr, -sf * ca, cf * sr + sfsa * cr
+    out[:, 1, 0], out[:, 1, 1], out[:, 1, 2] = sf * cr + cfsa * sr, cf * ca, sf * sr - cfsa * cr
+    out[:, 2, 0], out[:, 2, 1], out[:, 2, 2] = -ca * sr, sa, ca * cr
+    return out
 
 
 def frame_rotations(frames: Frames) -> FloatArray:
