@@ -104,10 +104,11 @@ class JobWorker:
         self.doorbell = doorbell  # ``dea serve``'s: rung when its API queues work
 
     def run_forever(self, stop: threading.Event) -> None:
-        beat = threading.Thread(target=self._beat, args=(stop,), daemon=True, name="heartbeat")
-        beat.start()
+        # The first heartbeat (what ``/readyz`` counts) waits for the compute process to
+        # load the engine (about a second): a worker counted live takes a job at once.
         if not self.computer.warm_up() and not stop.is_set():
             log.warning("worker %s: its compute process died while it started; the next job starts one", self.id)
+        threading.Thread(target=self._beat, args=(stop,), daemon=True, name="heartbeat").start()
         log.info("worker %s started", self.id)
         wait = self.settings.poll_seconds
         while not stop.is_set():

@@ -174,6 +174,43 @@ def test_an_idle_worker_looks_less_often_and_at_once_again_after_a_job(tmp_path)
     assert waits == [0.02, 0.04, 0.08, 0.1, 0.1, 0.02, 0.04, 0.08], waits
 
 
+def test_a_worker_is_counted_live_only_once_its_compute_process_has_loaded_the_engine(tmp_path):
+    """``/readyz``'s live workers are the recent heartbeats (a real SQLite file). The
+    compute process's start is held until the test has looked: no heartbeat before it,
+    one soon after. (Before, the heartbeat came first, and the first job sent to a
+    service "ready" that way waited for the engine to load, 0.55 s in bench_cohort.)"""
+    from service.core.metrics import live_workers
+
+    settings = fresh_settings("sqlite", tmp_path, worker_heartbeat_seconds=0.05, poll_seconds=0.05)
+    worker, loading, stop = JobWorker(settings), threading.Event(), threading.Event()
+    started = worker.computer.warm_up
+
+    def warm_up():
+        assert loading.wait(10), "the test never let the compute process start"
+        return started()
+
+    worker.computer.warm_up = warm_up
+    runner = threading.Thread(target=worker.run_forever, args=(stop,), daemon=True)
+    runner.start()
+
+    def live() -> int:
+        with session_factory(make_engine(settings.database_url))() as session:
+            return live_workers(session, settings)
+
+    try:
+        time.sleep(0.5)  # ten heartbeat periods
+        assert live() == 0
+        loading.set()
+        deadline = time.monotonic() + 30
+        while live() == 0 and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert live() == 1
+    finally:
+        loading.set()
+        stop.set()
+        runner.join(30)
+
+
 def test_a_client_that_floods_the_queue_does_not_hold_every_worker_while_another_waits(settings):
     """Fair shares (issue 22, finding 4). Client A queues six jobs, then B one, then the
     keyless caller one. *Old*: the claims took A's in order, so B waited for all six.
