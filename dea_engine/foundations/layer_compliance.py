@@ -374,19 +374,33 @@ class LayerCompliance:
         self._weights_of_resolvents = self.fit.weights[resolvents]
         self._constant = float(self.fit.weights[~resolvents].sum())
         self._resolvents = Resolvents(lumped, stiffness, thickness_mm, self.fit.poles[resolvents])
+        # A product works on the vertices in the resolvents' order (no gather and scatter
+        # around each solve) and takes W p and the strips' sums in one sparse product.
+        # Each row keeps its entries in their order, so every sum is the same, bit for bit.
+        order = self._resolvents.order
+        self._vertices = len(order)
+        self._load_and_strips = sp.vstack([self._weights_t[order], self._strips], format="csr")
+        renamed = np.empty(len(order), dtype=self._weights.indices.dtype)
+        renamed[order] = np.arange(len(order))
+        self._weights_ordered = sp.csr_matrix(
+            (self._weights.data, renamed[self._weights.indices], self._weights.indptr), shape=self._weights.shape
+        )
+        self._lumped_ordered = self._lumped[order]
 
     def __call__(self, pressure: FloatArray) -> FloatArray:
         """w = G p for p (n,) or (n, r) MPa: (n,) or (n, r) mm."""
         shape = (-1,) + (1,) * (pressure.ndim - 1)  # a column per right-hand side
-        vertex_load = self._weights_t @ pressure  # W p: (v,) or (v, r), N
-        parts = self._resolvents.solve(vertex_load)  # (m, v) or (m, v, r)
+        both = self._load_and_strips @ pressure
+        vertex_load, strip_sums = both[: self._vertices], both[self._vertices :]  # W p (v,) or (v, r), N
+        parts = self._resolvents.solve_ordered(vertex_load)  # (m, v) or (m, v, r)
         # (K − K_e) M⁻¹ W p at the vertices, then back to the elements
-        smoothed = vertex_load / self._lumped.reshape(shape)  # M⁻¹ W p
+        smoothed = vertex_load / self._lumped_ordered.reshape(shape)  # M⁻¹ W p
         coupled = (self._constant - self.element_kernel) * smoothed
         for weight, part in zip(self._weights_of_resolvents, parts, strict=True):  # two or three: no tensordot
             coupled += weight * part
-        correction = (self._weights @ coupled) / self.areas_mm2.reshape(shape)
-        return self.winkler_mm_per_mpa * (self.element_kernel * pressure + correction + self.edge_bulge(pressure))
+        correction = (self._weights_ordered @ coupled) / self.areas_mm2.reshape(shape)
+        bulge = self._bulge(strip_sums, shape)
+        return self.winkler_mm_per_mpa * (self.element_kernel * pressure + correction + bulge)
 
     def edge_bulge(self, pressure: FloatArray) -> FloatArray:
         """The free edge's excess deflection over h/E' (the pressure's shape): in each strip
@@ -394,8 +408,10 @@ class LayerCompliance:
         exactly f_i, the edge problem's answer (``free_edge_excess``); a pressure that
         stays clear of the edge gets almost nothing, as the layer there is unloaded and
         has nothing to push out. Symmetric and positive semi-definite (one rank a strip)."""
-        shape = (-1,) + (1,) * (pressure.ndim - 1)
-        mean = (self._strips @ pressure) / self._strip_weight.reshape(shape)  # f-weighted, per strip
+        return self._bulge(self._strips @ pressure, (-1,) + (1,) * (pressure.ndim - 1))
+
+    def _bulge(self, strip_sums: FloatArray, shape: tuple[int, ...]) -> FloatArray:
+        mean = strip_sums / self._strip_weight.reshape(shape)  # f-weighted, per strip
         return self.edge_excess.reshape(shape) * mean[self._strip_of]
 
 
@@ -435,16 +451,20 @@ class Resolvents:
                 for b in blocks
             ]
 
-    def solve(self, b: FloatArray) -> FloatArray:
+    def solve_ordered(self, b: FloatArray) -> FloatArray:
+        """(M + a_k h² S)⁻¹ b for each k: (m, v) or (m, v, r), b (v,) or (v, r), both with
+        the vertices in ``order`` (the banded factors' own)."""
         if not self.banded:
-            return np.stack([factor.solve(b) for factor in self.factors])
-        ordered = b[self.order].reshape(len(self.order), -1)  # LAPACK's (v, r)
+            natural = np.empty_like(b)
+            natural[self.order] = b
+            return np.stack([factor.solve(natural)[self.order] for factor in self.factors])
+        columns = b.reshape(len(self.order), -1)  # LAPACK's (v, r)
         parts = np.empty((self.count, *b.shape))
         for k, factor in enumerate(self.factors):
-            x, info = _PBTRS(factor, ordered)  # LAPACK straight: scipy's wrapper cost a third again
+            x, info = _PBTRS(factor, columns)  # LAPACK straight: scipy's wrapper cost a third again
             if info != 0:
                 raise ValueError(f"pbtrs failed (info {info})")
-            parts[k][self.order] = x.reshape(b.shape)
+            parts[k] = x.reshape(b.shape)
         return parts
 
 
@@ -542,7 +562,7 @@ def solve_layer_contact(
     direction = np.zeros_like(p)
     previous_norm = 1.0
     conjugate = False
-    w = compliance(p)
+    w = fresh = compliance(p)
     for iteration in range(1, max_iterations + 1):
         active = p > 0.0
         rigid = _RigidFit(normals, areas, active)
@@ -570,15 +590,15 @@ def solve_layer_contact(
             # The step keeps every pressure and (its direction carries no force) the load:
             # the deflection follows from the product already made, w − τ G t.
             p = stepped
-            w = w - step * compliance_of_direction
+            w, fresh = w - step * compliance_of_direction, None
         else:
             p = _balanced(np.where(overlap, -step * s, np.maximum(stepped, 0.0)), areas, normals, target)
             if p is None:
                 break
-            w = compliance(p)
+            w = fresh = compliance(p)
         change = float(areas @ np.abs(p - before)) / scale
         if change <= tolerance:
-            settled = _settled(compliance, p, normals, gaps_mm, target, iteration)
+            settled = _settled(compliance, p, normals, gaps_mm, target, iteration, fresh)
             if settled is None:
                 break
             return settled
@@ -603,16 +623,24 @@ def _balanced(p: FloatArray, areas: FloatArray, normals: FloatArray, target: Flo
 
 
 def _settled(
-    compliance: LayerCompliance, p: FloatArray, normals: FloatArray, gaps_mm: FloatArray, target: FloatArray, steps: int
+    compliance: LayerCompliance,
+    p: FloatArray,
+    normals: FloatArray,
+    gaps_mm: FloatArray,
+    target: FloatArray,
+    steps: int,
+    fresh: FloatArray | None = None,
 ) -> LayerContact | None:
     """The converged contact: the steps' round-off taken out of the load carried
     (``_balanced``), and the deflection made afresh from the pressures so that the
-    updates' round-off does not reach the answer. None when the load cannot be carried."""
+    updates' round-off does not reach the answer (``fresh``: G p, made from these very
+    pressures by the last step, is that already when they carry the load as they are).
+    None when the load cannot be carried."""
     areas = compliance.areas_mm2
     balanced = _balanced(p, areas, normals, target)
     if balanced is None:
         return None
-    w = compliance(balanced)
+    w = fresh if fresh is not None and balanced is p else compliance(balanced)
     gap = w + gaps_mm
     u = _rigid_fit(normals, areas, gap, balanced > 0.0)
     return LayerContact("converged", None, balanced, w, u, gap + normals @ u, steps)
