@@ -390,7 +390,21 @@ def test_the_pressures_balance_the_load_pull_nowhere_and_penetrate_nothing(reque
     compression = float(contact.deflection_mm[p > 0].max())
     assert contact.gap_mm.min() >= -1e-6 * compression  # no penetration
     assert np.abs(contact.gap_mm[p > 0]).max() <= 1e-6 * compression  # closed where it presses
-    np.testing.assert_allclose(contact.deflection_mm, compliance(p), rtol=1e-12, atol=1e-15)
+    np.testing.assert_array_equal(contact.deflection_mm, compliance(p))  # made from p, bit for bit
+
+
+def test_every_frames_deflection_is_made_from_its_own_pressures_bit_for_bit():
+    """A converged contact's deflection is G p of the pressures it returns, not the
+    steps' running update of it: whether the last step made G p afresh (then it is
+    kept) or updated it (then it is made again). Twelve frames of the typical cycle,
+    each started from the one before, end both ways."""
+    articulation, compliance, forces = layer_problem(json.loads((EXAMPLES / "typical_hip_radiograph.json").read_text()))
+    start = np.zeros(len(articulation.areas_mm2))
+    for force in forces[::8]:
+        contact = solve_layer_contact(compliance, articulation.normals, articulation.gaps_mm, force, start, 1e-4, 500)
+        assert contact.status == "converged", contact.message
+        np.testing.assert_array_equal(contact.deflection_mm, compliance(contact.pressure_mpa))
+        start = contact.pressure_mpa
 
 
 def test_from_no_start_the_layer_finds_the_same_contact():
