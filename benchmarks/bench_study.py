@@ -31,6 +31,7 @@ import copy
 import json
 import resource
 import statistics
+import time
 from pathlib import Path
 
 import doc_writer
@@ -50,6 +51,19 @@ def service_latency(plan: dict, repeat: int) -> list[float]:
         assert result["best"] is not None
 
     return submit_to_result(plan, 2, repeat, has_a_best)
+
+
+def interleaved_ratio(numerator, denominator, repeat: int) -> float:
+    """The ratio of the medians of two calls' times, alternated ``repeat`` times: the
+    rows above run one after another, a minute apart on the layer's, and this machine's
+    speed drifts by more than the goal's margin in that time."""
+    times: tuple[list[float], list[float]] = ([], [])
+    for _ in range(repeat):
+        for fn, kept in ((numerator, times[0]), (denominator, times[1])):
+            t0 = time.perf_counter()
+            fn()
+            kept.append(time.perf_counter() - t0)
+    return statistics.median(times[0]) / statistics.median(times[1])
 
 
 def main() -> None:
@@ -90,7 +104,11 @@ def main() -> None:
     for name, fn in rows:
         measured[name] = median_time(fn, args.repeat)
         print(f"{name:<52} {measured[name]:7.3f} s")
-    print(f"the PAO plan on the layer over the same on Winkler: {measured[LAYER_PLAN] / measured[GRID]:.1f}x (medians)")
+    print(
+        "the PAO plan on the layer over the same on Winkler: "
+        f"{interleaved_ratio(lambda: run(on_layer), lambda: run(plan), args.repeat):.1f}x "
+        f"(medians of {args.repeat} interleaved pairs; {measured[LAYER_PLAN] / measured[GRID]:.1f}x by the rows above)"
+    )
     print(f"peak RSS {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MB; medians of {args.repeat} runs")
     if not args.skip_service:
         latencies = service_latency(plan, args.repeat)
