@@ -76,6 +76,31 @@ def test_changing_a_result_in_place_leaves_the_next_one_as_it_was():
         assert api.dumps(run(TYPICAL)) == before
 
 
+def _arrays_in(document, path=()):
+    if isinstance(document, dict):
+        for key, value in document.items():
+            yield from _arrays_in(value, (*path, key))
+    elif isinstance(document, list):
+        for k, value in enumerate(document):
+            yield from _arrays_in(value, (*path, k))
+    elif isinstance(document, np.ndarray):
+        yield path, document
+
+
+def test_no_two_fields_of_a_studys_arrays_share_memory():
+    """A study's ``baseline`` and ``best_result`` are solved on one mesh (a correction
+    turns it and keeps its faces and areas; femoral osteotomies share one solve and its
+    head map): each result's arrays are its own, so that writing into one changes nothing
+    else in the document."""
+    for name in ("pao_plan.json", "osteonecrosis_tro_plan.json"):
+        study = run(json.loads((ROOT / "examples" / name).read_text()), arrays=True)
+        fields = list(_arrays_in(study))
+        assert len(fields) > 200, name
+        for k, (first, a) in enumerate(fields):
+            for second, b in fields[k + 1 :]:
+                assert not np.shares_memory(a, b), (name, first, second)
+
+
 def test_a_studys_complete_results_come_in_arrays_and_its_rows_are_unchanged():
     plan = json.loads((ROOT / "examples" / "pao_plan.json").read_text())
     plan["vary"] = [{"path": "geometry.correction.lateral_deg", "values": [0.0, 15.0]}]

@@ -24,15 +24,18 @@ from .loads import Frames, frame_rotations
 FloatArray = NDArray[np.float64]
 
 
-def per_element(arrays: bool):
+def per_element(arrays: bool, copy: bool = False):
     """How a per-element field goes into a result: a C-contiguous numpy array (float64;
-    int64 for indices) with ``arrays``, else its ``tolist()``; None stays None."""
+    int64 for indices) with ``arrays``, else its ``tolist()``; None stays None. ``copy``:
+    the array is the result's own, for values that other results share (a mesh, which a
+    study's variants and a cycle's head map keep), so that writing into one result's
+    field leaves every other as it was."""
 
     def out(values):
         if values is None:
             return None
         if arrays:
-            values = np.ascontiguousarray(values)
+            values = np.array(values, copy=True, order="C") if copy else np.ascontiguousarray(values)
             return values.astype(np.int64, copy=False) if values.dtype.kind in "iu" else values
         return values.tolist()
 
@@ -334,11 +337,11 @@ def _femoral_head(
             converged,
             exposure,
         )
-    out = per_element(arrays)
+    out, own = per_element(arrays), per_element(arrays, copy=True)
     head = {
-        "vertices_mm": out(carried.vertices_mm),
-        "faces": carried.faces.astype(np.int64) if arrays else face_lists(),  # a copy: carried's are shared
-        "areas_mm2": out(carried.areas_mm2),
+        "vertices_mm": own(carried.vertices_mm),  # carried (cached for a study's femurs) keeps them
+        "faces": own(carried.faces) if arrays else face_lists(),  # every head's: unit_head keeps them
+        "areas_mm2": own(carried.areas_mm2),
         "peak_pressure_mpa": out(peak),
         "exposure_mpa_s": out(exposure),
     }
@@ -384,16 +387,16 @@ def hip_result(
         femoral_head, lesion, lesion_warnings = _femoral_head(
             articulation, frames, pressure, converged, femur, cache, arrays
         )
-    out = per_element(arrays)
+    out, own = per_element(arrays), per_element(arrays, copy=True)
     result = {
         "analysis": "hip_contact",
         "engine_version": version,
         "geometry": _geometry(articulation, correction, motion, motion_warnings, edges),
-        "mesh": {
-            "vertices_mm": out(articulation.vertices_mm),
-            "faces": out(articulation.faces),
-            "centroids_mm": out(articulation.centroids_mm),
-            "areas_mm2": out(areas),
+        "mesh": {  # the articulation's own: a study's variants share its faces and areas
+            "vertices_mm": own(articulation.vertices_mm),
+            "faces": own(articulation.faces),
+            "centroids_mm": own(articulation.centroids_mm),
+            "areas_mm2": own(areas),
             "regions": np.array(REGIONS)[articulation.regions].tolist(),  # names: a list either way
             "exposure_mpa_s": out(exposure),
             "overload_mpa_s": out(overload),
