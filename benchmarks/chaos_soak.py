@@ -9,7 +9,7 @@ with the engine's own result for its request. It prints the kills, the restarts,
 attempts per job and the verdict; exit 1 if any job is lost, failed, doubled or wrong.
 
 Usage: ``python benchmarks/chaos_soak.py [--jobs 500] [--kill-every 3] [--api-every 25]
-[--database sqlite|postgresql] [--seed 1]``
+[--kills N] [--database sqlite|postgresql] [--seed 1]``
 """
 
 from __future__ import annotations
@@ -38,6 +38,8 @@ from service.core.migrate import drop_service_tables
 ROOT = Path(__file__).resolve().parents[1]
 #: How long after the stop a worker or compute process may still be exiting (see main).
 LEFT_GRACE_SECONDS = 20.0
+#: How often a wait for the jobs says how many are left.
+PROGRESS_SECONDS = 30.0
 POSTGRES_URL = os.environ.get("DEA_BENCH_POSTGRES_URL", "postgresql+psycopg://postgres@127.0.0.1:5432/test")
 
 
@@ -100,11 +102,25 @@ class Service:
             self.process.wait(30)
 
 
-def chaos(service: Service, stop: threading.Event, kill_every: float, api_every: float, rng, kills, seen) -> None:
+def chaos(
+    service: Service, stop: threading.Event, kill_every: float, api_every: float, budget: float, rng, kills, seen
+) -> None:
+    """Kill a worker or compute process every ``kill_every`` s (on average), the API every
+    ``api_every`` s, until ``stop`` or ``budget`` kills in all: a budget ends the chaos on a
+    machine so slow that a kill a second lets no worker finish starting (a livelock of the
+    soak, not of the service), and the jobs left then end without it."""
     next_api = time.monotonic() + api_every
     while not stop.wait(kill_every * rng.uniform(0.5, 1.5)):
+        if kills["worker"] + kills["compute"] + kills["api"] >= budget:
+            log(f"the chaos ends: its {budget:g} kills are spent")
+            return
         process = service.process
-        if process is None or process.poll() is not None:
+        if process is None:
+            continue
+        if process.poll() is not None:  # it ended by itself: a defect (the verdict fails), and restarted
+            kills["exited by itself"] += 1
+            log(f"`dea serve` (pid {process.pid}) exited by itself with {process.returncode}: starting it again")
+            service.start()
             continue
         if time.monotonic() > next_api:
             process.kill()  # the API and the workers' supervisor; the workers stop when they see it gone
@@ -126,6 +142,11 @@ def chaos(service: Service, stop: threading.Event, kill_every: float, api_every:
                 pass
 
 
+def log(message: str) -> None:
+    """A progress line, at once (a soak that hangs shows where it waits)."""
+    print(f"[{time.strftime('%H:%M:%S')}] {message}", flush=True)
+
+
 def _call(method: str, url: str, **kwargs) -> httpx.Response:
     """A request retried through outages (connection refused, 503), as a client should."""
     while True:
@@ -143,6 +164,9 @@ def main() -> int:
     parser.add_argument("--jobs", type=int, default=500)
     parser.add_argument("--kill-every", type=float, default=3.0, help="seconds between kills (on average)")
     parser.add_argument("--api-every", type=float, default=25.0, help="seconds between API kills")
+    parser.add_argument(
+        "--kills", type=float, default=float("inf"), help="kills in all, then no more (default: no end)"
+    )
     parser.add_argument("--database", choices=["sqlite", "postgresql"], default="sqlite")
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--log", help="keep the servers' log in this file")
@@ -159,12 +183,15 @@ def main() -> int:
             url = POSTGRES_URL
             drop_service_tables(url)
         service = Service(url, folder, _port())
+        log(f"service folder {folder} (its serve.log)")
         service.start()
         _call("GET", f"{service.base}/healthz")
         kills: collections.Counter = collections.Counter()
         seen: set[int] = set()  # every worker and compute process met
         stop = threading.Event()
-        killer = threading.Thread(target=chaos, args=(service, stop, args.kill_every, args.api_every, rng, kills, seen))
+        killer = threading.Thread(
+            target=chaos, args=(service, stop, args.kill_every, args.api_every, args.kills, rng, kills, seen)
+        )
         started = time.monotonic()
         killer.start()
         plan = [rng.randrange(len(kinds)) for _ in range(args.jobs)]
@@ -174,9 +201,21 @@ def main() -> int:
                 "POST", f"{service.base}/v1/jobs", json=kinds[kind], headers={"Idempotency-Key": f"soak-{n}"}
             )
             ids.append(response.json()["id"])
-        for job_id in ids:
-            while _call("GET", f"{service.base}/v1/jobs/{job_id}").json()["status"] in ("queued", "running"):
-                time.sleep(0.2)
+        log(f"{len(ids)} jobs submitted; waiting for them to end")
+        waiting, reported = list(ids), time.monotonic()
+        while waiting:
+            job = _call("GET", f"{service.base}/v1/jobs/{waiting[0]}").json()
+            if job["status"] not in ("queued", "running"):
+                waiting.pop(0)
+                continue
+            if time.monotonic() - reported > PROGRESS_SECONDS:
+                reported = time.monotonic()
+                alive = service.process is not None and service.process.poll() is None
+                log(
+                    f"{len(waiting)} jobs not ended; job {job['id']} {job['status']} (attempt {job['attempts']}); "
+                    f"kills {dict(kills)}; `dea serve` {'up' if alive else 'down'}"
+                )
+            time.sleep(0.2)
         stop.set()
         killer.join()
         elapsed = time.monotonic() - started
@@ -220,6 +259,8 @@ def main() -> int:
     right = args.jobs - len(wrong)
     print(f"jobs stored: {stored} (submitted {args.jobs}); succeeded with the engine's result: {right}")
     print(f"worker and compute processes met: {len(seen)}; left running after the service stopped: {len(left)}")
+    if kills["exited by itself"]:
+        wrong.append(f"`dea serve` exited by itself {kills['exited by itself']} times (its log: --log)")
     if wrong or stored != args.jobs or len(set(ids)) != args.jobs or left:
         print("FAILED:\n  " + "\n  ".join(wrong[:20]))
         return 1
