@@ -55,16 +55,29 @@ def faces_body(faces: int) -> bytes:
     return json.dumps(request).encode()
 
 
-def _timed(call) -> tuple[int, float, httpx.Response]:
-    start = time.perf_counter()
+#: How many times a request told "busy" (503, Retry-After) comes back, as a client should.
+BUSY_RETRIES = 10
+
+
+def _timed(call) -> tuple[int, float, httpx.Response, int]:
+    """(status, seconds to the final answer, response, how many 503s came before it). A
+    heavy request that waits past its turn is told to come back (503 with Retry-After:
+    ``HEAVY_WAIT_SECONDS``, reached by 8 large PNGs at once on a machine at half speed);
+    the client does, after the time it is told."""
+    start, busy = time.perf_counter(), 0
     response = call()
-    return response.status_code, time.perf_counter() - start, response
+    while response.status_code == 503 and "retry-after" in response.headers and busy < BUSY_RETRIES:
+        busy += 1
+        time.sleep(float(response.headers["retry-after"]))
+        response = call()
+    return response.status_code, time.perf_counter() - start, response, busy
 
 
 def attack(base: str, repeat: int = 1) -> dict[str, dict]:
     """Each attack's statuses and answer times (s), by name: the refusals, the largest
     admitted requests one at a time (the time one holds the API) and 8 at once (what
-    ``HeavyWork`` serialises). Returns {name: {"statuses", "seconds", "field"}}."""
+    ``HeavyWork`` serialises). Returns {name: {"statuses", "seconds", "field", "busy"}}:
+    the final statuses, and how many 503s (busy, come back) came before them."""
     report: dict[str, dict] = {}
     with httpx.Client(base_url=base, timeout=120) as client:
 
@@ -74,9 +87,10 @@ def attack(base: str, repeat: int = 1) -> dict[str, dict]:
             first = runs[0][2]
             errors = first.json().get("errors") if first.status_code >= 400 else None
             report[name] = {
-                "statuses": [s for s, _, _ in runs],
-                "seconds": [t for _, t, _ in runs],
+                "statuses": [s for s, _, _, _ in runs],
+                "seconds": [t for _, t, _, _ in runs],
                 "field": errors[0]["field"] if errors else None,
+                "busy": sum(b for _, _, _, b in runs),
             }
 
         huge = cap(0.003927, cases=1000, half_angle_deg=179)  # 48 KB: 2M elements x 1,000 cases
@@ -181,7 +195,8 @@ def main() -> None:
         statuses = ",".join(str(s) for s in sorted(set(row["statuses"])))
         field = f" ({row['field']})" if row["field"] else ""
         what = DESCRIPTIONS[name.removesuffix(" x8")] + (", 8 at once" if name.endswith(" x8") else "")
-        print(f"  {what:<58} {statuses}{field:<28} {statistics.median(row['seconds']):6.2f} s")
+        busy = f" ({row['busy']} busy, came back)" if row["busy"] else ""
+        print(f"  {what:<58} {statuses}{field:<28} {statistics.median(row['seconds']):6.2f} s{busy}")
     print(f"API process peak RSS (VmHWM): {peak:.0f} MB (budget {API_BUDGET_MB:.0f} MB)")
     print("largest admitted jobs (compute process):")
     print("\n".join(largest_jobs()))

@@ -3,7 +3,9 @@ attacks against a real `dea serve` (benchmarks/bench_bounds.py's ``attack``), wi
 default limits. On the old code the 48 KB body was accepted and its computation grew
 without bound, the 2M-element preview took 0.9 GB of the API process, the 30 MiB mesh
 2.45 GB before its 422, and a PNG of a 2M-element result 3.3 GB: each assertion below
-fails there."""
+fails there. A heavy request that waits past its turn is told to come back (503 with
+Retry-After) and does, as a client should (in CI on 2026-12-21, on a machine at half
+speed, one of 8 PNGs at once was): its final status is what is checked."""
 
 import sys
 from pathlib import Path
