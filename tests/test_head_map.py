@@ -179,10 +179,10 @@ def _cycle_rotations() -> np.ndarray:
 
 @pytest.mark.parametrize("postures", ["random", "walking"])
 def test_the_head_map_looks_up_every_face_in_every_frame_as_the_plain_formula_does(postures):
-    """Only the faces near the socket in some frame are looked up: the others must come
-    out as the plain lookup of every face would give them, in random postures (every
-    face is near in some) and in the walking cycle's (the poles' cone leaves 39 % of the
-    head out)."""
+    """Only the faces that may come near the socket in some frame are looked up: the
+    others must come out as the plain lookup of every face would give them, in random
+    postures (every face is near in some) and in the walking cycle's (the poles' cone
+    leaves 33 % of the head out)."""
     from scipy.spatial.transform import Rotation
 
     from dea_engine.hip.head_map import head_map, socket_table, unit_head

@@ -16,8 +16,8 @@ everywhere but at −a. Each cell holds the element nearest its middle, or "off"
 that element's centroid is farther than the element reaches (the element count n, which
 indexes a column of zeros beside the pressures). For R c the three dot products
 are c · (Rᵀ e₁), c · (Rᵀ e₂), c · (Rᵀ a): one matrix product carries every face into
-every frame (every face that comes near the socket in some frame: the others are off
-in all of them, and stay zero).
+every frame (every face that may come near the socket in some frame: the others are
+off in all of them, and stay zero).
 
 Over the cases the map keeps each face's largest pressure (``peak_pressure_mpa``). Over a
 cycle of converged frames it keeps the time integral (``exposure_mpa_s``, by the trapezoid
@@ -207,19 +207,17 @@ def head_map(articulation: Articulation, pressure_mpa: FloatArray, rotations: Fl
 
 
 def _near_faces(centres: FloatArray, poles: FloatArray, table: SocketTable) -> NDArray[np.intp]:
-    """The faces (f,) of unit centre directions ``centres`` (f, 3) that come near the
+    """The faces (f,) of unit centre directions ``centres`` (f, 3) that may come near the
     socket in some frame whose socket pole, in the femur frame, is ``poles`` (k, 3).
 
-    A face is near when it lies within the table's disc and a cell and a half more of
-    some frame's pole; every other face's cell is off in every frame. The poles lie in
-    a cone (axis m, half-angle β: their mean direction and the largest angle from it),
-    so a face farther than the disc's angle plus β from m is far in every frame: one
-    product with m, not one per frame (an (f, k) temporary), and then the test of every
-    frame for the faces left (on the typical cycle, 61 % of the head's faces are near)."""
+    A face is near a frame's socket when it lies within the table's disc and a cell and
+    a half more of that frame's pole; every other face's cell is off. The poles lie in a
+    cone (axis m, half-angle β: their mean direction and the largest angle from it), so
+    a face farther than the disc's angle plus β from m is far in every frame: one
+    product with m. (A test of each frame for the faces left took longer than looking
+    up the few it leaves out: on the typical cycle 67 % of the head's faces are kept,
+    against 61 % near some frame.)"""
     reach = min(2.0 * np.arctan(table.half_width + 1.5 * table.cell), np.pi)
     axis = poles.sum(axis=0)
     spread = np.arccos(np.clip(poles @ (axis / np.linalg.norm(axis)), -1.0, 1.0)).max() if axis.any() else np.pi
-    maybe = np.flatnonzero(centres @ axis >= np.cos(min(reach + spread, np.pi)) * np.linalg.norm(axis))
-    # in float32 (half the temporary): the test has a margin of a cell and a half
-    nearby = centres[maybe].astype(np.float32) @ poles.T.astype(np.float32) >= np.float32(np.cos(reach))
-    return maybe[nearby.any(axis=1)]
+    return np.flatnonzero(centres @ axis >= np.cos(min(reach + spread, np.pi)) * np.linalg.norm(axis))
