@@ -158,9 +158,9 @@ class Factorised:
             self.name, self._pardiso = "superlu", None
         else:
             self.name = "pardiso"
-            # pypardiso looks for MKL's library on every solver it makes (ldconfig, then a
-            # recursive glob of the environment: 0.2 s each here, 2 of the typical hip
-            # twin's 16 s) unless PYPARDISO_MKL_RT names it: found once, then named.
+            # pypardiso looks for MKL's library on every solver it makes (ldconfig, then
+            # recursive globs of the environment: 0.4 s each here) unless
+            # PYPARDISO_MKL_RT names it: found once (``_mkl_runtime``), then named.
             os.environ.setdefault("PYPARDISO_MKL_RT", _mkl_runtime())
             self._pardiso = pypardiso.PyPardisoSolver(mtype=2)  # real symmetric positive definite
         self.refactorise(upper)
@@ -220,7 +220,20 @@ def _same_pattern(a: sp.csr_matrix, b: sp.csr_matrix) -> bool:
 
 @functools.cache
 def _mkl_runtime() -> str:
-    """The path of the MKL runtime that pypardiso loads (its own search, done once)."""
+    """The path of the MKL runtime that pypardiso loads: the ``mkl`` distribution's own
+    ``libmkl_rt`` by its installed file list (3 ms), else pypardiso's search (ldconfig,
+    then two recursive globs of the environment: 0.78 s here, paid by each process's
+    first twin), done once."""
+    import importlib.metadata
+
+    try:
+        found = [f for f in importlib.metadata.files("mkl") or () if f.name.startswith("libmkl_rt.so")]
+    except importlib.metadata.PackageNotFoundError:
+        found = []
+    for file in sorted(found, key=lambda f: len(str(f))):
+        path = os.path.normpath(str(file.locate()))
+        if os.path.exists(path):
+            return path
     import pypardiso
 
     return pypardiso.PyPardisoSolver(mtype=2).libmkl._name
