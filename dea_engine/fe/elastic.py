@@ -26,6 +26,7 @@ import scipy.sparse as sp
 from numpy.typing import NDArray
 from scipy.sparse.linalg import splu
 from skfem import Basis, ElementTetP2, ElementVector, FacetBasis, MeshTet
+from skfem.assembly import Dofs
 from skfem.models.elasticity import lame_parameters
 
 from .extrusion import Layer
@@ -72,21 +73,48 @@ def facet_index(mesh: MeshTet, triangles: IntArray) -> IntArray:
     return found
 
 
-def element_matrices(basis: Basis, lam: float, mu: float) -> FloatArray:
+def element_matrices(gradients: FloatArray, weights: FloatArray, lam: float, mu: float) -> FloatArray:
     """(e, 30, 30) element stiffness ∫ σ(φ_j) : ε(φ_i) dV, σ = λ tr(ε) I + 2μ ε (N/mm;
-    λ, μ in MPa), for the elements of ``basis``.
+    λ, μ in MPa), from the basis functions' gradients at the quadrature points,
+    ``gradients`` (30, 3, 3, e, q): ∂(φ_i)_c/∂x_k, and their weights (e, q) mm³.
 
-    The form of scikit-fem's ``linear_elasticity`` with scikit-fem's values at the
-    quadrature points, formed by batched matrix products instead of one pass over the
-    arrays per pair of basis functions (900 for a quadratic tetrahedron): measured on the
-    typical hip's refined layer (44,592 tetrahedra), 3.0 s against 18.0 s for ``asm``.
+    The form of scikit-fem's ``linear_elasticity``, formed by batched matrix products
+    instead of one pass over the arrays per pair of basis functions (900 for a quadratic
+    tetrahedron): measured on the typical hip's refined layer (44,592 tetrahedra), 3.0 s
+    against 18.0 s for ``asm``, both with scikit-fem's ``Basis``; with the gradients of
+    ``_affine_basis`` the whole stiffness takes 1.9-2.0 s against 3.9-5.5 s
+    (2026-12-22, interleaved, one thread), the same matrix to 9e-16 of its largest entry.
     """
-    root = np.sqrt(basis.dx)  # (e, q)
-    g = np.stack([phi[0].grad for phi in basis.basis]) * root  # (30, 3, 3, e, q): ∂φ_i/∂x_k √w
+    g = gradients * np.sqrt(weights)  # ∂φ_i/∂x_k √w
     strain = 0.5 * (g + g.transpose(0, 2, 1, 3, 4))
     strain = strain.transpose(3, 0, 1, 2, 4).reshape(g.shape[3], g.shape[0], -1)  # (e, 30, 9q)
     divergence = np.einsum("jiieq->ejq", g)  # (e, 30, q)
     return 2.0 * mu * (strain @ strain.transpose(0, 2, 1)) + lam * (divergence @ divergence.transpose(0, 2, 1))
+
+
+@functools.cache
+def _reference_basis() -> tuple[FloatArray, FloatArray]:
+    """The basis on scikit-fem's reference tetrahedron (vertices 0, e₁, e₂, e₃, where
+    the map to it is the identity): gradients (30, 3, 3, q) ∂(φ̂_i)_c/∂ξ_m and the
+    quadrature weights (q,) (order 2, as every element's)."""
+    reference = MeshTet(
+        np.array([[0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]), np.arange(4)[:, None]
+    )
+    basis = Basis(reference, ELEMENT, intorder=2)
+    return np.stack([phi[0].grad[:, :, 0, :] for phi in basis.basis]), basis.dx[0].copy()
+
+
+def _affine_basis(mesh: MeshTet, elements: slice) -> tuple[FloatArray, FloatArray]:
+    """The basis's gradients (30, 3, 3, e, q) and weights (e, q) on ``elements`` of
+    ``mesh``, which are straight-sided: each is the reference tetrahedron through
+    x = A ξ + x₀ (A's columns the edges from vertex 0), so ∇φ = A⁻ᵀ ∇̂φ̂ and dV = |det A| dξ,
+    one 3 × 3 inverse an element instead of scikit-fem's ``Basis`` at every point
+    (1.6 of the 5.3 s of the typical hip's refined layer)."""
+    reference, weights = _reference_basis()
+    corners = mesh.p[:, mesh.t[:, elements]]  # (3, 4, e)
+    edges = (corners[:, 1:] - corners[:, :1]).transpose(2, 0, 1)  # (e, 3, 3): A, its columns the edges
+    gradients = np.einsum("icmq,emk->ickeq", reference, np.linalg.inv(edges), optimize=True)
+    return gradients, np.abs(np.linalg.det(edges))[:, None] * weights
 
 
 def stiffness_matrix(mesh: MeshTet, youngs_mpa: float, poisson: float, column: IntArray) -> sp.csr_matrix:
@@ -95,19 +123,20 @@ def stiffness_matrix(mesh: MeshTet, youngs_mpa: float, poisson: float, column: I
     ``column`` : (N,) each dof's free index, −1 where it is fixed."""
     lam, mu = lame_parameters(youngs_mpa, poisson)
     n_el = mesh.t.shape[1]
+    element_dofs = Dofs(mesh, ELEMENT).element_dofs  # (30, e)
     rows, cols, values = [], [], []
     for start in range(0, n_el, CHUNK_ELEMENTS):
         # Order 2 integrates the P2 stiffness exactly on straight-sided tetrahedra.
-        basis = Basis(mesh, ELEMENT, intorder=2, elements=np.arange(start, min(start + CHUNK_ELEMENTS, n_el)))
-        local = element_matrices(basis, lam, mu)
-        dofs = column[basis.element_dofs.T].astype(np.int32)  # (e, 30)
+        chunk = slice(start, min(start + CHUNK_ELEMENTS, n_el))
+        local = element_matrices(*_affine_basis(mesh, chunk), lam, mu)
+        dofs = column[element_dofs[:, chunk].T].astype(np.int32)  # (e, 30)
         r = np.broadcast_to(dofs[:, :, None], local.shape)
         c = np.broadcast_to(dofs[:, None, :], local.shape)
         keep = (r >= 0) & (r <= c)  # free rows and columns, upper triangle
         rows.append(r[keep])
         cols.append(c[keep])
         values.append(local[keep])
-        del basis, local
+        del local
     size = int(column.max()) + 1
     return sp.csr_matrix((np.concatenate(values), (np.concatenate(rows), np.concatenate(cols))), shape=(size, size))
 
