@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import scipy.sparse as sp
 import trimesh
 from skfem import Basis, MeshTet
 
@@ -89,6 +90,29 @@ def sphere_on_wide_layer(n: int = 25, layers: int | None = None) -> dict:
     if layers is not None:
         request["cross_check"]["layers"] = layers
     return request
+
+
+def test_the_stiffness_is_scikit_fem_s_linear_elasticity_on_tetrahedra_of_every_shape():
+    """``stiffness_matrix`` forms each element from the reference tetrahedron's gradients
+    through its affine map (``elastic._affine_basis``): on a layer of tetrahedra sheared,
+    stretched and turned every which way, its upper triangle is scikit-fem's own
+    ``linear_elasticity`` assembled point by point, on every dof, to round-off."""
+    from skfem import asm
+    from skfem.models.elasticity import lame_parameters, linear_elasticity
+
+    vertices, faces = flat_surface(4, 3.0, 0.0)
+    layer = extrude(vertices, faces, np.tile([0.0, 1.0, 0.0], (len(faces), 1)), 1.5, layers=2)
+    rng = np.random.default_rng(11)
+    points = layer.points_mm + rng.uniform(-0.2, 0.2, layer.points_mm.shape)  # no two elements alike
+    turn = trimesh.transformations.rotation_matrix(0.7, [1.0, 2.0, 0.5])[:3, :3]
+    mesh = MeshTet(np.ascontiguousarray((points @ turn.T).T), np.ascontiguousarray(layer.tets))
+    basis = Basis(mesh, ELEMENT, intorder=2)
+    expected = asm(linear_elasticity(*lame_parameters(E, NU)), basis)
+    ours = stiffness_matrix(mesh, E, NU, np.arange(basis.N))  # every dof free
+    upper = sp.triu(expected)
+    difference = abs(ours - upper).max()
+    assert difference <= 1e-12 * abs(expected).max()
+    assert ours.nnz == upper.nnz
 
 
 def test_confined_compression_of_the_layer_is_e_prime_delta_over_h():
