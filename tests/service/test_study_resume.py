@@ -27,7 +27,7 @@ def _worker_pids(server: LiveServer) -> list[int]:
     return [int(pid) for pid in children if b"spawn_main" in Path(f"/proc/{pid}/cmdline").read_bytes()]
 
 
-@pytest.mark.soak  # a worker killed mid-study on two live servers: in .ci/run (22 s)
+@pytest.mark.soak  # a worker killed mid-study on two live servers: in .ci/run (about 50 s for both)
 @pytest.mark.parametrize("backend", ["sqlite", "postgresql"])
 def test_a_study_whose_worker_is_killed_resumes_from_its_checkpoint(tmp_path, backend):
     url = f"sqlite:///{tmp_path / 'r.sqlite3'}" if backend == "sqlite" else POSTGRES_URL
@@ -36,8 +36,10 @@ def test_a_study_whose_worker_is_killed_resumes_from_its_checkpoint(tmp_path, ba
     study = copy.deepcopy(PLAN)
     study["vary"] = [
         {"path": "geometry.correction.lateral_deg", "values": list(range(0, 40, 1))},
-        {"path": "geometry.correction.anterior_deg", "values": [0, 5, 10]},
-    ]  # 120 variants of the 101-frame cycle: ten seconds or more of one worker
+        {"path": "geometry.correction.anterior_deg", "values": list(range(0, 45, 5))},
+    ]  # 360 variants of the 101-frame cycle: 8 s or more of one worker. (120 took 2.7 s
+    # in CI on 2026-12-22 and ended before the kill below: its worker was killed idle.)
+    variants = 40 * 9
     server = LiveServer.start(tmp_path, url, workers=1, auth_mode="keyless", lease_seconds=2)
     try:
         job_id = httpx.post(f"{server.base}/v1/jobs", json=study).json()["id"]
@@ -48,6 +50,8 @@ def test_a_study_whose_worker_is_killed_resumes_from_its_checkpoint(tmp_path, ba
         # Its rows reach the job at the worker's next lease renewal (every second), and the
         # child writes them at most every CHECKPOINT_SECONDS: 2 s on, the 15 are stored.
         time.sleep(2.0)
+        status = httpx.get(f"{server.base}/v1/jobs/{job_id}").json()["status"]
+        assert status == "running", f"the study was {status} before its worker was killed: it is too short"
         (worker,) = _worker_pids(server)
         os.kill(worker, signal.SIGKILL)  # its compute process follows it within a second
         job = wait_for(server.base, job_id, timeout=180)
@@ -58,7 +62,7 @@ def test_a_study_whose_worker_is_killed_resumes_from_its_checkpoint(tmp_path, ba
     resumed = [line for line in log.splitlines() if f"job {job_id} resumes from" in line]
     assert len(resumed) == 1, log[-3000:]
     kept = int(resumed[0].split("resumes from ")[1].split()[0])
-    assert 15 <= kept < 120, resumed  # the rows solved before the kill were kept, not solved again
+    assert 15 <= kept < variants, resumed  # the rows solved before the kill were kept, not solved again
     # The resumed result is the study's result: the same as a run from the start.
     fresh = run(copy.deepcopy(study))
     stored = _stored_result(url, job_id)
