@@ -1,8 +1,10 @@
-"""Builders of test requests and the Taylor check of a derivative."""
+"""Builders of test requests, the Taylor check of a derivative and a walk through a
+JSON-like document."""
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from typing import Any
 
 import numpy as np
 
@@ -129,3 +131,15 @@ def refused_before_running(request: dict):
         problems.append(caught.value.problems[0])
     assert problems[0] == problems[1], problems
     return problems[0]
+
+
+def nodes(document: Any, path: tuple = ()) -> Iterator[tuple[tuple, Any]]:
+    """(path, value) of ``document`` and of everything inside it, depth first: the keys
+    of its dicts and the indices of its lists, () for the document itself."""
+    yield path, document
+    if isinstance(document, dict):
+        for key, child in document.items():
+            yield from nodes(child, (*path, key))
+    elif isinstance(document, list):
+        for k, child in enumerate(document):
+            yield from nodes(child, (*path, k))

@@ -13,6 +13,7 @@ import orjson
 
 from dea_engine import api, run
 from dea_engine.hip.results import as_lists
+from tests.helpers import nodes
 
 ROOT = Path(__file__).resolve().parents[1]
 TYPICAL = json.loads((ROOT / "examples" / "typical_hip_radiograph.json").read_text())
@@ -76,17 +77,6 @@ def test_changing_a_result_in_place_leaves_the_next_one_as_it_was():
         assert api.dumps(run(TYPICAL)) == before
 
 
-def _arrays_in(document, path=()):
-    if isinstance(document, dict):
-        for key, value in document.items():
-            yield from _arrays_in(value, (*path, key))
-    elif isinstance(document, list):
-        for k, value in enumerate(document):
-            yield from _arrays_in(value, (*path, k))
-    elif isinstance(document, np.ndarray):
-        yield path, document
-
-
 def test_no_two_fields_of_a_studys_arrays_share_memory():
     """A study's ``baseline`` and ``best_result`` are solved on one mesh (a correction
     turns it and keeps its faces and areas; femoral osteotomies share one solve and its
@@ -94,7 +84,7 @@ def test_no_two_fields_of_a_studys_arrays_share_memory():
     else in the document."""
     for name in ("pao_plan.json", "osteonecrosis_tro_plan.json"):
         study = run(json.loads((ROOT / "examples" / name).read_text()), arrays=True)
-        fields = list(_arrays_in(study))
+        fields = [(path, value) for path, value in nodes(study) if isinstance(value, np.ndarray)]
         assert len(fields) > 200, name
         for k, (first, a) in enumerate(fields):
             for second, b in fields[k + 1 :]:

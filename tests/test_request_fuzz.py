@@ -10,6 +10,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from dea_engine import InputError, run, validate
+from tests.helpers import nodes
 
 ROOT = Path(__file__).resolve().parents[1]
 SEEDS = [
@@ -52,21 +53,11 @@ json_values = st.recursive(
 )
 
 
-def _paths(value, prefix=()):
-    yield prefix
-    if isinstance(value, dict):
-        for key, child in value.items():
-            yield from _paths(child, (*prefix, key))
-    elif isinstance(value, list):
-        for k, child in enumerate(value):
-            yield from _paths(child, (*prefix, k))
-
-
 @st.composite
 def mutated_requests(draw):
     """A valid request with one of its values (anywhere in it) replaced by arbitrary JSON."""
     request = copy.deepcopy(draw(st.sampled_from(SEEDS)))
-    paths = [p for p in _paths(request) if p]
+    paths = [p for p, _ in nodes(request) if p]
     path = draw(st.sampled_from(paths))
     target = request
     for key in path[:-1]:
