@@ -20,7 +20,10 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
+import signal
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import TextIO
 
@@ -129,7 +132,20 @@ def build_parser() -> tuple[argparse.ArgumentParser, argparse._SubParsersAction]
 def main(argv: list[str] | None = None) -> int:
     """``python -m dea_engine.cli``: the engine's commands only (``dea`` is ``service.cli``)."""
     parser, _commands = build_parser()
-    return run_command(parser.parse_args(argv))
+    return quiet_on_a_closed_pipe(lambda: run_command(parser.parse_args(argv)))
+
+
+def quiet_on_a_closed_pipe(command: Callable[[], int]) -> int:
+    """``command``'s exit status; when its reader stops reading (``dea activities | head``)
+    128 + SIGPIPE, as a shell reports a command a pipe ended, and no traceback: standard
+    output goes to /dev/null, so that the interpreter's last flush cannot fail again."""
+    try:
+        status = command()
+        sys.stdout.flush()
+        return status
+    except BrokenPipeError:
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 128 + signal.SIGPIPE
 
 
 def run_command(args: argparse.Namespace) -> int:

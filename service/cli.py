@@ -21,7 +21,7 @@ import json
 import sys
 from pathlib import Path
 
-from dea_engine.cli import EXIT_BAD_INPUT, build_parser, run_command
+from dea_engine.cli import EXIT_BAD_INPUT, build_parser, quiet_on_a_closed_pipe, run_command
 from dea_engine.errors import InputError
 
 #: The shell's code for a command ended by SIGINT (128 + 2).
@@ -154,6 +154,11 @@ def _service_command(args: argparse.Namespace) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """``dea``: the engine's commands and the service's; the exit status."""
+    return quiet_on_a_closed_pipe(lambda: _main(argv))
+
+
+def _main(argv: list[str] | None) -> int:
     parser, commands = build_parser()
     add_service_commands(commands)
     args = parser.parse_args(argv)

@@ -117,3 +117,17 @@ def test_solve_with_a_finite_element_cross_check_summarises_both(tmp_path):
     assert picture.startswith(b"\x89PNG")
     assert f"FE twin on 'normal_walking 19%': peak {fe['peak_pressure_mpa']:.3f} MPa" in done.stdout
     assert f"DEA − FE: peak {fe['peak_difference_percent']:+.1f} %" in done.stdout
+
+
+def test_a_reader_that_stops_reading_ends_dea_quietly():
+    """``dea activities | head``: the reader closes the pipe before ``dea`` writes. Both
+    doors end with 141 (128 + SIGPIPE, as a shell reports a pipe's end) and nothing on
+    standard error; before, a BrokenPipeError's traceback."""
+    for module in ("service.cli", "dea_engine.cli"):
+        dea = subprocess.Popen(
+            [sys.executable, "-m", module, "activities"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=ROOT
+        )
+        dea.stdout.close()  # before the engine has even loaded: every write fails
+        errors = dea.stderr.read().decode()
+        dea.stderr.close()
+        assert dea.wait(timeout=60) == 141 and errors == "", (module, dea.returncode, errors[-2000:])
